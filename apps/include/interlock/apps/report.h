@@ -1,0 +1,25 @@
+// Human-readable and JSON renderings of the engine's answers.
+#pragma once
+
+#include <string>
+
+#include "interlock/arrangement/covered_cells.h"
+#include "interlock/blocking/partition.h"
+#include "interlock/blocking/verify.h"
+
+namespace interlock {
+
+// The twist as a screw people can read: translation direction, or rotation
+// axis, a point on it and the pitch (exact rationals).
+std::string describe_twist(const MotionSpace& space, const Vector& twist);
+
+std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result);
+std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result);
+
+std::string verify_text(const VerifyResult& result);
+std::string verify_json(const VerifyResult& result);
+
+std::string cells_text(const std::vector<std::string>& names, const CoveredCellsResult& result);
+std::string cells_json(const std::vector<std::string>& names, const CoveredCellsResult& result, double seconds);
+
+}  // namespace interlock

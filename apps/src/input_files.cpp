@@ -1,0 +1,335 @@
+#include "interlock/apps/input_files.h"
+
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "exact_json.h"
+#include "interlock/kernel/parse_number.h"
+
+namespace interlock {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr const char* kContactsFormat = "interlock-contacts/1";
+constexpr const char* kPolytopesFormat = "interlock-polytopes/1";
+// Far beyond what the solvers handle; it keeps the conversion to size_t safe.
+constexpr long kMaxDimension = 10000;
+
+// Validation helpers over one parsed document: every failure is
+// "SOURCE: POINTER: PROBLEM".
+class Reader {
+ public:
+  Reader(const ExactJson& doc, const std::string& source) : doc_(doc), where_(printable(source, 1000)) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
+    throw InputError(where_ + ": " + display_pointer(pointer) + ": " + problem);
+  }
+
+  // A JSON string that was written as a string (not a number literal).
+  bool is_text(const json& value) const { return value.is_string() && !doc_.is_number_literal(value); }
+
+  std::string describe(const json& value) const {
+    switch (value.type()) {
+      case json::value_t::null:
+        return "null";
+      case json::value_t::boolean:
+        return value.get<bool>() ? "true" : "false";
+      case json::value_t::string:
+        return (doc_.is_number_literal(value) ? "the number " + printable(value.get_ref<const std::string&>(), 40)
+                                              : "the string " + in_quotes(value.get_ref<const std::string&>(), 40));
+      case json::value_t::array:
+        return "an array";
+      case json::value_t::object:
+        return "an object";
+      default:
+        return "a number";
+    }
+  }
+
+  void check_format(const json& root, const char* expected, const char* other, const char* other_use) const {
+    if (!root.is_object())
+      fail("", std::string("expected a JSON object with \"format\": \"") + expected + "\", got " + describe(root));
+    const auto it = root.find("format");
+    if (it == root.end()) fail("", std::string("missing key \"format\"; expected \"format\": \"") + expected + "\"");
+    if (!is_text(*it)) fail("/format", std::string("expected the string \"") + expected + "\", got " + describe(*it));
+    const std::string& format = it->get_ref<const std::string&>();
+    if (format == expected) return;
+    std::string problem = "unsupported format " + in_quotes(format) + "; this reader accepts only \"" + expected + "\"";
+    if (format == other) problem += std::string(" (") + other + " files are " + other_use + ")";
+    fail("/format", problem);
+  }
+
+  // The optional free-text "description" at the top level.
+  void check_description(const json& root) const {
+    if (const auto it = root.find("description"); it != root.end()) require_text(*it, "/description", "a description");
+  }
+
+  void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> allowed,
+                  const std::string& what) const {
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      bool known = false;
+      for (const char* key : allowed) known = known || it.key() == key;
+      if (known) continue;
+      std::string list;
+      for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
+      fail(json_pointer_child(pointer, it.key()),
+           "unknown key " + in_quotes(it.key()) + " in " + what + " (allowed keys: " + list + ")");
+    }
+  }
+
+  const json& require_object(const json& value, const std::string& pointer, const std::string& what) const {
+    if (!value.is_object()) fail(pointer, "expected " + what + ", got " + describe(value));
+    return value;
+  }
+
+  const json& require_array(const json& value, const std::string& pointer, const std::string& what) const {
+    if (!value.is_array()) fail(pointer, "expected " + what + ", got " + describe(value));
+    return value;
+  }
+
+  const json& require_key(const json& object, const std::string& pointer, const char* key,
+                          const std::string& what) const {
+    const auto it = object.find(key);
+    if (it == object.end()) fail(pointer, std::string("missing key \"") + key + "\" (" + what + ")");
+    return *it;
+  }
+
+  const std::string& require_text(const json& value, const std::string& pointer, const std::string& what) const {
+    if (!is_text(value)) fail(pointer, "expected " + what + " (a string), got " + describe(value));
+    return value.get_ref<const std::string&>();
+  }
+
+  // A number written as a JSON number literal or as a string.
+  Rational number(const json& value, const std::string& pointer) const {
+    if (!value.is_string())
+      fail(pointer, "expected a number (a JSON number or a string such as \"1/3\"), got " + describe(value));
+    const std::string& text = value.get_ref<const std::string&>();
+    try {
+      return parse_number(text);
+    } catch (const NumberSyntaxError& e) {
+      // parse_number says: malformed number "TEXT": WHY. Keep it one short line.
+      const std::string what = e.what();
+      const std::string prefix = "malformed number \"" + text + "\": ";
+      if (text.size() > 60 && what.compare(0, prefix.size(), prefix) == 0)
+        fail(pointer, "malformed number " + in_quotes(text, 60) + " (" + std::to_string(text.size()) +
+                          " characters): " + what.substr(prefix.size()));
+      fail(pointer, printable(what, 400));
+    }
+  }
+
+  Vector numbers(const json& array, const std::string& pointer) const {
+    Vector out;
+    out.reserve(array.size());
+    for (std::size_t i = 0; i < array.size(); ++i) out.push_back(number(array[i], json_pointer_child(pointer, i)));
+    return out;
+  }
+
+  // A nonnegative integer given as a number literal (or its value).
+  Rational integer_literal(const json& value, const std::string& pointer, const std::string& what) const {
+    const Rational x = number(value, pointer);
+    if (!x.is_integer() || x.sign() < 0)
+      fail(pointer, what + " must be a nonnegative integer, got " + printable(value.get_ref<const std::string&>(), 60));
+    return x;
+  }
+
+ private:
+  const ExactJson& doc_;
+  std::string where_;
+};
+
+std::size_t to_size(const Rational& small_nonnegative_integer) {
+  return static_cast<std::size_t>(std::stoull(small_nonnegative_integer.to_string()));
+}
+
+std::size_t part_reference(const Reader& reader, const json& value, const std::string& pointer,
+                           const std::vector<std::string>& parts,
+                           const std::unordered_map<std::string, std::size_t>& by_name) {
+  if (reader.is_text(value)) {
+    const std::string& name = value.get_ref<const std::string&>();
+    const auto it = by_name.find(name);
+    if (it == by_name.end()) reader.fail(pointer, "unknown part " + in_quotes(name) + " (not listed in /parts)");
+    return it->second;
+  }
+  if (value.is_string()) {  // a number literal: a 0-based index
+    const Rational index = reader.integer_literal(value, pointer, "a part index");
+    if (index >= Rational(static_cast<long>(parts.size())))
+      reader.fail(pointer, "part index " + printable(value.get_ref<const std::string&>(), 60) + " out of range (" +
+                               std::to_string(parts.size()) + " parts, indices 0 to " +
+                               std::to_string(parts.size() - 1) + ")");
+    return to_size(index);
+  }
+  reader.fail(pointer,
+              "expected a part name (string) or a 0-based part index (integer), got " + reader.describe(value));
+}
+
+Halfspace read_halfspace(const Reader& reader, const json& value, const std::string& pointer, std::size_t dimension) {
+  reader.require_object(value, pointer, "a halfspace {\"a\": [...], \"b\": ...}");
+  reader.check_keys(value, pointer, {"a", "b"}, "a halfspace");
+  const std::string a_pointer = json_pointer_child(pointer, "a");
+  const json& a = reader.require_array(reader.require_key(value, pointer, "a", "the normal vector of a . x <= b"),
+                                       a_pointer, "an array of " + std::to_string(dimension) + " numbers");
+  if (a.size() != dimension)
+    reader.fail(a_pointer, std::to_string(a.size()) + " components, but the dimension is " + std::to_string(dimension));
+  Halfspace h;
+  h.a = reader.numbers(a, a_pointer);
+  h.b = reader.number(reader.require_key(value, pointer, "b", "the right-hand side of a . x <= b"),
+                      json_pointer_child(pointer, "b"));
+  return h;
+}
+
+std::vector<Halfspace> read_halfspaces(const Reader& reader, const json& value, const std::string& pointer,
+                                       std::size_t dimension) {
+  std::vector<Halfspace> out;
+  out.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i)
+    out.push_back(read_halfspace(reader, value[i], json_pointer_child(pointer, i), dimension));
+  return out;
+}
+
+}  // namespace
+
+Assembly parse_contacts(const std::string& text, const std::string& source) {
+  const ExactJson doc = parse_exact_json(text, source);
+  const Reader reader(doc, source);
+  const json& root = doc.root;
+  reader.check_format(root, kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
+  reader.check_keys(root, "", {"format", "description", "parts", "contacts"}, "an interlock-contacts/1 file");
+  reader.check_description(root);
+
+  Assembly out;
+  const json& parts = reader.require_array(reader.require_key(root, "", "parts", "the list of part names"), "/parts",
+                                           "an array of part names");
+  if (parts.empty()) reader.fail("/parts", "no parts; at least one part name is needed");
+  std::unordered_map<std::string, std::size_t> by_name;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string pointer = json_pointer_child("/parts", i);
+    const std::string& name = reader.require_text(parts[i], pointer, "a part name");
+    if (name.empty()) reader.fail(pointer, "empty part name");
+    const auto [it, inserted] = by_name.emplace(name, i);
+    if (!inserted)
+      reader.fail(pointer,
+                  "duplicate part name " + in_quotes(name) + " (also /parts/" + std::to_string(it->second) + ")");
+    out.parts.push_back(name);
+  }
+
+  const json& contacts =
+      reader.require_array(reader.require_key(root, "", "contacts", "the list of contacts; may be empty"), "/contacts",
+                           "an array of contacts");
+  std::string first_contact;  // pointer of the contact that fixed the ambient dimension
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::string pointer = json_pointer_child("/contacts", i);
+    const json& c = contacts[i];
+    reader.require_object(c, pointer, "a contact {\"moving\", \"fixed\", \"point\", \"normal\"}");
+    reader.check_keys(c, pointer, {"moving", "fixed", "point", "normal"}, "a contact");
+    Contact contact;
+    contact.moving = part_reference(reader, reader.require_key(c, pointer, "moving", "the part that moves"),
+                                    pointer + "/moving", out.parts, by_name);
+    contact.fixed = part_reference(reader, reader.require_key(c, pointer, "fixed", "the part it touches"),
+                                   pointer + "/fixed", out.parts, by_name);
+    if (contact.moving == contact.fixed)
+      reader.fail(pointer, "contact of part " + in_quotes(out.parts[contact.moving]) +
+                               " with itself (\"moving\" and \"fixed\" are the same part)");
+
+    const std::string point_pointer = pointer + "/point";
+    const std::string normal_pointer = pointer + "/normal";
+    const json& point = reader.require_array(reader.require_key(c, pointer, "point", "the contact point"),
+                                             point_pointer, "an array of 2 or 3 numbers");
+    const json& normal = reader.require_array(reader.require_key(c, pointer, "normal", "the contact normal"),
+                                              normal_pointer, "an array of 2 or 3 numbers");
+    if (point.size() != 2 && point.size() != 3)
+      reader.fail(point_pointer, std::to_string(point.size()) + " components; a point has 2 (planar) or 3 (spatial)");
+    if (normal.size() != point.size())
+      reader.fail(normal_pointer,
+                  std::to_string(normal.size()) + " components, but the point has " + std::to_string(point.size()));
+    const int ambient = static_cast<int>(point.size());
+    if (first_contact.empty()) {
+      first_contact = pointer;
+      out.ambient = ambient;
+    } else if (ambient != out.ambient) {
+      reader.fail(point_pointer, std::to_string(ambient) + "-D contact, but the earlier contacts are " +
+                                     std::to_string(out.ambient) + "-D (from " + first_contact +
+                                     "); 2-D and 3-D contacts cannot be mixed");
+    }
+    contact.point = reader.numbers(point, point_pointer);
+    contact.normal = reader.numbers(normal, normal_pointer);
+    if (is_zero(contact.normal)) reader.fail(normal_pointer, "zero normal");
+    out.contacts.push_back(std::move(contact));
+  }
+  return out;
+}
+
+Assembly read_contacts_file(const std::string& path) { return parse_contacts(read_text_file(path), path); }
+
+PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {
+  const ExactJson doc = parse_exact_json(text, source);
+  const Reader reader(doc, source);
+  const json& root = doc.root;
+  reader.check_format(root, kPolytopesFormat, kContactsFormat, "input to `interlock partition` and `interlock verify`");
+  reader.check_keys(root, "", {"format", "description", "dimension", "domain", "polytopes"},
+                    "an interlock-polytopes/1 file");
+  reader.check_description(root);
+
+  PolytopesFile out;
+  const json& dimension_value = reader.require_key(root, "", "dimension", "the dimension of the space");
+  const Rational dimension = reader.number(dimension_value, "/dimension");
+  if (!dimension.is_integer() || dimension.sign() <= 0)
+    reader.fail("/dimension", "the dimension must be a positive integer, got " + printable(dimension.to_string(), 60));
+  if (dimension > Rational(kMaxDimension))
+    reader.fail("/dimension", "dimension " + printable(dimension.to_string(), 60) + " is too large (at most " +
+                                  std::to_string(kMaxDimension) + ")");
+  const std::size_t d = to_size(dimension);
+  out.problem.dimension = d;
+
+  const json& domain =
+      reader.require_array(reader.require_key(root, "", "domain", "the halfspaces of the bounded domain"), "/domain",
+                           "an array of halfspaces");
+  if (domain.empty()) reader.fail("/domain", "empty domain; the domain must be a bounded set given by halfspaces");
+  out.problem.domain = read_halfspaces(reader, domain, "/domain", d);
+
+  const json& polytopes = reader.require_array(reader.require_key(root, "", "polytopes", "the list of polytopes"),
+                                               "/polytopes", "an array of polytopes");
+  struct NameUse {
+    std::size_t index;
+    bool by_default;
+  };
+  std::unordered_map<std::string, NameUse> by_name;
+  for (std::size_t i = 0; i < polytopes.size(); ++i) {
+    const std::string pointer = json_pointer_child("/polytopes", i);
+    const json& p = polytopes[i];
+    reader.require_object(p, pointer, "a polytope {\"name\", \"halfspaces\"}");
+    reader.check_keys(p, pointer, {"name", "halfspaces"}, "a polytope");
+
+    std::string name = "P" + std::to_string(i);
+    bool by_default = true;
+    std::string name_pointer = pointer;
+    if (const auto it = p.find("name"); it != p.end()) {
+      name_pointer = pointer + "/name";
+      name = reader.require_text(*it, name_pointer, "a polytope name");
+      if (name.empty()) reader.fail(name_pointer, "empty polytope name");
+      by_default = false;
+    }
+    const auto [it, inserted] = by_name.emplace(name, NameUse{i, by_default});
+    if (!inserted) {
+      const std::string other = "/polytopes/" + std::to_string(it->second.index);
+      reader.fail(name_pointer, std::string("duplicate polytope name ") + in_quotes(name) +
+                                    (by_default ? " (the default name of this unnamed polytope)" : "") + " (also " +
+                                    (it->second.by_default ? "the default name of " : "") + other + ")");
+    }
+
+    const std::string halfspaces_pointer = pointer + "/halfspaces";
+    const json& halfspaces =
+        reader.require_array(reader.require_key(p, pointer, "halfspaces", "the halfspaces a . x <= b of the polytope"),
+                             halfspaces_pointer, "an array of halfspaces");
+    out.problem.polytopes.push_back(read_halfspaces(reader, halfspaces, halfspaces_pointer, d));
+    out.names.push_back(std::move(name));
+  }
+  return out;
+}
+
+PolytopesFile read_polytopes_file(const std::string& path) { return parse_polytopes(read_text_file(path), path); }
+
+}  // namespace interlock

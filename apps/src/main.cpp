@@ -1,0 +1,209 @@
+// interlock: exact infinitesimal partitioning of assemblies.
+// Exit codes: 0 any answer, 2 usage or input error, 1 internal failure.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "interlock/apps/input_files.h"
+#include "interlock/apps/report.h"
+#include "interlock/kernel/parse_number.h"
+
+namespace interlock {
+namespace {
+
+constexpr int kExitAnswer = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitInput = 2;
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// A part named on the command line, by name or by index.
+std::size_t resolve_part(const Assembly& assembly, const std::string& token, const std::string& option) {
+  for (std::size_t p = 0; p < assembly.parts.size(); ++p)
+    if (assembly.parts[p] == token) return p;
+  if (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos && token.size() < 10) {
+    const std::size_t index = std::stoul(token);
+    if (index < assembly.parts.size()) return index;
+  }
+  throw InputError(option + ": unknown part \"" + token + "\"");
+}
+
+std::vector<std::size_t> resolve_parts(const Assembly& assembly, const std::string& list, const std::string& option) {
+  std::vector<std::size_t> parts;
+  if (list.empty()) return parts;
+  for (const std::string& token : split_commas(list)) parts.push_back(resolve_part(assembly, token, option));
+  std::sort(parts.begin(), parts.end());
+  parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+  return parts;
+}
+
+MotionKind parse_motion(const std::string& text) {
+  return text == "rigid" ? MotionKind::rigid : MotionKind::translation;
+}
+
+// Progress on a terminal only: stderr must be a tty and --quiet not given.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
+  ~Progress() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+  void update(const PartitionStats& s) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\r\033[Kchart %zu, %zu candidates, %zu LPs, %zu covering sets", s.charts, s.candidates,
+                 s.lps, s.covering_sets);
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+struct Arguments {
+  std::string file;
+  std::string motion = "translation";
+  std::string method = "mcc";
+  std::vector<std::string> groups;
+  std::string subset;
+  std::string twist;
+  bool json = false;
+  bool all = false;
+  bool quiet = false;
+  bool check = false;
+};
+
+int run_partition(const Arguments& args) {
+  const Assembly assembly = read_contacts_file(args.file);
+  PartitionOptions options;
+  options.motion = parse_motion(args.motion);
+  options.method = args.method == "subsets" ? PartitionMethod::subsets : PartitionMethod::mcc;
+  options.all = args.all;
+  options.check_certificates = args.check;
+  for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
+  Progress progress(args.quiet);
+  options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
+  PartitionResult result;
+  try {
+    result = partition(assembly, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.file + ": " + e.what());
+  }
+  const MotionSpace space{assembly.ambient, options.motion};
+  std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
+  return kExitAnswer;
+}
+
+int run_verify(const Arguments& args) {
+  const Assembly assembly = read_contacts_file(args.file);
+  const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
+  const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
+  if (subset.empty()) throw InputError("--subset: the subset is empty");
+  if (subset.size() == assembly.parts.size()) throw InputError("--subset: the subset contains every part");
+  Vector twist;
+  const std::vector<std::string> tokens = split_commas(args.twist);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    try {
+      twist.push_back(parse_number(tokens[i]));
+    } catch (const NumberSyntaxError& e) {
+      throw InputError("--twist: component " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  if (twist.size() != static_cast<std::size_t>(space.dimension()))
+    throw InputError("--twist: " + std::to_string(twist.size()) + " components given, " +
+                     std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
+                     std::to_string(space.ambient) + "-D");
+  const VerifyResult result = verify_separation(assembly, space, subset, twist);
+  std::cout << (args.json ? verify_json(result) : verify_text(result));
+  return kExitAnswer;
+}
+
+int run_cells(const Arguments& args) {
+  const PolytopesFile input = read_polytopes_file(args.file);
+  const auto start = std::chrono::steady_clock::now();
+  CoveredCellsOptions options;
+  options.check_certificates = args.check;
+  CoveredCellsResult result;
+  try {
+    result = maximal_covering_sets(input.problem, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.file + ": " + e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << (args.json ? cells_json(input.names, result, seconds) : cells_text(input.names, result));
+  return kExitAnswer;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"interlock: exact infinitesimal partitioning of assemblies (maximally covered cells)"};
+  app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
+  app.require_subcommand(1);
+  Arguments args;
+  const std::vector<std::string> motions = {"translation", "rigid"};
+
+  CLI::App* partition_cmd = app.add_subcommand("partition", "Find a subset that can move, or report INTERLOCKED");
+  partition_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
+  partition_cmd->add_option("--motion", args.motion, "translation (default) or rigid")
+      ->check(CLI::IsMember(motions));
+  partition_cmd->add_option("--method", args.method, "mcc (default) or subsets (baseline, <= 20 bodies)")
+      ->check(CLI::IsMember({"mcc", "subsets"}));
+  partition_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  partition_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
+  partition_cmd->add_flag("--json", args.json, "JSON output");
+  partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+
+  CLI::App* verify_cmd = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
+  verify_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
+  verify_cmd->add_option("--motion", args.motion, "translation or rigid")->check(CLI::IsMember(motions))->required();
+  verify_cmd->add_option("--subset", args.subset, "Parts that move, A,B,...")->required();
+  verify_cmd->add_option("--twist", args.twist, "Twist components t1,...,tD (exact numbers)")->required();
+  verify_cmd->add_flag("--json", args.json, "JSON output");
+
+  CLI::App* cells_cmd = app.add_subcommand("cells", "Maximal covering sets of polytopes in a domain");
+  cells_cmd->add_option("FILE", args.file, "interlock-polytopes/1 JSON file")->required();
+  cells_cmd->add_flag("--json", args.json, "JSON output");
+  cells_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInput;
+  }
+  try {
+    if (partition_cmd->parsed()) return run_partition(args);
+    if (verify_cmd->parsed()) return run_verify(args);
+    return run_cells(args);
+  } catch (const InputError& e) {
+    std::cerr << "interlock: error: " << e.what() << "\n";
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::cerr << "interlock: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace
+}  // namespace interlock
+
+int main(int argc, char** argv) { return interlock::run(argc, argv); }

@@ -1,0 +1,75 @@
+// Maximally covered cells of an arrangement of convex polytopes in R^d.
+//
+// Input: convex polytopes P_0..P_{K-1} (H-representations) and a bounded
+// convex domain F, any d >= 1. The covering set of x in F is
+// { r : x in P_r }. Output: every covering set that is maximal under
+// inclusion, each with a point of F that lies in exactly those polytopes.
+//
+// Method (complete without general position): for every set R of at most d
+// polytopes (the empty set included), the lexicographic minimum of
+// F ∩ (∩_{r in R} P_r). Every maximal covering set T is the covering set of
+// lexmin(F ∩ ∩_T P_r), and that vertex is certified by a basis of at most d
+// rows whose owners form such an R. Sets R are walked depth-first in
+// increasing index order; empty intersections prune their supersets, and a
+// child whose polytope already contains the parent's point inherits it with
+// no LP.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "interlock/lp/halfspace.h"
+
+namespace interlock {
+
+struct CoveredCellsProblem {
+  std::size_t dimension = 0;
+  std::vector<Halfspace> domain;                 // must describe a bounded set
+  std::vector<std::vector<Halfspace>> polytopes;  // may be empty, lower-dimensional, repeated
+};
+
+struct CoveringSet {
+  std::vector<std::size_t> cover;  // sorted polytope indices containing point
+  Vector point;                    // in the domain; a lexicographic-minimal vertex
+};
+
+struct CoveredCellsStats {
+  std::size_t candidates = 0;     // sets R visited (each yields a point or is empty)
+  std::size_t lps = 0;            // lexicographic LPs solved (children inheriting a point need none)
+  std::size_t pivots = 0;         // dual simplex pivots over all LPs
+  std::size_t empty = 0;          // sets R whose intersection is empty (subtree pruned)
+  std::size_t covering_sets = 0;  // distinct covering sets met at candidate points
+};
+
+enum class Visit { proceed, stop };
+
+struct CoveredCellsOptions {
+  // Re-verify every LP answer with check_lexmin (certificate.h); a failure
+  // throws std::logic_error. Costs about as much again as the LPs.
+  bool check_certificates = false;
+};
+
+// Calls `on_new_cover` once per distinct covering set met at a candidate
+// point, in discovery order (maximal or not). Stops early when it returns
+// Visit::stop. Throws std::invalid_argument for malformed input (wrong sizes,
+// unbounded domain). An empty domain yields no calls.
+CoveredCellsStats stream_covering_sets(const CoveredCellsProblem& problem,
+                                       const std::function<Visit(const CoveringSet&)>& on_new_cover,
+                                       const CoveredCellsOptions& options = {});
+
+struct CoveredCellsResult {
+  std::vector<CoveringSet> maximal;  // sorted by cover; empty iff the domain is empty
+  CoveredCellsStats stats;
+};
+
+CoveredCellsResult maximal_covering_sets(const CoveredCellsProblem& problem,
+                                         const CoveredCellsOptions& options = {});
+
+// Keeps the sets that no other set strictly contains; input and output sorted by cover.
+std::vector<CoveringSet> keep_maximal(std::vector<CoveringSet> sets);
+
+// Membership of x in polytope `index` of the problem, exactly.
+bool polytope_contains(const CoveredCellsProblem& problem, std::size_t index, const Vector& x);
+
+}  // namespace interlock

@@ -1,0 +1,158 @@
+#include "interlock/arrangement/covered_cells.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "interlock/lp/certificate.h"
+#include "interlock/lp/lexmin.h"
+
+namespace interlock {
+namespace {
+
+void check_dimensions(const CoveredCellsProblem& problem) {
+  const std::size_t d = problem.dimension;
+  if (d == 0) throw std::invalid_argument("dimension must be at least 1");
+  for (std::size_t i = 0; i < problem.domain.size(); ++i)
+    if (problem.domain[i].a.size() != d)
+      throw std::invalid_argument("domain halfspace " + std::to_string(i) + " has the wrong dimension");
+  for (std::size_t r = 0; r < problem.polytopes.size(); ++r)
+    for (std::size_t i = 0; i < problem.polytopes[r].size(); ++i)
+      if (problem.polytopes[r][i].a.size() != d)
+        throw std::invalid_argument("polytope " + std::to_string(r) + " halfspace " + std::to_string(i) +
+                                    " has the wrong dimension");
+}
+
+class CoverSearch {
+ public:
+  CoverSearch(const CoveredCellsProblem& problem, const std::function<Visit(const CoveringSet&)>& on_new_cover,
+              const CoveredCellsOptions& options)
+      : problem_(problem), on_new_cover_(on_new_cover), options_(options) {
+    table_ = problem.domain;
+    domain_range_ = {0, table_.size()};
+    for (const std::vector<Halfspace>& polytope : problem.polytopes) {
+      const std::size_t begin = table_.size();
+      table_.insert(table_.end(), polytope.begin(), polytope.end());
+      polytope_ranges_.emplace_back(begin, table_.size());
+    }
+  }
+
+  CoveredCellsStats run() {
+    std::optional<LexSimplex> root = start_at_lexmin(table_, domain_range_, problem_.dimension);
+    if (!root) return stats_;
+    ++stats_.lps;
+    stats_.pivots += root->pivots();
+    std::vector<std::size_t> chosen;
+    ++stats_.candidates;
+    if (record(root->point())) descend(*root, chosen);
+    return stats_;
+  }
+
+ private:
+  // Returns false when the callback asked to stop.
+  bool descend(const LexSimplex& parent, std::vector<std::size_t>& chosen) {
+    if (chosen.size() == problem_.dimension) return true;
+    const std::size_t first = chosen.empty() ? 0 : chosen.back() + 1;
+    for (std::size_t s = first; s < problem_.polytopes.size(); ++s) {
+      chosen.push_back(s);
+      ++stats_.candidates;
+      bool keep_going = true;
+      if (polytope_contains(problem_, s, parent.point())) {
+        keep_going = descend(parent, chosen);  // same lexmin, no LP
+      } else {
+        LexSimplex child = parent;
+        const LexminResult result = solve(child, active_ranges(chosen));
+        if (result.status == LpStatus::infeasible) {
+          ++stats_.empty;
+        } else {
+          keep_going = record(child.point()) && descend(child, chosen);
+        }
+      }
+      chosen.pop_back();
+      if (!keep_going) return false;
+    }
+    return true;
+  }
+
+  std::vector<RowRange> active_ranges(const std::vector<std::size_t>& chosen) const {
+    std::vector<RowRange> active = {domain_range_};
+    for (std::size_t r : chosen) active.push_back(polytope_ranges_[r]);
+    return active;
+  }
+
+  LexminResult solve(LexSimplex& state, const std::vector<RowRange>& active) {
+    const std::size_t before = state.pivots();
+    LexminResult result = state.solve(active);
+    ++stats_.lps;
+    stats_.pivots += state.pivots() - before;
+    if (options_.check_certificates) {
+      const CertificateCheck check = check_lexmin(table_, active, result);
+      if (!check) throw std::logic_error("lexicographic LP certificate failed: " + check.reason);
+    }
+    return result;
+  }
+
+  // Reports the point's covering set if it is new; false = stop.
+  bool record(const Vector& point) {
+    CoveringSet set;
+    for (std::size_t r = 0; r < problem_.polytopes.size(); ++r)
+      if (polytope_contains(problem_, r, point)) set.cover.push_back(r);
+    if (!seen_.insert(set.cover).second) return true;
+    ++stats_.covering_sets;
+    set.point = point;
+    return on_new_cover_(set) == Visit::proceed;
+  }
+
+  const CoveredCellsProblem& problem_;
+  const std::function<Visit(const CoveringSet&)>& on_new_cover_;
+  CoveredCellsOptions options_;
+  std::vector<Halfspace> table_;
+  RowRange domain_range_;
+  std::vector<RowRange> polytope_ranges_;
+  std::set<std::vector<std::size_t>> seen_;
+  CoveredCellsStats stats_;
+};
+
+}  // namespace
+
+bool polytope_contains(const CoveredCellsProblem& problem, std::size_t index, const Vector& x) {
+  return contains_all(problem.polytopes[index], x);
+}
+
+CoveredCellsStats stream_covering_sets(const CoveredCellsProblem& problem,
+                                       const std::function<Visit(const CoveringSet&)>& on_new_cover,
+                                       const CoveredCellsOptions& options) {
+  check_dimensions(problem);
+  return CoverSearch(problem, on_new_cover, options).run();
+}
+
+std::vector<CoveringSet> keep_maximal(std::vector<CoveringSet> sets) {
+  std::sort(sets.begin(), sets.end(), [](const CoveringSet& a, const CoveringSet& b) { return a.cover < b.cover; });
+  std::vector<CoveringSet> maximal;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t j = 0; j < sets.size() && !dominated; ++j)
+      dominated = j != i && sets[j].cover.size() > sets[i].cover.size() &&
+                  std::includes(sets[j].cover.begin(), sets[j].cover.end(), sets[i].cover.begin(),
+                                sets[i].cover.end());
+    if (!dominated) maximal.push_back(sets[i]);
+  }
+  return maximal;
+}
+
+CoveredCellsResult maximal_covering_sets(const CoveredCellsProblem& problem, const CoveredCellsOptions& options) {
+  std::vector<CoveringSet> found;
+  CoveredCellsResult result;
+  result.stats = stream_covering_sets(
+      problem,
+      [&found](const CoveringSet& set) {
+        found.push_back(set);
+        return Visit::proceed;
+      },
+      options);
+  result.maximal = keep_maximal(std::move(found));
+  return result;
+}
+
+}  // namespace interlock

@@ -1,0 +1,8 @@
+add_library(interlock_blocking
+  src/pair_cones.cpp
+  src/blocking_graph.cpp
+  src/partition.cpp
+  src/verify.cpp)
+add_library(interlock::blocking ALIAS interlock_blocking)
+target_include_directories(interlock_blocking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(interlock_blocking PUBLIC interlock::arrangement PRIVATE Boost::boost)

@@ -1,0 +1,37 @@
+// From contacts to the admissible cones of pairs of bodies.
+//
+// Parts glued together (--group, --fixed) form one body. For each unordered
+// pair {i, j} of bodies in contact, i < j, C_ij is the cone of twists X of
+// body i relative to body j allowed by all their contacts: rows g with
+// g . X >= 0. The reverse pair needs nothing new: C_ji = -C_ij.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "interlock/blocking/assembly.h"
+#include "interlock/kernel/motion.h"
+
+namespace interlock {
+
+struct Bodies {
+  std::vector<std::vector<std::size_t>> members;  // parts of each body, sorted
+  std::vector<std::size_t> body_of_part;
+};
+
+// Each group (part indices) becomes one body; groups that share a part merge.
+// Remaining parts are bodies of their own, in order of their first part.
+Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>& groups);
+
+struct PairCone {
+  std::size_t first = 0;   // body i
+  std::size_t second = 0;  // body j > i
+  Matrix rows;             // g with g . X >= 0 for X of i relative to j; primitive, deduplicated
+};
+
+std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies);
+
+// Connected components of the contact graph of bodies (component id per body).
+std::vector<std::size_t> contact_components(std::size_t body_count, const std::vector<PairCone>& cones);
+
+}  // namespace interlock

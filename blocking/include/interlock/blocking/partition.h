@@ -1,0 +1,67 @@
+// The partitioning engine: is there a nonempty proper subset of the bodies
+// that moves, as one rigid body, with an infinitesimal twist without
+// colliding (to first order) with the rest?
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "interlock/blocking/assembly.h"
+#include "interlock/kernel/motion.h"
+
+namespace interlock {
+
+enum class PartitionMethod {
+  mcc,      // maximally covered cells: lexmin vertices of <= d pair polytopes per chart
+  subsets,  // baseline: one exact LP per subset (up to complement); n <= 20 bodies
+};
+
+struct PartitionStats {
+  std::size_t bodies = 0;
+  std::size_t pairs = 0;          // ordered pairs in contact (the paper's K)
+  std::size_t constraints = 0;    // distinct contact rows over all pairs (the paper's N)
+  std::size_t charts = 0;         // charts of the direction sphere searched
+  std::size_t candidates = 0;     // candidate sets visited (mcc) or subsets tried
+  std::size_t lps = 0;            // exact LPs solved
+  std::size_t pivots = 0;
+  std::size_t covering_sets = 0;  // distinct covering sets examined (DBGs tested)
+  std::size_t strongly_connected = 0;
+  double seconds = 0;
+};
+
+struct PartitionOptions {
+  MotionKind motion = MotionKind::translation;
+  PartitionMethod method = PartitionMethod::mcc;
+  bool all = false;  // report every distinct movable subset found, not only the first
+  std::vector<std::vector<std::size_t>> groups;  // parts glued into one body
+  bool check_certificates = false;               // re-verify every LP answer
+  // Called now and then with the running statistics (for progress displays).
+  std::function<void(const PartitionStats&)> progress;
+};
+
+struct Separation {
+  std::vector<std::size_t> subset;  // parts that move with the twist, sorted
+  Vector twist;                     // primitive integer vector, length D
+};
+
+struct PartitionResult {
+  bool separable = false;
+  std::vector<Separation> separations;  // first (or every, with `all`) separation found
+  // Set when the answer came without search, e.g. "disconnected contact graph".
+  std::string shortcut;
+  PartitionStats stats;
+};
+
+// Throws std::invalid_argument for fewer than two bodies, and for
+// `subsets` with more than kMaxSubsetBodies bodies. Every reported
+// separation is checked with verify_separation; a failure throws
+// std::logic_error (an internal error, which the tests show cannot happen).
+PartitionResult partition(const Assembly& assembly, const PartitionOptions& options);
+
+inline constexpr std::size_t kMaxSubsetBodies = 20;
+
+const char* to_string(PartitionMethod method);
+
+}  // namespace interlock

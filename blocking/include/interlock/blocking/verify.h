@@ -1,0 +1,24 @@
+// Exact check of a claimed separation: does `subset`, moved with `twist`
+// while the other parts stay, violate no contact to first order?
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "interlock/blocking/assembly.h"
+#include "interlock/kernel/motion.h"
+
+namespace interlock {
+
+struct VerifyResult {
+  bool valid = false;                       // no violated contact and a nonzero twist
+  bool zero_twist = false;
+  std::vector<std::size_t> violated;        // contact indices, increasing
+  std::size_t contacts_checked = 0;         // contacts between subset and rest
+};
+
+// `subset` holds part indices; `twist` has space.dimension() components.
+VerifyResult verify_separation(const Assembly& assembly, const MotionSpace& space,
+                               const std::vector<std::size_t>& subset, const Vector& twist);
+
+}  // namespace interlock

@@ -1,0 +1,247 @@
+#include "interlock/blocking/partition.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "interlock/arrangement/covered_cells.h"
+#include "interlock/blocking/blocking_graph.h"
+#include "interlock/blocking/pair_cones.h"
+#include "interlock/blocking/verify.h"
+#include "interlock/lp/certificate.h"
+#include "interlock/lp/cgal_lp.h"
+
+namespace interlock {
+namespace {
+
+// Chart k of the direction sphere: twists with X_k = 1 and |X_l| <= 1.
+// Chart coordinates are the other D-1 components in order.
+Vector embed_chart_point(const Vector& x, std::size_t k) {
+  Vector twist(x.begin(), x.end());
+  twist.insert(twist.begin() + static_cast<std::ptrdiff_t>(k), Rational(1));
+  return twist;
+}
+
+// g . X >= 0 with X = embed(x, k), as a chart halfspace a . x <= b.
+Halfspace chart_halfspace(const Vector& g, std::size_t k) {
+  Halfspace h;
+  for (std::size_t l = 0; l < g.size(); ++l)
+    if (l != k) h.a.push_back(-g[l]);
+  h.b = g[k];
+  return h;
+}
+
+std::vector<Halfspace> unit_box(std::size_t d) {
+  std::vector<Halfspace> box;
+  for (std::size_t l = 0; l < d; ++l) {
+    for (int sign : {1, -1}) {
+      Vector a(d);
+      a[l] = sign;
+      box.push_back(Halfspace{std::move(a), Rational(1)});
+    }
+  }
+  return box;
+}
+
+class Engine {
+ public:
+  Engine(const Assembly& assembly, const PartitionOptions& options)
+      : assembly_(assembly), options_(options), start_(std::chrono::steady_clock::now()) {
+    space_.ambient = assembly.ambient;
+    space_.kind = options.motion;
+    bodies_ = glue(assembly.parts.size(), options.groups);
+    if (bodies_.members.size() < 2)
+      throw std::invalid_argument("fewer than two bodies: there is nothing to separate");
+    cones_ = pair_cones(assembly, space_, bodies_);
+    result_.stats.bodies = bodies_.members.size();
+    result_.stats.pairs = 2 * cones_.size();
+    for (const PairCone& cone : cones_) result_.stats.constraints += cone.rows.size();
+  }
+
+  PartitionResult run() {
+    if (!disconnected_shortcut()) {
+      if (options_.method == PartitionMethod::mcc) {
+        run_mcc();
+      } else {
+        run_subsets();
+      }
+    }
+    result_.separable = !result_.separations.empty();
+    result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return result_;
+  }
+
+ private:
+  std::size_t body_count() const { return bodies_.members.size(); }
+
+  // A contact graph that is not connected separates with any twist.
+  bool disconnected_shortcut() {
+    const std::vector<std::size_t> component = contact_components(body_count(), cones_);
+    std::size_t components = 0;
+    for (std::size_t c : component) components = std::max(components, c + 1);
+    if (components < 2) return false;
+    result_.shortcut = "disconnected contact graph";
+    Vector twist(static_cast<std::size_t>(space_.dimension()));
+    twist[0] = 1;
+    for (std::size_t c = 0; c < components; ++c) {
+      std::vector<std::size_t> subset;
+      for (std::size_t b = 0; b < body_count(); ++b)
+        if (component[b] == c) subset.push_back(b);
+      if (!report(subset, twist)) break;
+    }
+    return true;
+  }
+
+  void run_mcc() {
+    const std::size_t dimension = static_cast<std::size_t>(space_.dimension());
+    const std::size_t d = dimension - 1;
+    for (std::size_t k = 0; k < dimension; ++k) {
+      ++result_.stats.charts;
+      CoveredCellsProblem chart;
+      chart.dimension = d;
+      chart.domain = unit_box(d);
+      for (const PairCone& cone : cones_) {
+        std::vector<Halfspace> forward, backward;  // X in C_ij, X in C_ji = -C_ij
+        for (const Vector& g : cone.rows) {
+          forward.push_back(chart_halfspace(g, k));
+          backward.push_back(chart_halfspace(-g, k));
+        }
+        chart.polytopes.push_back(std::move(forward));
+        chart.polytopes.push_back(std::move(backward));
+      }
+      bool stopped = false;
+      CoveredCellsOptions cell_options;
+      cell_options.check_certificates = options_.check_certificates;
+      const CoveredCellsStats stats = stream_covering_sets(
+          chart,
+          [&](const CoveringSet& set) {
+            ++result_.stats.covering_sets;
+            const bool go_on = test_cover(set, k);
+            if (options_.progress) options_.progress(result_.stats);
+            stopped = !go_on;
+            return go_on ? Visit::proceed : Visit::stop;
+          },
+          cell_options);
+      result_.stats.candidates += stats.candidates;
+      result_.stats.lps += stats.lps;
+      result_.stats.pivots += stats.pivots;
+      if (stopped) return;
+    }
+  }
+
+  // Tests the DBG of a covering set; false = stop searching.
+  bool test_cover(const CoveringSet& set, std::size_t chart) {
+    std::vector<bool> covered(2 * cones_.size(), false);
+    for (std::size_t r : set.cover) covered[r] = true;
+    std::vector<Arc> arcs;
+    for (std::size_t p = 0; p < cones_.size(); ++p) {
+      if (!covered[2 * p]) arcs.emplace_back(cones_[p].first, cones_[p].second);
+      if (!covered[2 * p + 1]) arcs.emplace_back(cones_[p].second, cones_[p].first);
+    }
+    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs);
+    if (sinks.empty()) {
+      ++result_.stats.strongly_connected;
+      return true;
+    }
+    Vector twist = embed_chart_point(set.point, chart);
+    make_primitive(twist);
+    for (const std::vector<std::size_t>& sink : sinks)
+      if (!report(sink, twist)) return false;
+    return true;
+  }
+
+  void run_subsets() {
+    const std::size_t n = body_count();
+    if (n > kMaxSubsetBodies)
+      throw std::invalid_argument("--method subsets handles at most " + std::to_string(kMaxSubsetBodies) +
+                                  " bodies; this assembly has " + std::to_string(n));
+    const std::size_t dimension = static_cast<std::size_t>(space_.dimension());
+    // Subsets without the last body: each partition {S, rest} once.
+    for (unsigned long mask = 1; mask < (1ul << (n - 1)); ++mask) {
+      ++result_.stats.candidates;
+      std::vector<bool> in_subset(n, false);
+      std::vector<std::size_t> subset;
+      for (std::size_t b = 0; b + 1 < n; ++b)
+        if (mask & (1ul << b)) {
+          in_subset[b] = true;
+          subset.push_back(b);
+        }
+      Matrix rows;  // g . X >= 0 for the twist X of S against the rest
+      for (const PairCone& cone : cones_) {
+        if (in_subset[cone.first] == in_subset[cone.second]) continue;
+        for (const Vector& g : cone.rows) rows.push_back(in_subset[cone.first] ? g : -g);
+      }
+      if (const std::optional<Vector> twist = nonzero_cone_element(rows, dimension)) {
+        Vector primitive = *twist;
+        make_primitive(primitive);
+        if (!report(subset, primitive)) return;
+      }
+      if (options_.progress && (mask & 1023) == 0) options_.progress(result_.stats);
+    }
+  }
+
+  // Some X != 0 with rows . X >= 0, or nullopt if the cone is {0}. If the
+  // rows have rank < D, a kernel vector; otherwise the cone is pointed and
+  // nonzero iff { X : rows . X >= 0, (sum of rows) . X = 1 } is feasible.
+  std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension) {
+    if (rank(rows) < dimension) return kernel_vector(rows, dimension);
+    std::vector<Halfspace> lp;
+    Vector sum(dimension);
+    for (const Vector& g : rows) {
+      lp.push_back(Halfspace{-g, Rational(0)});
+      for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
+    }
+    lp.push_back(Halfspace{sum, Rational(1)});
+    lp.push_back(Halfspace{-sum, Rational(-1)});
+    ++result_.stats.lps;
+    const LinearProgramResult r = cgal_minimize(lp, dimension, Vector(dimension));
+    if (r.status == LinearProgramResult::Status::optimal) return r.point;
+    if (options_.check_certificates && !check_farkas(lp, r.farkas))
+      throw std::logic_error("subset LP: infeasibility certificate failed");
+    return std::nullopt;
+  }
+
+  // Records body set `subset` moving with `twist` after an exact check;
+  // false = stop searching. The smaller side is reported (the rest moves with
+  // the opposite twist), which is what people expect to see move.
+  bool report(const std::vector<std::size_t>& subset, const Vector& twist) {
+    std::vector<bool> in_subset(body_count(), false);
+    for (std::size_t b : subset) in_subset[b] = true;
+    std::vector<std::size_t> key;  // the side without body 0 names the partition
+    for (std::size_t b = 0; b < body_count(); ++b)
+      if (in_subset[b] != in_subset[0]) key.push_back(b);
+    if (!seen_.insert(key).second) return options_.all;
+    const bool flip = 2 * subset.size() > body_count();
+    Separation separation;
+    for (std::size_t b = 0; b < body_count(); ++b)
+      if (in_subset[b] != flip)
+        separation.subset.insert(separation.subset.end(), bodies_.members[b].begin(), bodies_.members[b].end());
+    std::sort(separation.subset.begin(), separation.subset.end());
+    separation.twist = flip ? -twist : twist;
+    const VerifyResult check = verify_separation(assembly_, space_, separation.subset, separation.twist);
+    if (!check.valid) throw std::logic_error("a reported separation fails verification");
+    result_.separations.push_back(std::move(separation));
+    return options_.all;
+  }
+
+  const Assembly& assembly_;
+  PartitionOptions options_;
+  std::chrono::steady_clock::time_point start_;
+  MotionSpace space_;
+  Bodies bodies_;
+  std::vector<PairCone> cones_;
+  std::set<std::vector<std::size_t>> seen_;
+  PartitionResult result_;
+};
+
+}  // namespace
+
+PartitionResult partition(const Assembly& assembly, const PartitionOptions& options) {
+  return Engine(assembly, options).run();
+}
+
+const char* to_string(PartitionMethod method) { return method == PartitionMethod::mcc ? "mcc" : "subsets"; }
+
+}  // namespace interlock

@@ -1,0 +1,9 @@
+add_library(interlock_lp
+  src/halfspace.cpp
+  src/lexmin.cpp
+  src/lexmin_start.cpp
+  src/certificate.cpp
+  src/cgal_lp.cpp)
+add_library(interlock::lp ALIAS interlock_lp)
+target_include_directories(interlock_lp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(interlock_lp PUBLIC interlock::kernel PRIVATE CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})

@@ -1,0 +1,30 @@
+// Independent checks of LP answers, in rationals, sharing no code with any
+// solver: a returned answer is trusted only after it passes these.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "interlock/lp/halfspace.h"
+#include "interlock/lp/lexmin.h"
+
+namespace interlock {
+
+struct CertificateCheck {
+  bool valid = false;
+  std::string reason;  // why not, when !valid
+  explicit operator bool() const { return valid; }
+};
+
+// rows[i] for i in `active` are the LP. Checks for an optimal result: the point
+// satisfies every active row, the basis rows are active, tight and independent,
+// and the dual multipliers of the lexicographic objective are lex-positive.
+// For an infeasible result: the Farkas combination uses active rows with
+// nonnegative weights, cancels a exactly, and has negative right-hand side.
+CertificateCheck check_lexmin(const std::vector<Halfspace>& table, const std::vector<RowRange>& active,
+                              const LexminResult& result);
+
+// Farkas certificate alone: proves { x : rows } empty.
+CertificateCheck check_farkas(const std::vector<Halfspace>& table, const RowCombination& farkas);
+
+}  // namespace interlock

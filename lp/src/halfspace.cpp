@@ -1,0 +1,15 @@
+#include "interlock/lp/halfspace.h"
+
+namespace interlock {
+
+Rational excess(const Halfspace& h, const Vector& x) { return dot(h.a, x) - h.b; }
+
+bool contains(const Halfspace& h, const Vector& x) { return excess(h, x).sign() <= 0; }
+
+bool contains_all(const std::vector<Halfspace>& rows, const Vector& x) {
+  for (const Halfspace& h : rows)
+    if (!contains(h, x)) return false;
+  return true;
+}
+
+}  // namespace interlock

@@ -1,0 +1,20 @@
+include(GoogleTest)
+# One GoogleTest binary per module; each folder's *_test.cpp files form it.
+function(interlock_module_test module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+endfunction()
+
+interlock_module_test(kernel interlock::kernel)
+interlock_module_test(lp interlock::lp CGAL::CGAL)
+interlock_module_test(arrangement interlock::arrangement CGAL::CGAL)
+interlock_module_test(blocking interlock::blocking)
+interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
+
+# The CLI tests run the real binary on files in the source tree.
+add_dependencies(apps_tests interlock)
+target_compile_definitions(apps_tests PRIVATE INTERLOCK_CLI="$<TARGET_FILE:interlock>"
+                                              INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

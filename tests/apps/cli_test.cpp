@@ -1,0 +1,143 @@
+// End-to-end: the interlock binary on files, its output and exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const std::string command = std::string(INTERLOCK_CLI) + " " + arguments + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+std::string example(const std::string& name) {
+  return std::string(INTERLOCK_SOURCE_DIR) + "/examples/contacts/" + name;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, PartitionTextAndJson) {
+  CliRun r = run_cli("partition " + example("square_in_frame_2d.json"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("INTERLOCKED"), std::string::npos) << r.out;
+  r = run_cli("partition " + example("square_in_frame_2d.json") + " --motion rigid --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["result"], "separable");
+  EXPECT_EQ(j["motion"], "rigid");
+  EXPECT_EQ(j["twist"].size(), 3u);
+  EXPECT_TRUE(j["stats"].contains("lps"));
+}
+
+TEST(Cli, PartitionMethodsAgreeOnExamples) {
+  for (const char* name : {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json"}) {
+    for (const char* motion : {"translation", "rigid"}) {
+      const CliRun mcc = run_cli(std::string("partition ") + example(name) + " --json --motion " + motion);
+      const CliRun subsets =
+          run_cli(std::string("partition ") + example(name) + " --json --method subsets --motion " + motion);
+      ASSERT_EQ(mcc.status, 0) << mcc.out;
+      ASSERT_EQ(subsets.status, 0) << subsets.out;
+      EXPECT_EQ(nlohmann::json::parse(mcc.out)["result"], nlohmann::json::parse(subsets.out)["result"]) << name;
+    }
+  }
+}
+
+TEST(Cli, VerifyAcceptsAndRejects) {
+  CliRun r = run_cli("verify " + example("peg_in_hole.json") + " --motion translation --subset peg --twist 0,0,1");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
+  r = run_cli("verify " + example("peg_in_hole.json") + " --motion translation --subset peg --twist 1,0,1/2 --json");
+  EXPECT_EQ(r.status, 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["valid"]);
+  EXPECT_FALSE(j["violated_contacts"].empty());
+  r = run_cli("verify " + example("peg_in_hole.json") + " --motion translation --subset 0 --twist 0,0,0");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("zero"), std::string::npos);
+}
+
+TEST(Cli, UsageAndInputErrorsExitWithTwo) {
+  const std::string peg = example("peg_in_hole.json");
+  const char* bad[] = {
+      "",
+      "partition",
+      "partition /nonexistent/file.json",
+      "partition PEG --motion sideways",
+      "partition PEG --group peg,nobody",
+      "verify PEG --motion translation --subset peg --twist 0,0",
+      "verify PEG --motion translation --subset peg,block --twist 0,0,1",
+      "verify PEG --motion translation --subset \"\" --twist 0,0,1",
+      "verify PEG --motion translation --subset peg --twist 0,0,1.2.3",
+      "cells /nonexistent.json",
+  };
+  for (std::string args : bad) {
+    const std::size_t at = args.find("PEG");
+    if (at != std::string::npos) args.replace(at, 3, peg);
+    const CliRun r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_FALSE(r.out.empty()) << args;
+  }
+}
+
+TEST(Cli, InputErrorNamesFileAndPlace) {
+  const std::string path = write_temp("zero_normal.json", R"({"format": "interlock-contacts/1", "parts": ["A", "B"],
+    "contacts": [{"moving": "A", "fixed": "B", "point": ["0","0","0"], "normal": ["0","0","0"]}]})");
+  const CliRun r = run_cli("partition " + path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("zero_normal.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/contacts/0/normal"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SinglePartIsAnInputError) {
+  const std::string path = write_temp("single.json", R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})");
+  const CliRun r = run_cli("partition " + path);
+  EXPECT_EQ(r.status, 2) << r.out;
+}
+
+TEST(Cli, CellsOnAPolytopeFile) {
+  const std::string path = write_temp("squares.json", R"({"format": "interlock-polytopes/1", "dimension": 2,
+    "domain": [{"a": ["1","0"], "b": "4"}, {"a": ["-1","0"], "b": "0"}, {"a": ["0","1"], "b": "4"}, {"a": ["0","-1"], "b": "0"}],
+    "polytopes": [
+      {"name": "P1", "halfspaces": [{"a": ["1","0"], "b": "2"}, {"a": ["-1","0"], "b": "0"}, {"a": ["0","1"], "b": "2"}, {"a": ["0","-1"], "b": "0"}]},
+      {"name": "P2", "halfspaces": [{"a": ["1","0"], "b": "3"}, {"a": ["-1","0"], "b": "-1"}, {"a": ["0","1"], "b": "3"}, {"a": ["0","-1"], "b": "-1"}]},
+      {"name": "P3", "halfspaces": [{"a": ["1","0"], "b": "4"}, {"a": ["-1","0"], "b": "-7/2"}, {"a": ["0","1"], "b": "4"}, {"a": ["0","-1"], "b": "-7/2"}]}]})");
+  const CliRun r = run_cli("cells " + path + " --json --check");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["cells"].size(), 2u) << r.out;
+  EXPECT_EQ(j["cells"][0]["cover"], nlohmann::json({"P1", "P2"}));
+  EXPECT_EQ(j["cells"][1]["cover"], nlohmann::json({"P3"}));
+}
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(run_cli("--version").status, 0);
+  for (const char* cmd : {"--help", "partition --help", "verify --help", "cells --help"}) {
+    const CliRun r = run_cli(cmd);
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,489 @@
+// The JSON readers: exact numbers, and one precise InputError per problem.
+#include "interlock/apps/input_files.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "../../apps/src/exact_json.h"
+
+namespace interlock {
+namespace {
+
+const std::string kSource = "in.json";
+
+std::string data_path(const std::string& name) {
+  std::string here = __FILE__;
+  return here.substr(0, here.find_last_of('/')) + "/data/" + name;
+}
+
+// Runs `read` and returns the InputError message ("" and a failure if none).
+template <typename Read>
+std::string error_of(Read&& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+    return message;
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+std::string contacts_error(const std::string& text) {
+  return error_of([&] { parse_contacts(text, kSource); });
+}
+std::string polytopes_error(const std::string& text) {
+  return error_of([&] { parse_polytopes(text, kSource); });
+}
+
+struct ErrorCase {
+  std::string text;
+  std::string pointer;  // "" for JSON syntax errors
+  std::string phrase;
+};
+
+void expect_error(const std::string& message, const ErrorCase& c) {
+  const std::string prefix = kSource + ": " + (c.pointer.empty() ? std::string("invalid JSON at ") : c.pointer + ": ");
+  EXPECT_EQ(message.rfind(prefix, 0), 0u)
+      << "message: " << message << "\nexpected prefix: " << prefix << "\ninput: " << c.text;
+  EXPECT_NE(message.find(c.phrase), std::string::npos)
+      << "message: " << message << "\nexpected phrase: " << c.phrase << "\ninput: " << c.text;
+}
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+const std::string k500Digits = repeat("1234567890", 50);
+
+// A contacts document with the given "contacts" array text.
+std::string contacts_doc(const std::string& contacts, const std::string& parts = R"(["A", "B", "C"])") {
+  return R"({"format": "interlock-contacts/1", "parts": )" + parts + R"(, "contacts": )" + contacts + "}";
+}
+// A contacts document with one contact of the given members.
+std::string one_contact(const std::string& members) { return contacts_doc("[{" + members + "}]"); }
+
+const std::string kMembers = R"("moving": "A", "fixed": "B")";
+const std::string kPoint = R"("point": ["1", "1/2", "0"])";
+const std::string kNormal = R"("normal": ["0", "0", "1"])";
+std::string contact_with(const std::string& point, const std::string& normal) {
+  return one_contact(kMembers + ", " + point + ", " + normal);
+}
+
+// ---------------------------------------------------------------- contacts
+
+TEST(ParseContacts, ReadsNamesIndicesAndExactNumbers) {
+  const Assembly a = parse_contacts(contacts_doc(R"([
+      {"moving": "A", "fixed": "B", "point": ["1", "1/2", "0"], "normal": ["0", "0", "1"]},
+      {"moving": 2, "fixed": "A", "point": [0.1, "-3/6", "1e400"], "normal": ["+2", "1E-3", ".5"]},
+      {"moving": "B", "fixed": 0, "point": [12345678901234567890123, ")" +
+                                                 k500Digits + R"(", )" + k500Digits + R"(],
+       "normal": [1e400, -0, "-0.25"]}])"),
+                                    kSource);
+  EXPECT_EQ(a.ambient, 3);
+  ASSERT_EQ(a.parts, (std::vector<std::string>{"A", "B", "C"}));
+  ASSERT_EQ(a.contacts.size(), 3u);
+  const Contact& c0 = a.contacts[0];
+  EXPECT_EQ(c0.moving, 0u);
+  EXPECT_EQ(c0.fixed, 1u);
+  EXPECT_EQ(c0.point, (Vector{1, Rational(1, 2), 0}));
+  EXPECT_EQ(c0.normal, (Vector{0, 0, 1}));
+
+  const Contact& c1 = a.contacts[1];
+  EXPECT_EQ(c1.moving, 2u);
+  EXPECT_EQ(c1.fixed, 0u);
+  EXPECT_EQ(c1.point[0], Rational(1, 10));  // the JSON number literal 0.1, not the double
+  EXPECT_EQ(c1.point[1], Rational(-1, 2));
+  EXPECT_EQ(c1.point[2], Rational::power_of_ten(400));
+  EXPECT_EQ(c1.normal, (Vector{2, Rational(1, 1000), Rational(1, 2)}));
+
+  const Contact& c2 = a.contacts[2];
+  EXPECT_EQ(c2.moving, 1u);
+  EXPECT_EQ(c2.fixed, 0u);
+  EXPECT_EQ(c2.point[0], Rational::from_canonical_string("12345678901234567890123"));
+  EXPECT_EQ(c2.point[1], Rational::from_canonical_string(k500Digits));
+  EXPECT_EQ(c2.point[2], Rational::from_canonical_string(k500Digits));  // as a number literal
+  EXPECT_EQ(c2.point[2].to_string(), k500Digits);
+  EXPECT_EQ(c2.normal, (Vector{Rational::power_of_ten(400), 0, Rational(-1, 4)}));
+}
+
+TEST(ParseContacts, PlanarContacts) {
+  const Assembly a = parse_contacts(contacts_doc(R"([
+      {"moving": 0, "fixed": 1, "point": [0, 0], "normal": [1, 0]},
+      {"moving": 1, "fixed": 0, "point": ["1/3", "2"], "normal": ["-1", "1"]}])",
+                                                 R"(["A", "B"])"),
+                                    kSource);
+  EXPECT_EQ(a.ambient, 2);
+  ASSERT_EQ(a.contacts.size(), 2u);
+  EXPECT_EQ(a.contacts[1].point, (Vector{Rational(1, 3), 2}));
+  EXPECT_EQ(a.contacts[1].normal, (Vector{-1, 1}));
+}
+
+TEST(ParseContacts, NoContactsIsValidAndSpatial) {
+  const Assembly a = parse_contacts(contacts_doc("[]", R"(["only"])"), kSource);
+  EXPECT_EQ(a.ambient, 3);
+  EXPECT_EQ(a.parts, std::vector<std::string>{"only"});
+  EXPECT_TRUE(a.contacts.empty());
+}
+
+TEST(ParseContacts, PartNamedLikeANumberIsAName) {
+  // "1" (a string) names part "1"; 1 (a number) is the index of part "0".
+  const Assembly a = parse_contacts(
+      contacts_doc(R"([{"moving": "1", "fixed": 1, "point": [0, 0], "normal": [0, 1]}])", R"(["1", "0"])"), kSource);
+  EXPECT_EQ(a.contacts[0].moving, 0u);
+  EXPECT_EQ(a.contacts[0].fixed, 1u);
+}
+
+TEST(ParseContacts, OptionalDescription) {
+  const Assembly a = parse_contacts(
+      R"({"format": "interlock-contacts/1", "description": "two blocks", "parts": ["A", "B"], "contacts": []})",
+      kSource);
+  EXPECT_EQ(a.parts.size(), 2u);
+}
+
+TEST(ParseContacts, KeyOrderAndWhitespaceDoNotMatter) {
+  const Assembly a = parse_contacts(
+      "\xEF\xBB\xBF\r\n{ \"contacts\" : [ { \"normal\":[0,0,1],\"point\":[0,0,0],\"fixed\":\"B\",\"moving\":\"A\" } ] "
+      ",\n"
+      "\t\"parts\":[\"A\",\"B\"], \"format\":\"interlock-contacts/1\" }\n",
+      kSource);
+  EXPECT_EQ(a.contacts.size(), 1u);
+}
+
+TEST(ParseContacts, FileErrors) {
+  const std::string missing = "/nonexistent/dir/contacts.json";
+  std::string m = error_of([&] { read_contacts_file(missing); });
+  EXPECT_EQ(m.rfind(missing + ": cannot read file: ", 0), 0u) << m;
+  EXPECT_NE(m.find("No such file"), std::string::npos) << m;
+
+  const std::string directory = data_path("");
+  m = error_of([&] { read_contacts_file(directory); });
+  EXPECT_EQ(m.rfind(directory + ": cannot read file: ", 0), 0u) << m;
+}
+
+TEST(ParseContacts, ReadsAFile) {
+  const Assembly a = read_contacts_file(data_path("stacked_blocks.json"));
+  EXPECT_EQ(a.parts.size(), 3u);
+  ASSERT_EQ(a.contacts.size(), 4u);
+  EXPECT_EQ(a.contacts[3].moving, 2u);
+  EXPECT_EQ(a.contacts[3].point, (Vector{Rational(1, 2), Rational(1, 3), 1}));
+
+  const std::string path = data_path("two_squares.json");
+  const std::string m = error_of([&] { read_contacts_file(path); });
+  EXPECT_EQ(m.rfind(path + ": /format: unsupported format", 0), 0u) << m;
+}
+
+TEST(ParseContacts, Errors) {
+  const std::vector<ErrorCase> cases = {
+      // JSON syntax
+      {"", "", "line 1, column 1"},
+      {R"({"format": "interlock-contacts/1",)", "", "unexpected end of input"},
+      {contacts_doc("[]") + " x", "", "expected end of input"},
+      {contacts_doc("[]") + std::string(1, '\0'), "", "NUL byte"},
+      {"{\"format\": \"interlock-contacts/1\",\n \"parts\": [\"A\"],\n \"contacts\": [1,,]}", "", "line 3, column 17"},
+      // top level
+      {"[1, 2]", "/", "expected a JSON object"},
+      {R"({"parts": ["A"], "contacts": []})", "/",
+       "missing key \"format\"; expected \"format\": \"interlock-contacts/1\""},
+      {R"({"format": "interlock-contacts/2", "parts": ["A"], "contacts": []})", "/format",
+       "unsupported format \"interlock-contacts/2\"; this reader accepts only \"interlock-contacts/1\""},
+      {R"({"format": "interlock-polytopes/1", "dimension": 1})", "/format", "`interlock cells`"},
+      {R"({"format": 1, "parts": ["A"], "contacts": []})", "/format", "expected the string \"interlock-contacts/1\""},
+      {R"({"format": "interlock-contacts/1", "parts": ["A"], "contact": []})", "/contact",
+       "unknown key \"contact\" in an interlock-contacts/1 file"},
+      {R"({"format": "interlock-contacts/1", "description": 5, "parts": ["A"], "contacts": []})", "/description",
+       "expected a description (a string), got the number 5"},
+      {R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": [], "parts": ["B"]})", "/parts",
+       "duplicate key \"parts\""},
+      // parts
+      {R"({"format": "interlock-contacts/1", "contacts": []})", "/", "missing key \"parts\""},
+      {contacts_doc("[]", R"({"A": 1})"), "/parts", "expected an array of part names"},
+      {contacts_doc("[]", "[]"), "/parts", "no parts"},
+      {contacts_doc("[]", R"(["A", 7])"), "/parts/1", "expected a part name (a string), got the number 7"},
+      {contacts_doc("[]", R"(["A", null])"), "/parts/1", "expected a part name"},
+      {contacts_doc("[]", R"(["A", ""])"), "/parts/1", "empty part name"},
+      {contacts_doc("[]", R"(["A", "B", "A"])"), "/parts/2", "duplicate part name \"A\" (also /parts/0)"},
+      // contacts
+      {R"({"format": "interlock-contacts/1", "parts": ["A"]})", "/", "missing key \"contacts\""},
+      {contacts_doc(R"({"moving": "A"})"), "/contacts", "expected an array of contacts"},
+      {contacts_doc(R"([[1, 2]])"), "/contacts/0", "expected a contact"},
+      {one_contact(kMembers + ", " + kPoint + ", " + kNormal + R"(, "normals": [1])"), "/contacts/0/normals",
+       "unknown key \"normals\" in a contact"},
+      {one_contact(kMembers + ", " + kPoint + ", " + kNormal + ", " + kPoint), "/contacts/0/point",
+       "duplicate key \"point\""},
+      {one_contact(R"("fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0", "missing key \"moving\""},
+      {one_contact(R"("moving": "B", )" + kPoint + ", " + kNormal), "/contacts/0", "missing key \"fixed\""},
+      {one_contact(R"("moving": "A", "fixed": "D", )" + kPoint + ", " + kNormal), "/contacts/0/fixed",
+       "unknown part \"D\""},
+      {one_contact(R"("moving": 3, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
+       "part index 3 out of range (3 parts, indices 0 to 2)"},
+      {one_contact(R"("moving": 1e400, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
+       "out of range"},
+      {one_contact(R"("moving": -1, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
+       "a part index must be a nonnegative integer, got -1"},
+      {one_contact(R"("moving": 1.5, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
+       "nonnegative integer"},
+      {one_contact(R"("moving": "A", "fixed": null, )" + kPoint + ", " + kNormal), "/contacts/0/fixed",
+       "expected a part name (string) or a 0-based part index (integer), got null"},
+      {one_contact(R"("moving": ["A"], "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
+       "got an array"},
+      {one_contact(R"("moving": "A", "fixed": 0, )" + kPoint + ", " + kNormal), "/contacts/0",
+       "contact of part \"A\" with itself"},
+      // point and normal
+      {one_contact(kMembers + ", " + kNormal), "/contacts/0", "missing key \"point\""},
+      {one_contact(kMembers + ", " + kPoint), "/contacts/0", "missing key \"normal\""},
+      {contact_with(R"("point": "1,2,3")", kNormal), "/contacts/0/point", "expected an array of 2 or 3 numbers"},
+      {contact_with(kPoint, R"("normal": {"z": 1})"), "/contacts/0/normal", "expected an array of 2 or 3 numbers"},
+      {contact_with(R"("point": [1, 2, 3, 4])", kNormal), "/contacts/0/point", "4 components"},
+      {contact_with(R"("point": [1])", kNormal), "/contacts/0/point", "1 components"},
+      {contact_with(R"("point": [])", R"("normal": [])"), "/contacts/0/point", "0 components"},
+      {contact_with(kPoint, R"("normal": [0, 1])"), "/contacts/0/normal", "2 components, but the point has 3"},
+      {contacts_doc(R"([{"moving": "A", "fixed": "B", "point": [0, 0, 0], "normal": [0, 0, 1]},
+                        {"moving": "A", "fixed": "C", "point": [0, 0, 0], "normal": [0, 0, 1]},
+                        {"moving": "B", "fixed": "C", "point": [0, 0], "normal": [0, 1]}])"),
+       "/contacts/2/point", "2-D contact, but the earlier contacts are 3-D (from /contacts/0)"},
+      {contact_with(kPoint, R"("normal": ["0", "0/5", 0.0])"), "/contacts/0/normal", "zero normal"},
+      {contact_with(R"("point": ["1.2.3", 0, 0])", kNormal), "/contacts/0/point/0",
+       "malformed number \"1.2.3\": unexpected character '.'"},
+      {contact_with(R"("point": [0, "1/0", 0])", kNormal), "/contacts/0/point/1",
+       "malformed number \"1/0\": zero denominator"},
+      {contact_with(R"("point": [0, 0, ""])", kNormal), "/contacts/0/point/2", "malformed number \"\": empty"},
+      {contact_with(kPoint, R"("normal": ["nan", 0, 1])"), "/contacts/0/normal/0", "malformed number \"nan\""},
+      {contact_with(kPoint, R"("normal": [" 1", 0, 1])"), "/contacts/0/normal/0", "malformed number \" 1\""},
+      {contact_with(kPoint, R"("normal": ["1e100001", 0, 1])"), "/contacts/0/normal/0", "exponent beyond"},
+      {contact_with(kPoint, R"("normal": [0, true, 1])"), "/contacts/0/normal/1",
+       "expected a number (a JSON number or a string such as \"1/3\"), got true"},
+      {contact_with(kPoint, R"("normal": [0, [1], 1])"), "/contacts/0/normal/1", "expected a number"},
+      {contact_with(kPoint, R"("normal": [0, "line\nbreak", 1])"), "/contacts/0/normal/1",
+       "malformed number \"line\\nbreak\""},
+      {contact_with(R"("point": [")" + k500Digits + R"(x", 0, 0])", kNormal), "/contacts/0/point/0",
+       "(501 characters): unexpected character 'x'"},
+  };
+  for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
+TEST(ParseContacts, TooDeep) {
+  const std::string ok =
+      contacts_doc(R"([{"moving": "A", "fixed": "B", "point": [0, 0, 0], "normal": [0, 0, 1], "x": )" +
+                   repeat("[", 996) + repeat("]", 996) + "}]");
+  // 996 + 3 enclosing levels = 999 <= 1000: valid JSON, so the unknown key is the problem.
+  expect_error(contacts_error(ok), {ok, "/contacts/0/x", "unknown key \"x\""});
+  const std::string deep = repeat("[", 1001) + repeat("]", 1001);
+  expect_error(contacts_error(deep), {deep, "", "line 1, column 1001: arrays and objects nested deeper than 1000"});
+  const std::string exact = repeat("[", 1000) + repeat("]", 1000);
+  expect_error(contacts_error(exact), {exact, "/", "expected a JSON object"});
+  // Unbalanced and deep: still the depth error, not a crash.
+  const std::string unbalanced = "{\"a\":" + repeat("[{\"b\":", 100000);
+  expect_error(contacts_error(unbalanced), {unbalanced, "", "nested deeper than 1000"});
+}
+
+TEST(ParseContacts, MessagesStayShortAndOnOneLine) {
+  const std::string name(5000, 'n');
+  const std::string m = contacts_error(contacts_doc("[]", "[\"" + name + "\", \"" + name + "\"]"));
+  EXPECT_LT(m.size(), 300u) << m;
+  EXPECT_NE(m.find("duplicate part name \"nnnn"), std::string::npos) << m;
+  const std::string m2 =
+      contacts_error(R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": [], "x\ny/~": 1})");
+  EXPECT_NE(m2.find("/x\\ny~1~0: unknown key \"x\\ny/~\""), std::string::npos) << m2;
+  const std::string m3 = contacts_error("{\"format\": \"\xFF\"}");  // invalid UTF-8 in a string
+  EXPECT_NE(m3.find("invalid JSON"), std::string::npos) << m3;
+}
+
+// ---------------------------------------------------------------- polytopes
+
+std::string polytopes_doc(const std::string& dimension, const std::string& domain, const std::string& polytopes) {
+  return R"({"format": "interlock-polytopes/1", "dimension": )" + dimension + R"(, "domain": )" + domain +
+         R"(, "polytopes": )" + polytopes + "}";
+}
+const std::string kSquare =
+    R"([{"a": [1, 0], "b": 1}, {"a": [-1, 0], "b": 1}, {"a": [0, 1], "b": 1}, {"a": [0, -1], "b": 1}])";
+std::string with_polytopes(const std::string& polytopes) { return polytopes_doc("2", kSquare, polytopes); }
+
+TEST(ParsePolytopes, ReadsProblemNamesAndExactNumbers) {
+  const PolytopesFile f = parse_polytopes(with_polytopes(R"([
+      {"name": "first", "halfspaces": [{"a": ["1/3", 0.1], "b": "1e400"}, {"a": [-1, 0], "b": 0}]},
+      {"halfspaces": [{"a": [0, 0], "b": -1}]},
+      {"halfspaces": []},
+      {"name": "last", "halfspaces": [{"a": [12345678901234567890123, 0], "b": ")" +
+                                                         k500Digits + R"("}]}])"),
+                                          kSource);
+  EXPECT_EQ(f.problem.dimension, 2u);
+  ASSERT_EQ(f.problem.domain.size(), 4u);
+  EXPECT_EQ(f.problem.domain[1].a, (Vector{-1, 0}));
+  EXPECT_EQ(f.problem.domain[1].b, Rational(1));
+  EXPECT_EQ(f.names, (std::vector<std::string>{"first", "P1", "P2", "last"}));
+  ASSERT_EQ(f.problem.polytopes.size(), 4u);
+  const Halfspace& h = f.problem.polytopes[0][0];
+  EXPECT_EQ(h.a, (Vector{Rational(1, 3), Rational(1, 10)}));
+  EXPECT_EQ(h.b, Rational::power_of_ten(400));
+  EXPECT_EQ(f.problem.polytopes[1][0].a, (Vector{0, 0}));  // a = 0 is allowed (here: empty polytope)
+  EXPECT_EQ(f.problem.polytopes[1][0].b, Rational(-1));
+  EXPECT_TRUE(f.problem.polytopes[2].empty());  // no halfspaces: the whole space
+  EXPECT_EQ(f.problem.polytopes[3][0].a[0], Rational::from_canonical_string("12345678901234567890123"));
+  EXPECT_EQ(f.problem.polytopes[3][0].b, Rational::from_canonical_string(k500Digits));
+}
+
+TEST(ParsePolytopes, DefaultNamesAreZeroBased) {
+  const PolytopesFile f = parse_polytopes(
+      with_polytopes(R"([{"halfspaces": []}, {"name": "x", "halfspaces": []}, {"halfspaces": []}])"), kSource);
+  EXPECT_EQ(f.names, (std::vector<std::string>{"P0", "x", "P2"}));
+}
+
+TEST(ParsePolytopes, DimensionAsStringAndNoPolytopes) {
+  const PolytopesFile f = parse_polytopes(
+      R"({"format": "interlock-polytopes/1", "description": "an interval", "dimension": "1",
+          "domain": [{"a": [1], "b": 1}, {"a": ["-1"], "b": "0"}], "polytopes": []})",
+      kSource);
+  EXPECT_EQ(f.problem.dimension, 1u);
+  EXPECT_TRUE(f.problem.polytopes.empty());
+  EXPECT_TRUE(f.names.empty());
+}
+
+TEST(ParsePolytopes, ReadsAFile) {
+  const PolytopesFile f = read_polytopes_file(data_path("two_squares.json"));
+  EXPECT_EQ(f.names, (std::vector<std::string>{"left", "P1"}));
+  EXPECT_EQ(f.problem.polytopes[0][0].b, Rational(1, 2));
+  EXPECT_EQ(f.problem.polytopes[1][1].b, Rational(0));
+
+  const std::string path = data_path("stacked_blocks.json");
+  const std::string m = error_of([&] { read_polytopes_file(path); });
+  EXPECT_EQ(m.rfind(path + ": /format: unsupported format \"interlock-contacts/1\"", 0), 0u) << m;
+  EXPECT_NE(m.find("`interlock partition`"), std::string::npos) << m;
+
+  const std::string missing = data_path("no_such_file.json");
+  const std::string m2 = error_of([&] { read_polytopes_file(missing); });
+  EXPECT_EQ(m2.rfind(missing + ": cannot read file: ", 0), 0u) << m2;
+}
+
+TEST(ParsePolytopes, Errors) {
+  const std::string one_polytope = R"([{"name": "P", "halfspaces": [{"a": [1, 0], "b": 1}]}])";
+  const std::vector<ErrorCase> cases = {
+      {"{", "", "line 1, column 2"},
+      {R"({"format": "interlock-polytopes/1", "dimension": 2,})", "", "invalid JSON"},
+      {"\"interlock-polytopes/1\"", "/", "expected a JSON object"},
+      {R"({"dimension": 2, "domain": [], "polytopes": []})", "/", "missing key \"format\""},
+      {R"({"format": "interlock-polytopes/1", "description": ["x"], "dimension": 2, "domain": [], "polytopes": []})",
+       "/description", "expected a description (a string), got an array"},
+      {R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})", "/format",
+       "this reader accepts only \"interlock-polytopes/1\""},
+      {R"({"format": "interlock-polytopes/1", "dimension": 2, "domain": [], "polytopes": [], "comment": ""})",
+       "/comment", "unknown key \"comment\" in an interlock-polytopes/1 file"},
+      // dimension
+      {R"({"format": "interlock-polytopes/1", "domain": [], "polytopes": []})", "/", "missing key \"dimension\""},
+      {polytopes_doc("0", kSquare, "[]"), "/dimension", "must be a positive integer, got 0"},
+      {polytopes_doc("-2", kSquare, "[]"), "/dimension", "must be a positive integer"},
+      {polytopes_doc("1.5", kSquare, "[]"), "/dimension", "must be a positive integer, got 3/2"},
+      {polytopes_doc("\"two\"", kSquare, "[]"), "/dimension", "malformed number \"two\""},
+      {polytopes_doc("[2]", kSquare, "[]"), "/dimension", "expected a number"},
+      {polytopes_doc("1e400", kSquare, "[]"), "/dimension", "is too large (at most 10000)"},
+      // domain
+      {R"({"format": "interlock-polytopes/1", "dimension": 2, "polytopes": []})", "/", "missing key \"domain\""},
+      {polytopes_doc("2", "{}", "[]"), "/domain", "expected an array of halfspaces, got an object"},
+      {polytopes_doc("2", "[]", "[]"), "/domain", "empty domain"},
+      {polytopes_doc("2", "[[1, 0, 1]]", "[]"), "/domain/0", "expected a halfspace"},
+      {polytopes_doc("2", R"([{"a": [1, 0], "b": 1, "c": 2}])", "[]"), "/domain/0/c",
+       "unknown key \"c\" in a halfspace"},
+      {polytopes_doc("2", R"([{"b": 1}])", "[]"), "/domain/0", "missing key \"a\""},
+      {polytopes_doc("2", R"([{"a": [1, 0]}])", "[]"), "/domain/0", "missing key \"b\""},
+      {polytopes_doc("2", R"([{"a": 1, "b": 1}])", "[]"), "/domain/0/a", "expected an array of 2 numbers"},
+      {polytopes_doc("2", R"([{"a": [1, 0], "b": 1}, {"a": [1, 0, 0], "b": 1}])", "[]"), "/domain/1/a",
+       "3 components, but the dimension is 2"},
+      {polytopes_doc("2", R"([{"a": [1, "1/0"], "b": 1}])", "[]"), "/domain/0/a/1", "zero denominator"},
+      {polytopes_doc("2", R"([{"a": [1, 0], "b": "1.2.3"}])", "[]"), "/domain/0/b", "malformed number \"1.2.3\""},
+      {polytopes_doc("2", R"([{"a": [1, 0], "b": null}])", "[]"), "/domain/0/b", "expected a number"},
+      // polytopes
+      {R"({"format": "interlock-polytopes/1", "dimension": 2, "domain": [{"a": [1, 0], "b": 1}]})", "/",
+       "missing key \"polytopes\""},
+      {with_polytopes(R"({"P": []})"), "/polytopes", "expected an array of polytopes"},
+      {with_polytopes("[[]]"), "/polytopes/0", "expected a polytope"},
+      {with_polytopes(R"([{"name": "P", "halfspace": []}])"), "/polytopes/0/halfspace", "unknown key \"halfspace\""},
+      {with_polytopes(R"([{"name": "P"}])"), "/polytopes/0", "missing key \"halfspaces\""},
+      {with_polytopes(R"([{"name": "P", "halfspaces": {"a": [1, 0], "b": 1}}])"), "/polytopes/0/halfspaces",
+       "expected an array of halfspaces"},
+      {with_polytopes(R"([{"name": "", "halfspaces": []}])"), "/polytopes/0/name", "empty polytope name"},
+      {with_polytopes(R"([{"name": 3, "halfspaces": []}])"), "/polytopes/0/name",
+       "expected a polytope name (a string), got the number 3"},
+      {with_polytopes(R"([{"name": "Q", "halfspaces": []}, {"name": "Q", "halfspaces": []}])"), "/polytopes/1/name",
+       "duplicate polytope name \"Q\" (also /polytopes/0)"},
+      {with_polytopes(R"([{"halfspaces": []}, {"name": "P0", "halfspaces": []}])"), "/polytopes/1/name",
+       "duplicate polytope name \"P0\" (also the default name of /polytopes/0)"},
+      {with_polytopes(R"([{"name": "P1", "halfspaces": []}, {"halfspaces": []}])"), "/polytopes/1",
+       "duplicate polytope name \"P1\" (the default name of this unnamed polytope)"},
+      {with_polytopes(R"([{"halfspaces": [{"a": [1, 0], "b": 1}, {"a": [1], "b": 1}]}])"),
+       "/polytopes/0/halfspaces/1/a", "1 components, but the dimension is 2"},
+      {with_polytopes(R"([{"halfspaces": [{"a": [1, 0], "b": "x"}]}])"), "/polytopes/0/halfspaces/0/b",
+       "malformed number \"x\""},
+      {with_polytopes(one_polytope + "]"), "", "invalid JSON"},
+  };
+  for (const ErrorCase& c : cases) expect_error(polytopes_error(c.text), c);
+}
+
+// ---------------------------------------------------------------- exact_json
+
+TEST(ExactJson, NumberLiteralsBecomeTheirExactText) {
+  const ExactJson doc = parse_exact_json(
+      R"({"i": -7, "u": 18446744073709551616, "f": 0.1, "e": 1E400, "s": "0.1", "a": [1, "2"]})", kSource);
+  EXPECT_EQ(doc.root.at("i"), "-7");
+  EXPECT_EQ(doc.root.at("u"), "18446744073709551616");
+  EXPECT_EQ(doc.root.at("f"), "0.1");
+  EXPECT_EQ(doc.root.at("e"), "1E400");
+  EXPECT_EQ(doc.root.at("s"), "0.1");
+  EXPECT_TRUE(doc.is_number_literal(doc.root.at("i")));
+  EXPECT_TRUE(doc.is_number_literal(doc.root.at("e")));
+  EXPECT_FALSE(doc.is_number_literal(doc.root.at("s")));
+  EXPECT_TRUE(doc.is_number_literal(doc.root.at("a").at(0)));
+  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a").at(1)));
+  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a")));
+  EXPECT_FALSE(doc.is_number_literal(doc.root));
+
+  const ExactJson scalar = parse_exact_json(" 42 ", kSource);
+  EXPECT_EQ(scalar.root, "42");
+  EXPECT_TRUE(scalar.is_number_literal(scalar.root));
+
+  // Many literals in growing arrays and objects, and a moved document.
+  std::string text = "[";
+  for (int i = 0; i < 1000; ++i)
+    text += std::to_string(i) + ", \"" + std::to_string(i) + "\", {\"k\": [" + std::to_string(i) + "], \"s\": \"x\"}" +
+            (i + 1 < 1000 ? ", " : "]");
+  ExactJson moved = parse_exact_json(text, kSource);
+  const ExactJson many = std::move(moved);
+  ASSERT_EQ(many.root.size(), 3000u);
+  for (std::size_t i = 0; i < 3000; i += 3) {
+    EXPECT_TRUE(many.is_number_literal(many.root[i]));
+    EXPECT_FALSE(many.is_number_literal(many.root[i + 1]));
+    EXPECT_EQ(many.root[i], many.root[i + 1]);
+    EXPECT_TRUE(many.is_number_literal(many.root[i + 2].at("k").at(0)));
+    EXPECT_FALSE(many.is_number_literal(many.root[i + 2].at("s")));
+  }
+}
+
+TEST(ExactJson, SyntaxErrorsGiveLineAndColumn) {
+  const std::string m = error_of([] { parse_exact_json("{\n  \"a\": [1,\n  2,,]\n}", "f.json"); });
+  EXPECT_EQ(m.rfind("f.json: invalid JSON at line 3, column 5: syntax error while parsing value", 0), 0u) << m;
+  const std::string m2 = error_of([] { parse_exact_json("[1.]", "f.json"); });
+  EXPECT_NE(m2.find("line 1, column 4"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("expected digit after '.'"), std::string::npos) << m2;
+  const std::string m3 = error_of([] { parse_exact_json("[01]", "f.json"); });
+  EXPECT_NE(m3.find("invalid JSON"), std::string::npos) << m3;
+  const std::string m4 = error_of([] { parse_exact_json("[1] // comment", "f.json"); });
+  EXPECT_NE(m4.find("invalid JSON"), std::string::npos) << m4;
+  const std::string m5 = error_of([] { parse_exact_json("{\"a\": 1, \"a\": 2}", "f.json"); });
+  EXPECT_EQ(m5, "f.json: /a: duplicate key \"a\"");
+}
+
+TEST(ExactJson, HelpersEscapeForOneLine) {
+  EXPECT_EQ(printable("a\nb\t\x01"), "a\\nb\\t\\u0001");
+  EXPECT_EQ(printable("\xC3\xA9\xFF"), "\xC3\xA9\\xFF");
+  EXPECT_EQ(printable("abcdef", 3), "abc...");
+  EXPECT_EQ(display_pointer(""), "/");
+  EXPECT_EQ(json_pointer_child("/a", "b/c~"), "/a/b~1c~0");
+  EXPECT_EQ(json_pointer_child("", std::size_t{3}), "/3");
+}
+
+}  // namespace
+}  // namespace interlock

@@ -1,0 +1,190 @@
+#include "interlock/arrangement/covered_cells.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "interlock/lp/cgal_lp.h"
+
+namespace interlock {
+namespace {
+
+using Covers = std::vector<std::vector<std::size_t>>;
+
+std::vector<Halfspace> box(std::size_t d, long lo, long hi) {
+  std::vector<Halfspace> rows;
+  for (std::size_t l = 0; l < d; ++l) {
+    Vector up(d), down(d);
+    up[l] = 1;
+    down[l] = -1;
+    rows.push_back(Halfspace{up, Rational(hi)});
+    rows.push_back(Halfspace{down, Rational(-lo)});
+  }
+  return rows;
+}
+
+Covers covers_of(const CoveredCellsResult& result) {
+  Covers covers;
+  for (const CoveringSet& set : result.maximal) covers.push_back(set.cover);
+  return covers;
+}
+
+// Every reported point is in the domain and in exactly the polytopes named.
+void expect_points_match_covers(const CoveredCellsProblem& problem, const CoveredCellsResult& result) {
+  for (const CoveringSet& set : result.maximal) {
+    EXPECT_TRUE(contains_all(problem.domain, set.point));
+    std::vector<std::size_t> actual;
+    for (std::size_t r = 0; r < problem.polytopes.size(); ++r)
+      if (contains_all(problem.polytopes[r], set.point)) actual.push_back(r);
+    EXPECT_EQ(actual, set.cover);
+  }
+}
+
+// Reference: the inclusion-maximal subsets S whose intersection with the
+// domain is nonempty (one CGAL LP per subset) are the maximal covering sets.
+Covers brute_force_maximal(const CoveredCellsProblem& problem) {
+  const std::size_t k = problem.polytopes.size();
+  std::vector<std::vector<std::size_t>> feasible;
+  for (unsigned long mask = 0; mask < (1ul << k); ++mask) {
+    std::vector<Halfspace> rows = problem.domain;
+    std::vector<std::size_t> subset;
+    for (std::size_t r = 0; r < k; ++r)
+      if (mask & (1ul << r)) {
+        subset.push_back(r);
+        rows.insert(rows.end(), problem.polytopes[r].begin(), problem.polytopes[r].end());
+      }
+    if (cgal_minimize(rows, problem.dimension, Vector(problem.dimension)).status !=
+        LinearProgramResult::Status::infeasible)
+      feasible.push_back(subset);
+  }
+  std::vector<CoveringSet> sets;
+  for (const auto& s : feasible) sets.push_back(CoveringSet{s, {}});
+  Covers covers;
+  for (const CoveringSet& set : keep_maximal(sets)) covers.push_back(set.cover);
+  return covers;
+}
+
+TEST(CoveredCells, OneDimensionalIntervals) {
+  // Domain [0, 10]; intervals [1,4], [3,6], [5,9], [6,6]: maximal covers {0,1}, {1,2,3}.
+  CoveredCellsProblem p;
+  p.dimension = 1;
+  p.domain = box(1, 0, 10);
+  p.polytopes = {box(1, 1, 4), box(1, 3, 6), box(1, 5, 9), box(1, 6, 6)};
+  const CoveredCellsResult r = maximal_covering_sets(p);
+  EXPECT_EQ(covers_of(r), (Covers{{0, 1}, {1, 2, 3}}));
+  expect_points_match_covers(p, r);
+}
+
+TEST(CoveredCells, NoPolytopeMeetsTheDomain) {
+  CoveredCellsProblem p;
+  p.dimension = 2;
+  p.domain = box(2, 0, 1);
+  p.polytopes = {box(2, 5, 6), {Halfspace{Vector{Rational(0), Rational(0)}, Rational(-1)}}};  // outside; empty
+  const CoveredCellsResult r = maximal_covering_sets(p);
+  EXPECT_EQ(covers_of(r), (Covers{{}}));
+}
+
+TEST(CoveredCells, EmptyDomainHasNoCells) {
+  CoveredCellsProblem p;
+  p.dimension = 2;
+  p.domain = box(2, 1, 0);
+  p.polytopes = {box(2, 0, 1)};
+  EXPECT_TRUE(maximal_covering_sets(p).maximal.empty());
+}
+
+TEST(CoveredCells, UnboundedDomainAndBadSizesAreErrors) {
+  CoveredCellsProblem p;
+  p.dimension = 2;
+  p.domain = {Halfspace{Vector{Rational(1), Rational(0)}, Rational(1)}};
+  EXPECT_THROW(maximal_covering_sets(p), std::invalid_argument);
+  p.domain = box(2, 0, 1);
+  p.polytopes = {box(3, 0, 1)};
+  EXPECT_THROW(maximal_covering_sets(p), std::invalid_argument);
+}
+
+TEST(CoveredCells, CoincidentNestedAndLowerDimensional3D) {
+  CoveredCellsProblem p;
+  p.dimension = 3;
+  p.domain = box(3, -2, 2);
+  p.polytopes = {box(3, 0, 1), box(3, 0, 1), box(3, 0, 1), box(3, 1, 2)};
+  // A flat square on the face x2 = 1 shared by the cubes.
+  std::vector<Halfspace> flat = box(3, 0, 1);
+  flat[4] = Halfspace{Vector{Rational(0), Rational(0), Rational(1)}, Rational(1)};
+  flat[5] = Halfspace{Vector{Rational(0), Rational(0), Rational(-1)}, Rational(-1)};
+  p.polytopes.push_back(flat);
+  const CoveredCellsResult r = maximal_covering_sets(p);
+  // The corner (1,1,1) lies in all five.
+  EXPECT_EQ(covers_of(r), (Covers{{0, 1, 2, 3, 4}}));
+  expect_points_match_covers(p, r);
+}
+
+TEST(CoveredCells, StreamingStopsEarly) {
+  CoveredCellsProblem p;
+  p.dimension = 1;
+  p.domain = box(1, 0, 10);
+  p.polytopes = {box(1, 1, 2), box(1, 4, 5), box(1, 7, 8)};
+  int calls = 0;
+  stream_covering_sets(p, [&calls](const CoveringSet&) {
+    ++calls;
+    return calls == 2 ? Visit::stop : Visit::proceed;
+  });
+  EXPECT_EQ(calls, 2);
+}
+
+TEST(CoveredCells, InheritedPointsNeedNoLp) {
+  // Ten copies of one square: each singleton needs an LP (the domain's
+  // lexmin is outside), every pair inherits its parent's point.
+  CoveredCellsProblem p;
+  p.dimension = 2;
+  p.domain = box(2, -5, 5);
+  for (int i = 0; i < 10; ++i) p.polytopes.push_back(box(2, 0, 1));
+  CoveredCellsOptions options;
+  options.check_certificates = true;
+  const CoveredCellsResult r = maximal_covering_sets(p, options);
+  ASSERT_EQ(r.maximal.size(), 1u);
+  EXPECT_EQ(r.maximal[0].cover.size(), 10u);
+  EXPECT_EQ(r.stats.lps, 1u + 10u);  // the domain, then each singleton
+  EXPECT_EQ(r.stats.candidates, 1u + 10u + 45u);
+}
+
+// Random polytopes in d = 1, 3, 4 (d = 2 has its own Arrangement_2 check):
+// the module equals brute-force subset enumeration, with all certificates checked.
+TEST(CoveredCells, RandomAgainstBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<long> coef(-3, 3);
+  const std::size_t dims[] = {1, 3, 4};
+  int instances = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const std::size_t d = dims[trial % 3];
+    CoveredCellsProblem p;
+    p.dimension = d;
+    p.domain = box(d, -2, 2);
+    const std::size_t k = 2 + static_cast<std::size_t>(trial % 5);
+    for (std::size_t r = 0; r < k; ++r) {
+      std::vector<Halfspace> poly;
+      if (trial % 4 == 0 && r > 0 && coef(rng) > 0) {
+        poly = p.polytopes[r - 1];  // coincident
+      } else {
+        const int rows = 1 + static_cast<int>(rng() % (d + 3));
+        for (int i = 0; i < rows; ++i) {
+          Halfspace h;
+          for (std::size_t l = 0; l < d; ++l) h.a.emplace_back(coef(rng));
+          h.b = coef(rng) / 2;
+          poly.push_back(h);
+          if (trial % 6 == 1 && i == 0) poly.push_back(Halfspace{-h.a, -h.b});  // a hyperplane: lower-dimensional
+        }
+      }
+      p.polytopes.push_back(poly);
+    }
+    CoveredCellsOptions options;
+    options.check_certificates = true;
+    const CoveredCellsResult r = maximal_covering_sets(p, options);
+    ASSERT_EQ(covers_of(r), brute_force_maximal(p)) << "trial " << trial;
+    expect_points_match_covers(p, r);
+    ++instances;
+  }
+  EXPECT_EQ(instances, 120);
+}
+
+}  // namespace
+}  // namespace interlock

@@ -1,0 +1,146 @@
+#include "interlock/blocking/partition.h"
+
+#include <gtest/gtest.h>
+
+#include "interlock/blocking/blocking_graph.h"
+#include "interlock/blocking/pair_cones.h"
+#include "interlock/blocking/verify.h"
+#include "support/assemblies.h"
+
+namespace interlock {
+namespace {
+
+using testing::ints;
+
+PartitionResult run(const Assembly& a, MotionKind motion, PartitionMethod method = PartitionMethod::mcc,
+                    bool all = false) {
+  PartitionOptions options;
+  options.motion = motion;
+  options.method = method;
+  options.all = all;
+  options.check_certificates = true;
+  return partition(a, options);
+}
+
+void expect_valid(const Assembly& a, MotionKind motion, const PartitionResult& r) {
+  for (const Separation& s : r.separations) {
+    const VerifyResult v = verify_separation(a, MotionSpace{a.ambient, motion}, s.subset, s.twist);
+    EXPECT_TRUE(v.valid);
+  }
+}
+
+TEST(BlockingGraph, SinkComponents) {
+  // 0 <-> 1 -> 2 <-> 3: the sink is {2, 3}.
+  EXPECT_EQ(sink_components(4, {{0, 1}, {1, 0}, {1, 2}, {2, 3}, {3, 2}}),
+            (std::vector<std::vector<std::size_t>>{{2, 3}}));
+  EXPECT_TRUE(sink_components(3, {{0, 1}, {1, 2}, {2, 0}}).empty());
+  EXPECT_EQ(sink_components(3, {}).size(), 3u);
+}
+
+TEST(PairCones, GlueAndOrientation) {
+  const Bodies bodies = glue(4, {{0, 2}, {2, 3}});
+  EXPECT_EQ(bodies.members, (std::vector<std::vector<std::size_t>>{{0, 2, 3}, {1}}));
+  Assembly a = testing::block_on_table();
+  // The same contact stated from the table's side gives the opposite row.
+  a.contacts.push_back(Contact{1, 0, ints({0, 0, 0}), ints({0, 0, -1})});
+  const std::vector<PairCone> cones = pair_cones(a, {3, MotionKind::translation}, glue(2, {}));
+  ASSERT_EQ(cones.size(), 1u);
+  EXPECT_EQ(cones[0].rows, (Matrix{ints({0, 0, 1})}));  // deduplicated
+}
+
+TEST(Partition, BlockOnTable) {
+  for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+    const Assembly a = testing::block_on_table();
+    const PartitionResult r = run(a, motion);
+    ASSERT_TRUE(r.separable);
+    expect_valid(a, motion, r);
+  }
+}
+
+TEST(Partition, PegInHoleOnlyRises) {
+  const Assembly a = testing::peg_in_hole();
+  const PartitionResult r = run(a, MotionKind::translation, PartitionMethod::mcc, true);
+  ASSERT_TRUE(r.separable);
+  ASSERT_EQ(r.separations.size(), 1u);
+  const Separation& s = r.separations[0];
+  // Either the peg rises or the block drops.
+  if (s.subset == std::vector<std::size_t>{0}) EXPECT_EQ(s.twist, ints({0, 0, 1}));
+  else EXPECT_EQ(s.twist, ints({0, 0, -1}));
+  const PartitionResult rigid = run(a, MotionKind::rigid);
+  ASSERT_TRUE(rigid.separable);
+  expect_valid(a, MotionKind::rigid, rigid);
+  // A sideways push is blocked.
+  EXPECT_FALSE(verify_separation(a, {3, MotionKind::translation}, {0}, ints({1, 0, 1})).valid);
+}
+
+TEST(Partition, DrawerSlidesAlongY) {
+  const Assembly a = testing::drawer();
+  const PartitionResult r = run(a, MotionKind::translation, PartitionMethod::mcc, true);
+  ASSERT_TRUE(r.separable);
+  const Separation& s = r.separations[0];
+  EXPECT_EQ(s.subset == std::vector<std::size_t>{0} ? s.twist : -s.twist, ints({0, 1, 0}));
+  EXPECT_TRUE(run(a, MotionKind::rigid).separable);
+}
+
+TEST(Partition, ThreePartsOnlyRotationSeparates) {
+  const Assembly a = testing::rotation_only_planar();
+  for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
+    EXPECT_FALSE(run(a, MotionKind::translation, method).separable);
+    const PartitionResult r = run(a, MotionKind::rigid, method, true);
+    ASSERT_TRUE(r.separable);
+    ASSERT_EQ(r.separations.size(), 1u);
+    const Separation& s = r.separations[0];
+    EXPECT_TRUE(s.subset == std::vector<std::size_t>{0} || s.subset == (std::vector<std::size_t>{1, 2}));
+    // A turns inside its frame: the twist has a rotation part.
+    EXPECT_FALSE(s.twist[2].is_zero());
+  }
+}
+
+TEST(Partition, GroupsAndTheDisconnectedShortcut) {
+  Assembly a = testing::block_on_table();
+  a.parts.push_back("loose");
+  const PartitionResult r = run(a, MotionKind::translation);
+  EXPECT_TRUE(r.separable);
+  EXPECT_EQ(r.shortcut, "disconnected contact graph");
+  expect_valid(a, MotionKind::translation, r);
+  PartitionOptions glued;
+  glued.groups = {{0, 1}};
+  EXPECT_THROW(partition(testing::block_on_table(), glued), std::invalid_argument);
+  const Assembly frame = testing::rotation_only_planar();
+  PartitionOptions pinned;
+  pinned.motion = MotionKind::rigid;
+  pinned.groups = {{0, 1}};
+  EXPECT_FALSE(partition(frame, pinned).separable);  // A+B1 against B2: pinned
+}
+
+TEST(Partition, SubsetsRefusesLargeAssemblies) {
+  Assembly a;
+  a.ambient = 3;
+  for (int i = 0; i < 21; ++i) a.parts.push_back("P" + std::to_string(i));
+  for (std::size_t i = 0; i + 1 < 21; ++i) testing::add_contact(a, i, i + 1, ints({0, 0, 0}), ints({0, 0, 1}));
+  PartitionOptions options;
+  options.method = PartitionMethod::subsets;
+  EXPECT_THROW(partition(a, options), std::invalid_argument);
+}
+
+TEST(Verify, ReportsViolationsAndZeroTwist) {
+  const Assembly a = testing::block_on_table();
+  const MotionSpace t{3, MotionKind::translation};
+  VerifyResult v = verify_separation(a, t, {0}, ints({0, 0, -1}));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.violated, (std::vector<std::size_t>{0, 1, 2, 3}));
+  v = verify_separation(a, t, {1}, ints({0, 0, -1}));  // the table drops
+  EXPECT_TRUE(v.valid);
+  v = verify_separation(a, t, {0}, ints({0, 0, 0}));
+  EXPECT_FALSE(v.valid);
+  EXPECT_TRUE(v.zero_twist);
+  // Rigid: tipping about the edge x = 1 lifts the other corners (valid);
+  // tipping about the edge x = 0 the other way pushes corners into the table.
+  const MotionSpace r{3, MotionKind::rigid};
+  EXPECT_TRUE(verify_separation(a, r, {0}, ints({0, 0, 0, 0, -1, 0})).valid == false ||
+              verify_separation(a, r, {0}, ints({0, 0, 0, 0, 1, 0})).valid == false);
+  EXPECT_THROW(verify_separation(a, r, {0}, ints({0, 0, 1})), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace interlock
