@@ -13,7 +13,10 @@ option(INTERLOCK_BUILD_BENCH "Build the benchmark programs" ON)
 option(INTERLOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(INTERLOCK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # vptr is off: CGAL's Arrangement_2 iterators downcast face handles by
+  # design (Arr_face to its derived Face type), which the vptr check reports.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)

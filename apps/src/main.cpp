@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "interlock/apps/input_files.h"
@@ -49,6 +50,9 @@ std::vector<std::size_t> resolve_parts(const Assembly& assembly, const std::stri
   parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
   return parts;
 }
+
+// The test suite's way to show that a failed certificate is exit status 1.
+bool corrupt_answers_for_testing() { return std::getenv("INTERLOCK_TEST_CORRUPT_LP_ANSWERS") != nullptr; }
 
 MotionKind parse_motion(const std::string& text) {
   return text == "rigid" ? MotionKind::rigid : MotionKind::translation;
@@ -97,6 +101,7 @@ int run_partition(const Arguments& args) {
   options.method = args.method == "subsets" ? PartitionMethod::subsets : PartitionMethod::mcc;
   options.all = args.all;
   options.check_certificates = args.check;
+  options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
@@ -140,6 +145,7 @@ int run_cells(const Arguments& args) {
   const auto start = std::chrono::steady_clock::now();
   CoveredCellsOptions options;
   options.check_certificates = args.check;
+  options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   CoveredCellsResult result;
   try {
     result = maximal_covering_sets(input.problem, options);

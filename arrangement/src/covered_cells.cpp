@@ -45,7 +45,7 @@ class CoverSearch {
     stats_.pivots += root->pivots();
     std::vector<std::size_t> chosen;
     ++stats_.candidates;
-    if (record(root->point())) descend(*root, chosen);
+    if (record(*root)) descend(*root, chosen);
     return stats_;
   }
 
@@ -58,7 +58,7 @@ class CoverSearch {
       chosen.push_back(s);
       ++stats_.candidates;
       bool keep_going = true;
-      if (polytope_contains(problem_, s, parent.point())) {
+      if (contains(parent, s)) {
         keep_going = descend(parent, chosen);  // same lexmin, no LP
       } else {
         LexSimplex child = parent;
@@ -66,7 +66,7 @@ class CoverSearch {
         if (result.status == LpStatus::infeasible) {
           ++stats_.empty;
         } else {
-          keep_going = record(child.point()) && descend(child, chosen);
+          keep_going = record(child) && descend(child, chosen);
         }
       }
       chosen.pop_back();
@@ -86,6 +86,8 @@ class CoverSearch {
     LexminResult result = state.solve(active);
     ++stats_.lps;
     stats_.pivots += state.pivots() - before;
+    if (options_.corrupt_answers_for_testing && result.status == LpStatus::optimal)
+      result.point[0] += Rational(1, 7);
     if (options_.check_certificates) {
       const CertificateCheck check = check_lexmin(table_, active, result);
       if (!check) throw std::logic_error("lexicographic LP certificate failed: " + check.reason);
@@ -93,14 +95,20 @@ class CoverSearch {
     return result;
   }
 
-  // Reports the point's covering set if it is new; false = stop.
-  bool record(const Vector& point) {
+  // Whether polytope r contains the state's point (exact, filtered).
+  bool contains(const LexSimplex& state, std::size_t r) const {
+    return state.filter().all_contain(polytope_ranges_[r].first, polytope_ranges_[r].second, state.point(),
+                                      state.approximate_point());
+  }
+
+  // Reports the covering set of the state's point if it is new; false = stop.
+  bool record(const LexSimplex& state) {
     CoveringSet set;
     for (std::size_t r = 0; r < problem_.polytopes.size(); ++r)
-      if (polytope_contains(problem_, r, point)) set.cover.push_back(r);
+      if (contains(state, r)) set.cover.push_back(r);
     if (!seen_.insert(set.cover).second) return true;
     ++stats_.covering_sets;
-    set.point = point;
+    set.point = state.point();
     return on_new_cover_(set) == Visit::proceed;
   }
 

@@ -114,6 +114,7 @@ class Engine {
       bool stopped = false;
       CoveredCellsOptions cell_options;
       cell_options.check_certificates = options_.check_certificates;
+      cell_options.corrupt_answers_for_testing = options_.corrupt_answers_for_testing;
       const CoveredCellsStats stats = stream_covering_sets(
           chart,
           [&](const CoveringSet& set) {

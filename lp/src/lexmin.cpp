@@ -1,6 +1,5 @@
 #include "interlock/lp/lexmin.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace interlock {
@@ -28,7 +27,7 @@ std::vector<std::size_t> lex_priority(std::size_t dimension) {
 // row k is the vector (-Binv[order[t]][k])_t. Lex-dual feasibility means each
 // such vector is lexicographically positive.
 LexSimplex::LexSimplex(const std::vector<Halfspace>& table, std::vector<std::size_t> basis)
-    : table_(&table), dimension_(basis.size()), basis_(std::move(basis)) {
+    : table_(&table), filter_(std::make_shared<RowFilter>(table)), dimension_(basis.size()), basis_(std::move(basis)) {
   Matrix rows;
   for (std::size_t index : basis_) {
     if (index >= table.size()) throw std::invalid_argument("LexSimplex: basis row out of range");
@@ -62,6 +61,7 @@ void LexSimplex::recompute_point() {
     if (b.is_zero()) continue;
     for (std::size_t j = 0; j < dimension_; ++j) point_[j].add_product(basis_inverse_[j][k], b);
   }
+  approx_point_ = approximate(point_);
 }
 
 // w_k = a . (column k of Binv): the weight of basis row k in a = A_B^T w.
@@ -76,17 +76,15 @@ LexminResult LexSimplex::solve(const std::vector<RowRange>& active) {
   const std::vector<Halfspace>& table = *table_;
   for (;;) {
     // Entering row: the most violated active row (largest excess relative to
-    // its 1-norm, compared approximately: any violated row is correct, this
-    // choice only saves pivots; ties go to the lowest index).
+    // its 1-norm, ranked approximately: violation itself is decided exactly,
+    // and any violated row is correct; the choice only saves pivots).
+    filter_->sync();
     std::size_t entering = table.size();
     double best = 0;
     for (const RowRange& range : active) {
       for (std::size_t i = range.first; i < range.second; ++i) {
-        const Rational e = excess(table[i], point_);
-        if (e.sign() <= 0) continue;
-        double norm = 0;
-        for (const Rational& x : table[i].a) norm += std::abs(x.to_double());
-        const double score = e.to_double() / norm;
+        if (filter_->excess_sign(i, point_, approx_point_) <= 0) continue;
+        const double score = filter_->approximate_score(i, point_, approx_point_);
         if (entering == table.size() || score > best) {
           entering = i;
           best = score;

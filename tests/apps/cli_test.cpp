@@ -15,8 +15,9 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-CliRun run_cli(const std::string& arguments) {
-  const std::string command = std::string(INTERLOCK_CLI) + " " + arguments + " 2>&1";
+CliRun run_cli(const std::string& arguments, bool corrupt_lp_answers = false) {
+  const std::string command = std::string(corrupt_lp_answers ? "INTERLOCK_TEST_CORRUPT_LP_ANSWERS=1 " : "") +
+                              INTERLOCK_CLI + " " + arguments + " 2>&1";
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -129,6 +130,16 @@ TEST(Cli, CellsOnAPolytopeFile) {
   ASSERT_EQ(j["cells"].size(), 2u) << r.out;
   EXPECT_EQ(j["cells"][0]["cover"], nlohmann::json({"P1", "P2"}));
   EXPECT_EQ(j["cells"][1]["cover"], nlohmann::json({"P3"}));
+}
+
+TEST(Cli, AFailedCertificateIsAnInternalError) {
+  // The corruption moves each LP optimum off its certificate; --check must
+  // catch it and the CLI must exit with status 1, not print an answer.
+  const CliRun r = run_cli("cells " + example("../polytopes/three_squares.json") + " --check", true);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("internal error"), std::string::npos) << r.out;
+  const CliRun p = run_cli("partition " + example("drawer.json") + " --check", true);
+  EXPECT_EQ(p.status, 1) << p.out;
 }
 
 TEST(Cli, VersionAndHelp) {

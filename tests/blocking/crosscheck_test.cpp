@@ -13,13 +13,25 @@ namespace {
 
 struct Family {
   const char* name;
-  int ambient;
   MotionKind motion;
-  std::size_t max_parts;
-  std::size_t max_contacts_per_pair;
-  bool degenerate;
+  testing::RandomAssemblyOptions gen;
   int instances;
 };
+
+testing::RandomAssemblyOptions generator(int ambient, std::size_t max_parts, std::size_t max_contacts,
+                                         bool degenerate, bool dense = false) {
+  testing::RandomAssemblyOptions gen;
+  gen.ambient = ambient;
+  gen.max_parts = max_parts;
+  gen.max_contacts_per_pair = max_contacts;
+  gen.degenerate = degenerate;
+  if (dense) {  // many pairs with small cones: mostly interlocked, full searches
+    gen.min_parts = max_parts;
+    gen.extra_pairs = 2 * max_parts;
+    gen.min_contacts_per_pair = max_contacts - 1;
+  }
+  return gen;
+}
 
 std::set<std::vector<std::size_t>> partitions_of(const Assembly& a, const PartitionResult& r) {
   std::set<std::vector<std::size_t>> keys;
@@ -36,26 +48,25 @@ std::set<std::vector<std::size_t>> partitions_of(const Assembly& a, const Partit
 
 TEST(CrossCheck, MccAgreesWithSubsets) {
   const Family families[] = {
-      {"planar translation", 2, MotionKind::translation, 6, 4, false, 80},
-      {"planar translation degenerate", 2, MotionKind::translation, 6, 4, true, 80},
-      {"planar rigid", 2, MotionKind::rigid, 5, 5, false, 60},
-      {"planar rigid degenerate", 2, MotionKind::rigid, 5, 5, true, 60},
-      {"spatial translation", 3, MotionKind::translation, 5, 4, false, 80},
-      {"spatial translation degenerate", 3, MotionKind::translation, 5, 4, true, 80},
-      {"spatial rigid", 3, MotionKind::rigid, 4, 10, false, 40},
-      {"spatial rigid degenerate", 3, MotionKind::rigid, 4, 10, true, 40},
+      {"planar translation", MotionKind::translation, generator(2, 6, 4, false), 70},
+      {"planar translation degenerate", MotionKind::translation, generator(2, 6, 4, true), 70},
+      {"planar translation dense", MotionKind::translation, generator(2, 6, 3, true, true), 30},
+      {"planar rigid", MotionKind::rigid, generator(2, 5, 5, false), 50},
+      {"planar rigid degenerate", MotionKind::rigid, generator(2, 5, 5, true), 50},
+      {"planar rigid dense", MotionKind::rigid, generator(2, 5, 3, true, true), 30},
+      {"spatial translation", MotionKind::translation, generator(3, 5, 4, false), 70},
+      {"spatial translation degenerate", MotionKind::translation, generator(3, 5, 4, true), 70},
+      {"spatial translation dense", MotionKind::translation, generator(3, 6, 3, true, true), 30},
+      {"spatial rigid", MotionKind::rigid, generator(3, 4, 10, false), 35},
+      {"spatial rigid degenerate", MotionKind::rigid, generator(3, 4, 10, true), 35},
+      {"spatial rigid dense", MotionKind::rigid, generator(3, 4, 5, true, true), 20},
   };
   std::mt19937 rng(424242);
   int total = 0, separable = 0;
   for (const Family& f : families) {
     int family_separable = 0;
     for (int i = 0; i < f.instances; ++i) {
-      testing::RandomAssemblyOptions gen;
-      gen.ambient = f.ambient;
-      gen.max_parts = f.max_parts;
-      gen.degenerate = f.degenerate;
-      gen.max_contacts_per_pair = f.max_contacts_per_pair;
-      const Assembly a = testing::random_assembly(rng, gen);
+      const Assembly a = testing::random_assembly(rng, f.gen);
       PartitionOptions options;
       options.motion = f.motion;
       options.all = true;

@@ -48,6 +48,9 @@ struct CoveredCellsOptions {
   // Re-verify every LP answer with check_lexmin (certificate.h); a failure
   // throws std::logic_error. Costs about as much again as the LPs.
   bool check_certificates = false;
+  // Tests only: move each optimal point before it is checked, so that the
+  // failure path of check_certificates (an internal error) can be exercised.
+  bool corrupt_answers_for_testing = false;
 };
 
 // Calls `on_new_cover` once per distinct covering set met at a candidate

@@ -37,6 +37,7 @@ struct PartitionOptions {
   bool all = false;  // report every distinct movable subset found, not only the first
   std::vector<std::vector<std::size_t>> groups;  // parts glued into one body
   bool check_certificates = false;               // re-verify every LP answer
+  bool corrupt_answers_for_testing = false;      // see CoveredCellsOptions
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
 };

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "interlock/lp/halfspace.h"
+#include "interlock/lp/row_filter.h"
 
 namespace interlock {
 
@@ -40,6 +42,9 @@ class LexSimplex {
   const std::vector<std::size_t>& basis() const { return basis_; }
   const Vector& point() const { return point_; }
   std::size_t pivots() const { return pivots_; }
+  // The row filter of the table, shared by all copies of this state.
+  const RowFilter& filter() const { return *filter_; }
+  const ApproxPoint& approximate_point() const { return approx_point_; }
 
  private:
   bool is_lex_dual_feasible() const;
@@ -47,10 +52,12 @@ class LexSimplex {
   Rational entering_weight(std::size_t position, const Vector& a) const;
 
   const std::vector<Halfspace>* table_;
+  std::shared_ptr<RowFilter> filter_;
   std::size_t dimension_;
   std::vector<std::size_t> basis_;
   Matrix basis_inverse_;  // column k pairs with basis row k
   Vector point_;
+  ApproxPoint approx_point_;
   std::size_t pivots_ = 0;
 };
 

@@ -1,0 +1,57 @@
+// A certified floating-point filter for the sign of a . x - b.
+//
+// The sign is decided in double precision when the rounding-error bound
+// proves it, and in rationals otherwise, so every answer is exact. Values
+// whose magnitude lies outside [2^-400, 2^400] (where the error model could
+// underflow or overflow) always take the exact path.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "interlock/lp/halfspace.h"
+
+namespace interlock {
+
+struct ApproxPoint {
+  std::vector<double> value;
+  bool usable = false;  // false: coordinates out of the filter's range
+};
+
+ApproxPoint approximate(const Vector& x);
+
+class RowFilter {
+ public:
+  // Keeps a reference to `table`; rows appended to it later are picked up by
+  // sync(). Rows must not change once the filter has seen them.
+  explicit RowFilter(const std::vector<Halfspace>& table);
+
+  void sync();
+
+  // Exact sign of a_i . x - b_i; `approx` must be approximate(x).
+  int excess_sign(std::size_t i, const Vector& x, const ApproxPoint& approx) const;
+
+  // (a_i . x - b_i) / |a_i|_1 approximately, for ranking violated rows only.
+  double approximate_score(std::size_t i, const Vector& x, const ApproxPoint& approx) const;
+
+  bool all_contain(std::size_t begin, std::size_t end, const Vector& x, const ApproxPoint& approx) const;
+
+  // How often the exact path was taken, and how often the filter sufficed.
+  std::size_t exact_evaluations() const { return exact_; }
+  std::size_t filtered_evaluations() const { return filtered_; }
+
+ private:
+  struct Row {
+    std::vector<double> a;
+    double b = 0;
+    double norm = 0;  // |a|_1
+    bool usable = false;
+  };
+
+  const std::vector<Halfspace>* table_;
+  std::vector<Row> rows_;
+  mutable std::size_t exact_ = 0;
+  mutable std::size_t filtered_ = 0;
+};
+
+}  // namespace interlock
