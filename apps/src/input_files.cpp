@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -190,6 +191,59 @@ std::vector<Halfspace> read_halfspaces(const Reader& reader, const json& value, 
   return out;
 }
 
+// Reads the parts and point-plane data of contacts, keeping all of them in
+// one ambient dimension (2-D or 3-D, fixed by the first one read).
+class ContactReader {
+ public:
+  ContactReader(const Reader& reader, const std::vector<std::string>& parts,
+                const std::unordered_map<std::string, std::size_t>& by_name, int& ambient)
+      : reader_(reader), parts_(parts), by_name_(by_name), ambient_(ambient) {}
+
+  std::pair<std::size_t, std::size_t> parts_of(const json& c, const std::string& pointer) const {
+    const std::size_t moving = part_reference(reader_, reader_.require_key(c, pointer, "moving", "the part that moves"),
+                                              pointer + "/moving", parts_, by_name_);
+    const std::size_t fixed = part_reference(reader_, reader_.require_key(c, pointer, "fixed", "the part it touches"),
+                                             pointer + "/fixed", parts_, by_name_);
+    if (moving == fixed)
+      reader_.fail(pointer, "contact of part " + in_quotes(parts_[moving]) +
+                                " with itself (\"moving\" and \"fixed\" are the same part)");
+    return {moving, fixed};
+  }
+
+  PointPlane point_plane(const json& c, const std::string& pointer) {
+    const std::string point_pointer = pointer + "/point";
+    const std::string normal_pointer = pointer + "/normal";
+    const json& point = reader_.require_array(reader_.require_key(c, pointer, "point", "the contact point"),
+                                              point_pointer, "an array of 2 or 3 numbers");
+    const json& normal = reader_.require_array(reader_.require_key(c, pointer, "normal", "the contact normal"),
+                                               normal_pointer, "an array of 2 or 3 numbers");
+    if (point.size() != 2 && point.size() != 3)
+      reader_.fail(point_pointer, std::to_string(point.size()) + " components; a point has 2 (planar) or 3 (spatial)");
+    if (normal.size() != point.size())
+      reader_.fail(normal_pointer,
+                   std::to_string(normal.size()) + " components, but the point has " + std::to_string(point.size()));
+    const int ambient = static_cast<int>(point.size());
+    if (first_contact_.empty()) {
+      first_contact_ = pointer;
+      ambient_ = ambient;
+    } else if (ambient != ambient_) {
+      reader_.fail(point_pointer, std::to_string(ambient) + "-D contact, but the earlier contacts are " +
+                                      std::to_string(ambient_) + "-D (from " + first_contact_ +
+                                      "); 2-D and 3-D contacts cannot be mixed");
+    }
+    PointPlane out{reader_.numbers(point, point_pointer), reader_.numbers(normal, normal_pointer)};
+    if (is_zero(out.normal)) reader_.fail(normal_pointer, "zero normal");
+    return out;
+  }
+
+ private:
+  const Reader& reader_;
+  const std::vector<std::string>& parts_;
+  const std::unordered_map<std::string, std::size_t>& by_name_;
+  int& ambient_;
+  std::string first_contact_;  // pointer of the contact that fixed the ambient dimension
+};
+
 }  // namespace
 
 Assembly parse_contacts(const std::string& text, const std::string& source) {
@@ -197,7 +251,8 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
   const Reader reader(doc, source);
   const json& root = doc.root;
   reader.check_format(root, kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
-  reader.check_keys(root, "", {"format", "description", "parts", "contacts"}, "an interlock-contacts/1 file");
+  reader.check_keys(root, "", {"format", "description", "parts", "contacts", "union_contacts"},
+                    "an interlock-contacts/1 file");
   reader.check_description(root);
 
   Assembly out;
@@ -216,48 +271,53 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
     out.parts.push_back(name);
   }
 
+  ContactReader contact_reader(reader, out.parts, by_name, out.ambient);
   const json& contacts =
       reader.require_array(reader.require_key(root, "", "contacts", "the list of contacts; may be empty"), "/contacts",
                            "an array of contacts");
-  std::string first_contact;  // pointer of the contact that fixed the ambient dimension
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const std::string pointer = json_pointer_child("/contacts", i);
     const json& c = contacts[i];
     reader.require_object(c, pointer, "a contact {\"moving\", \"fixed\", \"point\", \"normal\"}");
     reader.check_keys(c, pointer, {"moving", "fixed", "point", "normal"}, "a contact");
     Contact contact;
-    contact.moving = part_reference(reader, reader.require_key(c, pointer, "moving", "the part that moves"),
-                                    pointer + "/moving", out.parts, by_name);
-    contact.fixed = part_reference(reader, reader.require_key(c, pointer, "fixed", "the part it touches"),
-                                   pointer + "/fixed", out.parts, by_name);
-    if (contact.moving == contact.fixed)
-      reader.fail(pointer, "contact of part " + in_quotes(out.parts[contact.moving]) +
-                               " with itself (\"moving\" and \"fixed\" are the same part)");
-
-    const std::string point_pointer = pointer + "/point";
-    const std::string normal_pointer = pointer + "/normal";
-    const json& point = reader.require_array(reader.require_key(c, pointer, "point", "the contact point"),
-                                             point_pointer, "an array of 2 or 3 numbers");
-    const json& normal = reader.require_array(reader.require_key(c, pointer, "normal", "the contact normal"),
-                                              normal_pointer, "an array of 2 or 3 numbers");
-    if (point.size() != 2 && point.size() != 3)
-      reader.fail(point_pointer, std::to_string(point.size()) + " components; a point has 2 (planar) or 3 (spatial)");
-    if (normal.size() != point.size())
-      reader.fail(normal_pointer,
-                  std::to_string(normal.size()) + " components, but the point has " + std::to_string(point.size()));
-    const int ambient = static_cast<int>(point.size());
-    if (first_contact.empty()) {
-      first_contact = pointer;
-      out.ambient = ambient;
-    } else if (ambient != out.ambient) {
-      reader.fail(point_pointer, std::to_string(ambient) + "-D contact, but the earlier contacts are " +
-                                     std::to_string(out.ambient) + "-D (from " + first_contact +
-                                     "); 2-D and 3-D contacts cannot be mixed");
-    }
-    contact.point = reader.numbers(point, point_pointer);
-    contact.normal = reader.numbers(normal, normal_pointer);
-    if (is_zero(contact.normal)) reader.fail(normal_pointer, "zero normal");
+    std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
+    PointPlane constraint = contact_reader.point_plane(c, pointer);
+    contact.point = std::move(constraint.point);
+    contact.normal = std::move(constraint.normal);
     out.contacts.push_back(std::move(contact));
+  }
+
+  if (const auto it = root.find("union_contacts"); it != root.end()) {
+    const json& unions = reader.require_array(*it, "/union_contacts", "an array of union contacts");
+    for (std::size_t i = 0; i < unions.size(); ++i) {
+      const std::string pointer = json_pointer_child("/union_contacts", i);
+      const json& c = unions[i];
+      reader.require_object(c, pointer, "a union contact {\"moving\", \"fixed\", \"any_of\"}");
+      reader.check_keys(c, pointer, {"moving", "fixed", "any_of"}, "a union contact");
+      UnionContact contact;
+      std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
+      const std::string any_pointer = pointer + "/any_of";
+      const json& any_of = reader.require_array(
+          reader.require_key(c, pointer, "any_of", "the alternatives, at least one of which must hold"), any_pointer,
+          "an array of alternatives");
+      if (any_of.empty()) reader.fail(any_pointer, "no alternatives; a union contact needs at least one");
+      for (std::size_t k = 0; k < any_of.size(); ++k) {
+        const std::string alt_pointer = json_pointer_child(any_pointer, k);
+        const json& alternative = reader.require_array(any_of[k], alt_pointer,
+                                                       "an array of {\"point\", \"normal\"} constraints (all must hold)");
+        if (alternative.empty()) reader.fail(alt_pointer, "empty alternative; it needs at least one constraint");
+        std::vector<PointPlane> constraints;
+        for (std::size_t m = 0; m < alternative.size(); ++m) {
+          const std::string c_pointer = json_pointer_child(alt_pointer, m);
+          reader.require_object(alternative[m], c_pointer, "a constraint {\"point\", \"normal\"}");
+          reader.check_keys(alternative[m], c_pointer, {"point", "normal"}, "a constraint");
+          constraints.push_back(contact_reader.point_plane(alternative[m], c_pointer));
+        }
+        contact.alternatives.push_back(std::move(constraints));
+      }
+      out.union_contacts.push_back(std::move(contact));
+    }
   }
   return out;
 }

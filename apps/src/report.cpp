@@ -97,9 +97,15 @@ std::string verify_text(const VerifyResult& result) {
   std::ostringstream out;
   out << (result.valid ? "VALID" : "INVALID");
   if (result.zero_twist) out << ": the twist is zero";
+  const char* separator = result.zero_twist ? "; " : ": ";
   if (!result.violated.empty()) {
-    out << (result.zero_twist ? "; " : ": ") << "violated contacts";
+    out << separator << "violated contacts";
     for (std::size_t c : result.violated) out << " " << c;
+    separator = "; ";
+  }
+  if (!result.violated_unions.empty()) {
+    out << separator << "violated union contacts";
+    for (std::size_t c : result.violated_unions) out << " " << c;
   }
   out << " (" << result.contacts_checked << " contacts between the subset and the rest checked)\n";
   return out.str();
@@ -109,6 +115,7 @@ std::string verify_json(const VerifyResult& result) {
   nlohmann::json out = {{"valid", result.valid},
                         {"zero_twist", result.zero_twist},
                         {"violated_contacts", result.violated},
+                        {"violated_union_contacts", result.violated_unions},
                         {"contacts_checked", result.contacts_checked}};
   return out.dump(2) + "\n";
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 namespace interlock {
@@ -24,6 +25,60 @@ struct RowLess {
     return false;
   }
 };
+
+using RowSet = std::set<Vector, RowLess>;
+
+// The contact's row for X of body min(i,j) relative to max(i,j), primitive.
+// A zero row (zero normal) constrains nothing and is dropped.
+void add_row(RowSet& rows, const MotionSpace& space, const PointPlane& c, bool reversed) {
+  Vector g = contact_row(space, c.point, c.normal);
+  if (reversed) g = -g;  // X of i relative to j is minus X of j relative to i
+  make_primitive(g);
+  if (!is_zero(g)) rows.insert(std::move(g));
+}
+
+struct PairData {
+  RowSet regular;
+  std::vector<std::vector<RowSet>> unions;  // alternatives of each union contact
+};
+
+bool is_subset(const RowSet& a, const RowSet& b) {
+  return std::includes(b.begin(), b.end(), a.begin(), a.end(), RowLess());
+}
+
+// Expands the unions into convex pieces (sets of rows), dropping pieces that
+// another piece contains (fewer rows = larger cone).
+std::vector<RowSet> expand(const PairData& data, const std::string& pair_name) {
+  std::vector<RowSet> pieces = {data.regular};
+  for (const std::vector<RowSet>& alternatives : data.unions) {
+    // Implied: some alternative holds wherever the regular rows hold.
+    if (std::any_of(alternatives.begin(), alternatives.end(),
+                    [&](const RowSet& alt) { return is_subset(alt, data.regular); }))
+      continue;
+    std::vector<RowSet> next;
+    for (const RowSet& piece : pieces) {
+      for (const RowSet& alt : alternatives) {
+        RowSet merged = piece;
+        merged.insert(alt.begin(), alt.end());
+        next.push_back(std::move(merged));
+      }
+    }
+    std::sort(next.begin(), next.end(), [](const RowSet& a, const RowSet& b) {
+      return a.size() != b.size() ? a.size() < b.size()
+                                  : std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), RowLess());
+    });
+    pieces.clear();
+    for (RowSet& candidate : next) {
+      const bool covered = std::any_of(pieces.begin(), pieces.end(),
+                                       [&](const RowSet& kept) { return is_subset(kept, candidate); });
+      if (!covered) pieces.push_back(std::move(candidate));
+    }
+    if (pieces.size() > kMaxPiecesPerPair)
+      throw std::invalid_argument("the union contacts of " + pair_name + " expand to more than " +
+                                  std::to_string(kMaxPiecesPerPair) + " convex pieces");
+  }
+  return pieces;
+}
 
 }  // namespace
 
@@ -46,24 +101,35 @@ Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>&
 }
 
 std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies) {
-  std::map<std::pair<std::size_t, std::size_t>, std::set<Vector, RowLess>> rows_of_pair;
+  std::map<std::pair<std::size_t, std::size_t>, PairData> pairs;
   for (const Contact& c : assembly.contacts) {
-    const std::size_t i = bodies.body_of_part[c.moving];
-    const std::size_t j = bodies.body_of_part[c.fixed];
+    const std::size_t i = bodies.body_of_part[c.moving], j = bodies.body_of_part[c.fixed];
     if (i == j) continue;  // inside one body: no relative motion
-    Vector g = contact_row(space, c.point, c.normal);
-    if (i > j) g = -g;  // X of i relative to j is minus X of j relative to i
-    make_primitive(g);
-    rows_of_pair[{std::min(i, j), std::max(i, j)}].insert(std::move(g));
+    add_row(pairs[{std::min(i, j), std::max(i, j)}].regular, space, PointPlane{c.point, c.normal}, i > j);
+  }
+  for (const UnionContact& u : assembly.union_contacts) {
+    const std::size_t i = bodies.body_of_part[u.moving], j = bodies.body_of_part[u.fixed];
+    if (i == j) continue;
+    std::vector<RowSet> alternatives;
+    for (const std::vector<PointPlane>& alternative : u.alternatives) {
+      RowSet rows;
+      for (const PointPlane& c : alternative) add_row(rows, space, c, i > j);
+      alternatives.push_back(std::move(rows));
+    }
+    pairs[{std::min(i, j), std::max(i, j)}].unions.push_back(std::move(alternatives));
   }
   std::vector<PairCone> cones;
-  for (auto& [pair, rows] : rows_of_pair) {
+  for (const auto& [pair, data] : pairs) {
     PairCone cone;
     cone.first = pair.first;
     cone.second = pair.second;
-    // A zero row (zero normal) constrains nothing but still marks contact.
-    for (const Vector& g : rows)
-      if (!is_zero(g)) cone.rows.push_back(g);
+    const std::string name = "bodies " + std::to_string(pair.first) + " and " + std::to_string(pair.second);
+    RowSet all = data.regular;
+    for (const RowSet& piece : expand(data, name)) {
+      all.insert(piece.begin(), piece.end());
+      cone.pieces.emplace_back(piece.begin(), piece.end());
+    }
+    cone.distinct_rows = all.size();
     cones.push_back(std::move(cone));
   }
   return cones;

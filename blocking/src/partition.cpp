@@ -57,7 +57,7 @@ class Engine {
     cones_ = pair_cones(assembly, space_, bodies_);
     result_.stats.bodies = bodies_.members.size();
     result_.stats.pairs = 2 * cones_.size();
-    for (const PairCone& cone : cones_) result_.stats.constraints += cone.rows.size();
+    for (const PairCone& cone : cones_) result_.stats.constraints += cone.distinct_rows;
   }
 
   PartitionResult run() {
@@ -102,14 +102,19 @@ class Engine {
       CoveredCellsProblem chart;
       chart.dimension = d;
       chart.domain = unit_box(d);
-      for (const PairCone& cone : cones_) {
-        std::vector<Halfspace> forward, backward;  // X in C_ij, X in C_ji = -C_ij
-        for (const Vector& g : cone.rows) {
-          forward.push_back(chart_halfspace(g, k));
-          backward.push_back(chart_halfspace(-g, k));
+      polytope_owner_.clear();
+      for (std::size_t p = 0; p < cones_.size(); ++p) {
+        for (const Matrix& piece : cones_[p].pieces) {
+          std::vector<Halfspace> forward, backward;  // X in the piece of C_ij, of C_ji = -C_ij
+          for (const Vector& g : piece) {
+            forward.push_back(chart_halfspace(g, k));
+            backward.push_back(chart_halfspace(-g, k));
+          }
+          chart.polytopes.push_back(std::move(forward));
+          polytope_owner_.push_back({p, true});
+          chart.polytopes.push_back(std::move(backward));
+          polytope_owner_.push_back({p, false});
         }
-        chart.polytopes.push_back(std::move(forward));
-        chart.polytopes.push_back(std::move(backward));
       }
       bool stopped = false;
       CoveredCellsOptions cell_options;
@@ -134,12 +139,16 @@ class Engine {
 
   // Tests the DBG of a covering set; false = stop searching.
   bool test_cover(const CoveringSet& set, std::size_t chart) {
-    std::vector<bool> covered(2 * cones_.size(), false);
-    for (std::size_t r : set.cover) covered[r] = true;
+    // Arc i -> j unless some piece of C_ij covers the point.
+    std::vector<bool> forward_free(cones_.size(), false), backward_free(cones_.size(), false);
+    for (std::size_t r : set.cover) {
+      const auto [p, forward] = polytope_owner_[r];
+      (forward ? forward_free : backward_free)[p] = true;
+    }
     std::vector<Arc> arcs;
     for (std::size_t p = 0; p < cones_.size(); ++p) {
-      if (!covered[2 * p]) arcs.emplace_back(cones_[p].first, cones_[p].second);
-      if (!covered[2 * p + 1]) arcs.emplace_back(cones_[p].second, cones_[p].first);
+      if (!forward_free[p]) arcs.emplace_back(cones_[p].first, cones_[p].second);
+      if (!backward_free[p]) arcs.emplace_back(cones_[p].second, cones_[p].first);
     }
     const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs);
     if (sinks.empty()) {
@@ -169,17 +178,32 @@ class Engine {
           in_subset[b] = true;
           subset.push_back(b);
         }
-      Matrix rows;  // g . X >= 0 for the twist X of S against the rest
-      for (const PairCone& cone : cones_) {
-        if (in_subset[cone.first] == in_subset[cone.second]) continue;
-        for (const Vector& g : cone.rows) rows.push_back(in_subset[cone.first] ? g : -g);
-      }
-      if (const std::optional<Vector> twist = nonzero_cone_element(rows, dimension)) {
+      if (const std::optional<Vector> twist = subset_twist(in_subset, dimension)) {
         Vector primitive = *twist;
         make_primitive(primitive);
         if (!report(subset, primitive)) return;
       }
       if (options_.progress && (mask & 1023) == 0) options_.progress(result_.stats);
+    }
+  }
+
+  // A nonzero twist of S against the rest, if one exists. The admissible set
+  // is the intersection over crossing pairs of unions of pieces: nonzero iff
+  // the cone of some choice of one piece per pair is.
+  std::optional<Vector> subset_twist(const std::vector<bool>& in_subset, std::size_t dimension) {
+    std::vector<const PairCone*> crossing;
+    for (const PairCone& cone : cones_)
+      if (in_subset[cone.first] != in_subset[cone.second]) crossing.push_back(&cone);
+    std::vector<std::size_t> choice(crossing.size(), 0);  // odometer over piece choices
+    for (;;) {
+      Matrix rows;  // g . X >= 0 for the twist X of S against the rest
+      for (std::size_t c = 0; c < crossing.size(); ++c)
+        for (const Vector& g : crossing[c]->pieces[choice[c]])
+          rows.push_back(in_subset[crossing[c]->first] ? g : -g);
+      if (std::optional<Vector> twist = nonzero_cone_element(rows, dimension)) return twist;
+      std::size_t c = 0;
+      while (c < crossing.size() && ++choice[c] == crossing[c]->pieces.size()) choice[c++] = 0;
+      if (c == crossing.size()) return std::nullopt;
     }
   }
 
@@ -233,6 +257,7 @@ class Engine {
   MotionSpace space_;
   Bodies bodies_;
   std::vector<PairCone> cones_;
+  std::vector<std::pair<std::size_t, bool>> polytope_owner_;  // chart polytope -> (pair, forward?)
   std::set<std::vector<std::size_t>> seen_;
   PartitionResult result_;
 };

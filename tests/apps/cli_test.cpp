@@ -111,6 +111,33 @@ TEST(Cli, InputErrorNamesFileAndPlace) {
   EXPECT_NE(r.out.find("/contacts/0/normal"), std::string::npos) << r.out;
 }
 
+TEST(Cli, HugeExactNumbersWork) {
+  // The block-on-table contacts scaled by 10^400 and with a 500-digit normal
+  // length: the same answer, exactly, with every certificate checked.
+  const std::string big(500, '7');
+  std::string contacts;
+  for (const char* corner : {R"("0", "0")", R"("1e400", "0")", R"("1e400", "1e400")", R"("0", "1e400")"})
+    contacts += std::string(contacts.empty() ? "" : ",") + R"({"moving": "A", "fixed": "B", "point": [)" + corner +
+                R"(, "-1/3"], "normal": ["0", "0", ")" + big + R"("]})";
+  const std::string path = write_temp("huge.json", R"({"format": "interlock-contacts/1", "parts": ["A", "B"],
+    "contacts": [)" + contacts + "]}");
+  for (const char* motion : {"translation", "rigid"}) {
+    const CliRun r = run_cli("partition " + path + " --check --json --motion " + motion);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["result"], "separable");
+    const CliRun v = run_cli("verify " + path + " --motion " + motion + " --subset " +
+                             j["subset"][0].get<std::string>() + " --twist " +
+                             [&] {
+                               std::string t;
+                               for (const auto& x : j["twist"]) t += (t.empty() ? "" : ",") + x.get<std::string>();
+                               return t;
+                             }());
+    EXPECT_NE(v.out.find("VALID"), std::string::npos) << v.out;
+    EXPECT_EQ(v.out.find("INVALID"), std::string::npos) << v.out;
+  }
+}
+
 TEST(Cli, SinglePartIsAnInputError) {
   const std::string path = write_temp("single.json", R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})");
   const CliRun r = run_cli("partition " + path);

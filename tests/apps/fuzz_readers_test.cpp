@@ -29,6 +29,9 @@ const std::vector<std::string> kContactSeeds = {
   {"moving": 1, "fixed": 2, "point": [0, 0, 0], "normal": [1, 0, 0]}]})",
     R"({"format":"interlock-contacts/1","parts":["left","right"],"contacts":[{"moving":0,"fixed":1,"point":[0,1],"normal":[1,0]},{"moving":"right","fixed":"left","point":["3/4","-1"],"normal":["0",".5"]}]})",
     R"({"contacts": [], "parts": ["only"], "format": "interlock-contacts/1"})",
+    R"({"format": "interlock-contacts/1", "parts": ["A", "B"], "contacts": [], "union_contacts": [
+  {"moving": "B", "fixed": 0, "any_of": [[{"point": ["1", "1"], "normal": ["1", "0"]}],
+                                         [{"point": [1, 1], "normal": [0, 1]}, {"point": [1, 2], "normal": [0, 1]}]]}]})",
 };
 
 const std::vector<std::string> kPolytopeSeeds = {
@@ -302,6 +305,14 @@ TEST(FuzzReaders, Contacts) {
       ASSERT_EQ(c.point.size(), static_cast<std::size_t>(a.ambient));
       ASSERT_EQ(c.normal.size(), static_cast<std::size_t>(a.ambient));
       ASSERT_FALSE(is_zero(c.normal));
+    }
+    for (const UnionContact& u : a.union_contacts) {
+      ASSERT_NE(u.moving, u.fixed);
+      ASSERT_FALSE(u.alternatives.empty());
+      for (const auto& alternative : u.alternatives) {
+        ASSERT_FALSE(alternative.empty());
+        for (const PointPlane& c : alternative) ASSERT_EQ(c.point.size(), static_cast<std::size_t>(a.ambient));
+      }
     }
   });
   EXPECT_EQ(t.accepted + t.rejected, runs);

@@ -267,6 +267,45 @@ TEST(ParseContacts, Errors) {
   for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
 }
 
+// A contacts document with the given "union_contacts" array text.
+std::string unions_doc(const std::string& unions) {
+  return R"({"format": "interlock-contacts/1", "parts": ["A", "B"], "contacts": [], "union_contacts": )" + unions +
+         "}";
+}
+
+TEST(ParseContacts, UnionContacts) {
+  const Assembly a = parse_contacts(unions_doc(R"([{"moving": "B", "fixed": 0, "any_of": [
+      [{"point": ["1", "1"], "normal": ["1", "0"]}],
+      [{"point": ["1", "1"], "normal": ["0", "1"]}, {"point": ["1", "2"], "normal": ["0", "1/2"]}]]}])"),
+                                    kSource);
+  EXPECT_EQ(a.ambient, 2);
+  ASSERT_EQ(a.union_contacts.size(), 1u);
+  const UnionContact& u = a.union_contacts[0];
+  EXPECT_EQ(u.moving, 1u);
+  EXPECT_EQ(u.fixed, 0u);
+  ASSERT_EQ(u.alternatives.size(), 2u);
+  EXPECT_EQ(u.alternatives[1].size(), 2u);
+  EXPECT_EQ(u.alternatives[1][1].normal[1], Rational(1, 2));
+
+  const std::vector<ErrorCase> cases = {
+      {unions_doc("{}"), "/union_contacts", "expected an array of union contacts"},
+      {unions_doc(R"([{"moving": "A", "fixed": "B"}])"), "/union_contacts/0", "missing key \"any_of\""},
+      {unions_doc(R"([{"moving": "A", "fixed": "B", "any_of": []}])"), "/union_contacts/0/any_of", "no alternatives"},
+      {unions_doc(R"([{"moving": "A", "fixed": "B", "any_of": [[]]}])"), "/union_contacts/0/any_of/0",
+       "empty alternative"},
+      {unions_doc(R"([{"moving": "A", "fixed": "A", "any_of": [[{"point": [0, 0], "normal": [1, 0]}]]}])"),
+       "/union_contacts/0", "with itself"},
+      {unions_doc(R"([{"moving": "A", "fixed": "B", "any_of": [[{"point": [0, 0], "normal": [0, 0]}]]}])"),
+       "/union_contacts/0/any_of/0/0/normal", "zero normal"},
+      {unions_doc(R"([{"moving": "A", "fixed": "B", "any_of": [[{"point": [0, 0], "normal": [1, 0], "x": 1}]]}])"),
+       "/union_contacts/0/any_of/0/0/x", "unknown key \"x\""},
+      {unions_doc(R"([{"moving": "A", "fixed": "B", "any_of": [[{"point": [0, 0], "normal": [1, 0]}],
+                                                             [{"point": [0, 0, 0], "normal": [1, 0, 0]}]]}])"),
+       "/union_contacts/0/any_of/1/0/point", "2-D and 3-D contacts cannot be mixed"},
+  };
+  for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
 TEST(ParseContacts, TooDeep) {
   const std::string ok =
       contacts_doc(R"([{"moving": "A", "fixed": "B", "point": [0, 0, 0], "normal": [0, 0, 1], "x": )" +

@@ -45,7 +45,58 @@ TEST(PairCones, GlueAndOrientation) {
   a.contacts.push_back(Contact{1, 0, ints({0, 0, 0}), ints({0, 0, -1})});
   const std::vector<PairCone> cones = pair_cones(a, {3, MotionKind::translation}, glue(2, {}));
   ASSERT_EQ(cones.size(), 1u);
-  EXPECT_EQ(cones[0].rows, (Matrix{ints({0, 0, 1})}));  // deduplicated
+  ASSERT_EQ(cones[0].pieces.size(), 1u);
+  EXPECT_EQ(cones[0].pieces[0], (Matrix{ints({0, 0, 1})}));  // deduplicated
+}
+
+// Two unit squares touching only at the corner (1, 1): B may move relative
+// to A with vx >= 0 or vy >= 0, a union of two halfplanes.
+Assembly corner_touch() {
+  Assembly a;
+  a.ambient = 2;
+  a.parts = {"A", "B"};
+  a.union_contacts.push_back(
+      UnionContact{1, 0, {{PointPlane{ints({1, 1}), ints({1, 0})}}, {PointPlane{ints({1, 1}), ints({0, 1})}}}});
+  return a;
+}
+
+TEST(PairCones, UnionsExpandIntoPieces) {
+  const MotionSpace t{2, MotionKind::translation};
+  Assembly a = corner_touch();
+  std::vector<PairCone> cones = pair_cones(a, t, glue(2, {}));
+  ASSERT_EQ(cones.size(), 1u);
+  // X of A relative to B: -vx >= 0 or -vy >= 0.
+  EXPECT_EQ(cones[0].pieces, (std::vector<Matrix>{{ints({-1, 0})}, {ints({0, -1})}}));
+  // A face contact with normal (1, 0) implies the first alternative: one piece.
+  a.contacts.push_back(Contact{1, 0, ints({1, 0}), ints({1, 0})});
+  cones = pair_cones(a, t, glue(2, {}));
+  ASSERT_EQ(cones[0].pieces.size(), 1u);
+  EXPECT_EQ(cones[0].pieces[0], (Matrix{ints({-1, 0})}));
+  // Two unions of two give four choices: {a}, {a, c}, {a, b}, {b, c} with
+  // a = (-1, 0), b = (0, -1), c = (-1, -1); the two that contain {a} are dropped.
+  Assembly b = corner_touch();
+  b.union_contacts.push_back(
+      UnionContact{1, 0, {{PointPlane{ints({1, 1}), ints({1, 0})}}, {PointPlane{ints({1, 1}), ints({1, 1})}}}});
+  cones = pair_cones(b, t, glue(2, {}));
+  EXPECT_EQ(cones[0].pieces, (std::vector<Matrix>{{ints({-1, 0})}, {ints({-1, -1}), ints({0, -1})}}));
+}
+
+TEST(Partition, UnionContactsDecideLikeTheirPieces) {
+  for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+    const Assembly a = corner_touch();
+    for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
+      const PartitionResult r = run(a, motion, method);
+      ASSERT_TRUE(r.separable);
+      expect_valid(a, motion, r);
+    }
+  }
+  // Verify: moving B along (-1, -1) enters A's corner; along (-1, 1) it slides off.
+  const Assembly a = corner_touch();
+  const MotionSpace t{2, MotionKind::translation};
+  VerifyResult v = verify_separation(a, t, {1}, ints({-1, -1}));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.violated_unions, (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(verify_separation(a, t, {1}, ints({-1, 1})).valid);
 }
 
 TEST(Partition, BlockOnTable) {

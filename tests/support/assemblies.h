@@ -132,6 +132,18 @@ inline Assembly random_assembly(std::mt19937& rng, const RandomAssemblyOptions& 
       if (options.degenerate && rng() % 4 == 0) add_contact(a, i, j, point, -normal);  // bilateral: a line or plane
       if (options.degenerate && rng() % 5 == 0) add_contact(a, i, j, point, normal);   // repeated
     }
+    if (options.degenerate && rng() % 3 == 0) {  // a vertex-edge-like union: 2-3 alternatives
+      UnionContact u;
+      u.moving = i;
+      u.fixed = j;
+      const Vector point = random_vector(coord, false);
+      for (std::size_t k = 2 + rng() % 2; k > 0; --k) {
+        std::vector<PointPlane> alternative = {PointPlane{point, random_vector(small, true)}};
+        if (rng() % 3 == 0) alternative.push_back(PointPlane{random_vector(coord, false), random_vector(small, true)});
+        u.alternatives.push_back(std::move(alternative));
+      }
+      a.union_contacts.push_back(std::move(u));
+    }
   }
   return a;
 }
