@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "distinct_polytopes.h"
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/lexmin.h"
 
@@ -28,19 +29,23 @@ class CoverSearch {
  public:
   CoverSearch(const CoveredCellsProblem& problem, const std::function<Visit(const CoveringSet&)>& on_new_cover,
               const CoveredCellsOptions& options)
-      : problem_(problem), on_new_cover_(on_new_cover), options_(options) {
-    table_ = problem.domain;
+      : problem_(problem), on_new_cover_(on_new_cover), options_(options) {}
+
+  CoveredCellsStats run() {
+    const std::optional<Box> box = bounding_box(problem_.domain, problem_.dimension);
+    if (!box) return stats_;
+    polytopes_ = distinct_polytopes(problem_, *box);
+    table_ = problem_.domain;
     domain_range_ = {0, table_.size()};
-    for (const std::vector<Halfspace>& polytope : problem.polytopes) {
+    for (const std::vector<Halfspace>& polytope : polytopes_.rows) {
       const std::size_t begin = table_.size();
       table_.insert(table_.end(), polytope.begin(), polytope.end());
       polytope_ranges_.emplace_back(begin, table_.size());
     }
-  }
-
-  CoveredCellsStats run() {
-    std::optional<LexSimplex> root = start_at_lexmin(table_, domain_range_, problem_.dimension);
-    if (!root) return stats_;
+    Rational radius;
+    for (std::size_t l = 0; l < problem_.dimension; ++l)
+      radius = std::max({radius, box->lower[l].abs(), box->upper[l].abs()});
+    std::optional<LexSimplex> root = start_at_lexmin(table_, domain_range_, problem_.dimension, radius + Rational(1));
     ++stats_.lps;
     stats_.pivots += root->pivots();
     std::vector<std::size_t> chosen;
@@ -54,7 +59,7 @@ class CoverSearch {
   bool descend(const LexSimplex& parent, std::vector<std::size_t>& chosen) {
     if (chosen.size() == problem_.dimension) return true;
     const std::size_t first = chosen.empty() ? 0 : chosen.back() + 1;
-    for (std::size_t s = first; s < problem_.polytopes.size(); ++s) {
+    for (std::size_t s = first; s < polytopes_.rows.size(); ++s) {
       chosen.push_back(s);
       ++stats_.candidates;
       bool keep_going = true;
@@ -103,11 +108,16 @@ class CoverSearch {
 
   // Reports the covering set of the state's point if it is new; false = stop.
   bool record(const LexSimplex& state) {
-    CoveringSet set;
-    for (std::size_t r = 0; r < problem_.polytopes.size(); ++r)
-      if (contains(state, r)) set.cover.push_back(r);
-    if (!seen_.insert(set.cover).second) return true;
+    std::vector<std::size_t> distinct_cover;
+    for (std::size_t r = 0; r < polytopes_.rows.size(); ++r)
+      if (contains(state, r)) distinct_cover.push_back(r);
+    if (!seen_.insert(distinct_cover).second) return true;
     ++stats_.covering_sets;
+    CoveringSet set;
+    set.cover = polytopes_.universal;
+    for (std::size_t r : distinct_cover)
+      set.cover.insert(set.cover.end(), polytopes_.members[r].begin(), polytopes_.members[r].end());
+    std::sort(set.cover.begin(), set.cover.end());
     set.point = state.point();
     return on_new_cover_(set) == Visit::proceed;
   }
@@ -115,6 +125,7 @@ class CoverSearch {
   const CoveredCellsProblem& problem_;
   const std::function<Visit(const CoveringSet&)>& on_new_cover_;
   CoveredCellsOptions options_;
+  DistinctPolytopes polytopes_;
   std::vector<Halfspace> table_;
   RowRange domain_range_;
   std::vector<RowRange> polytope_ranges_;

@@ -6,21 +6,33 @@
 
 namespace interlock {
 
-std::optional<LexSimplex> start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension) {
-  const std::vector<Halfspace> set(table.begin() + static_cast<std::ptrdiff_t>(rows.first),
-                                   table.begin() + static_cast<std::ptrdiff_t>(rows.second));
-  Rational radius;
+std::optional<Box> bounding_box(const std::vector<Halfspace>& rows, std::size_t dimension) {
+  Box box{Vector(dimension), Vector(dimension)};
   for (std::size_t l = 0; l < dimension; ++l) {
     for (int sign : {1, -1}) {
       Vector objective(dimension);
       objective[l] = sign;
-      const LinearProgramResult r = cgal_minimize(set, dimension, objective);
+      const LinearProgramResult r = cgal_minimize(rows, dimension, objective);
       if (r.status == LinearProgramResult::Status::infeasible) return std::nullopt;
       if (r.status == LinearProgramResult::Status::unbounded) throw std::invalid_argument("the domain is unbounded");
-      radius = std::max(radius, r.value.abs());
+      (sign > 0 ? box.lower : box.upper)[l] = r.point[l];
     }
   }
-  radius += Rational(1);
+  return box;
+}
+
+std::optional<LexSimplex> start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension) {
+  const std::vector<Halfspace> set(table.begin() + static_cast<std::ptrdiff_t>(rows.first),
+                                   table.begin() + static_cast<std::ptrdiff_t>(rows.second));
+  const std::optional<Box> box = bounding_box(set, dimension);
+  if (!box) return std::nullopt;
+  Rational radius;
+  for (std::size_t l = 0; l < dimension; ++l) radius = std::max({radius, box->lower[l].abs(), box->upper[l].abs()});
+  return start_at_lexmin(table, rows, dimension, radius + Rational(1));
+}
+
+LexSimplex start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension,
+                           const Rational& radius) {
   const std::size_t artificial_begin = table.size();
   std::vector<std::size_t> basis;
   for (std::size_t l = 0; l < dimension; ++l) {

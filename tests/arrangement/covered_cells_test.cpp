@@ -131,20 +131,40 @@ TEST(CoveredCells, StreamingStopsEarly) {
   EXPECT_EQ(calls, 2);
 }
 
-TEST(CoveredCells, InheritedPointsNeedNoLp) {
-  // Ten copies of one square: each singleton needs an LP (the domain's
-  // lexmin is outside), every pair inherits its parent's point.
+TEST(CoveredCells, CoincidentPolytopesAreSearchedOnce) {
+  // Ten copies of one square, some written with scaled or repeated rows: one
+  // distinct polytope, so one LP beyond the domain's.
   CoveredCellsProblem p;
   p.dimension = 2;
   p.domain = box(2, -5, 5);
-  for (int i = 0; i < 10; ++i) p.polytopes.push_back(box(2, 0, 1));
+  for (int i = 0; i < 10; ++i) {
+    std::vector<Halfspace> square = box(2, 0, 1);
+    if (i % 3 == 1)
+      for (Halfspace& h : square) {
+        for (Rational& x : h.a) x *= Rational(7, 2);
+        h.b *= Rational(7, 2);
+      }
+    if (i % 3 == 2) square.push_back(square.front());
+    p.polytopes.push_back(square);
+  }
   CoveredCellsOptions options;
   options.check_certificates = true;
   const CoveredCellsResult r = maximal_covering_sets(p, options);
   ASSERT_EQ(r.maximal.size(), 1u);
   EXPECT_EQ(r.maximal[0].cover.size(), 10u);
-  EXPECT_EQ(r.stats.lps, 1u + 10u);  // the domain, then each singleton
-  EXPECT_EQ(r.stats.candidates, 1u + 10u + 45u);
+  EXPECT_EQ(r.stats.lps, 2u);
+  EXPECT_EQ(r.stats.candidates, 2u);
+}
+
+TEST(CoveredCells, PolytopesContainingTheDomainAreInEveryCover) {
+  CoveredCellsProblem p;
+  p.dimension = 2;
+  p.domain = box(2, 0, 1);
+  p.polytopes = {box(2, -1, 2), box(2, 1, 3), {}, box(2, 5, 6)};  // around, corner-touching, everything, outside
+  const CoveredCellsResult r = maximal_covering_sets(p);
+  EXPECT_EQ(covers_of(r), (Covers{{0, 1, 2}}));
+  expect_points_match_covers(p, r);
+  EXPECT_EQ(r.maximal[0].point, (Vector{Rational(1), Rational(1)}));
 }
 
 // Random polytopes in d = 1, 3, 4 (d = 2 has its own Arrangement_2 check):

@@ -5,7 +5,10 @@
 // { r : x in P_r }. Output: every covering set that is maximal under
 // inclusion, each with a point of F that lies in exactly those polytopes.
 //
-// Method (complete without general position): for every set R of at most d
+// Method (complete without general position): polytopes with equal rows
+// (after scaling and dropping rows that hold on the domain's bounding box)
+// are searched as one, and polytopes containing the whole domain are in
+// every cover without search. Then, for every set R of at most d
 // polytopes (the empty set included), the lexicographic minimum of
 // F ∩ (∩_{r in R} P_r). Every maximal covering set T is the covering set of
 // lexmin(F ∩ ∩_T P_r), and that vertex is certified by a basis of at most d
@@ -35,7 +38,7 @@ struct CoveringSet {
 };
 
 struct CoveredCellsStats {
-  std::size_t candidates = 0;     // sets R visited (each yields a point or is empty)
+  std::size_t candidates = 0;     // sets R of distinct polytopes visited (each yields a point or is empty)
   std::size_t lps = 0;            // lexicographic LPs solved (children inheriting a point need none)
   std::size_t pivots = 0;         // dual simplex pivots over all LPs
   std::size_t empty = 0;          // sets R whose intersection is empty (subtree pruned)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "interlock/lp/halfspace.h"
@@ -30,6 +31,14 @@ LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_
 // Slow, simple, independent of LexSimplex: the tests' reference. The
 // result's basis is left empty (CGAL reports no lexicographic basis).
 LexminResult cgal_lexmin(const std::vector<Halfspace>& rows, std::size_t dimension);
+
+struct Box {
+  Vector lower, upper;
+};
+
+// The smallest axis-aligned box containing { x : rows }, by 2 d CGAL LPs;
+// nullopt if the set is empty; throws std::invalid_argument if unbounded.
+std::optional<Box> bounding_box(const std::vector<Halfspace>& rows, std::size_t dimension);
 
 // Number of LPs solved by CGAL in this process (all threads).
 std::size_t cgal_lp_count();
