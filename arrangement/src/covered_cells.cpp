@@ -48,30 +48,95 @@ class CoverSearch {
     std::optional<LexSimplex> root = start_at_lexmin(table_, domain_range_, problem_.dimension, radius + Rational(1));
     ++stats_.lps;
     stats_.pivots += root->pivots();
-    std::vector<std::size_t> chosen;
     ++stats_.candidates;
-    if (record(*root)) descend(*root, chosen);
+    const std::size_t k = polytopes_.rows.size();
+    Bitset all(k, true);
+    if (!may_matter(all) || !record(*root)) return stats_;
+    solve_singletons(*root);
+    build_intersection_graph();
+    std::vector<std::size_t> chosen;
+    Bitset nonempty(k, false);
+    for (std::size_t s = 0; s < k; ++s) nonempty[s] = singletons_[s].has_value();
+    descend(*root, chosen, nonempty);
     return stats_;
   }
 
  private:
-  // Returns false when the callback asked to stop.
-  bool descend(const LexSimplex& parent, std::vector<std::size_t>& chosen) {
+  using Bitset = std::vector<bool>;
+
+  void solve_singletons(const LexSimplex& root) {
+    for (std::size_t s = 0; s < polytopes_.rows.size(); ++s) {
+      if (contains(root, s)) {
+        singletons_.push_back(root);
+        continue;
+      }
+      LexSimplex state = root;
+      if (solve(state, active_ranges({s})).status == LpStatus::optimal) {
+        singletons_.push_back(std::move(state));
+      } else {
+        ++stats_.empty;
+        singletons_.emplace_back();
+      }
+    }
+  }
+
+  // neighbours_[r][s]: P_r and P_s meet inside the domain (r itself included).
+  void build_intersection_graph() {
+    const std::size_t k = polytopes_.rows.size();
+    neighbours_.assign(k, Bitset(k, false));
+    for (std::size_t r = 0; r < k; ++r) {
+      if (!singletons_[r]) continue;
+      neighbours_[r][r] = true;
+      for (std::size_t s = r + 1; s < k; ++s) {
+        if (!singletons_[s]) continue;
+        bool meet = contains(*singletons_[r], s) || contains(*singletons_[s], r);
+        if (!meet) {
+          LexSimplex state = *singletons_[r];
+          ++stats_.pair_lps;
+          meet = solve(state, active_ranges({r, s})).status == LpStatus::optimal;
+        }
+        neighbours_[r][s] = neighbours_[s][r] = meet;
+      }
+    }
+  }
+
+  // The original polytopes that could cover a point meeting every member of
+  // a set whose common neighbours are `candidates`, for may_matter.
+  bool may_matter(const Bitset& candidates) {
+    if (!options_.may_matter) return true;
+    std::vector<std::size_t> possible = polytopes_.universal;
+    for (std::size_t r = 0; r < candidates.size(); ++r)
+      if (candidates[r]) possible.insert(possible.end(), polytopes_.members[r].begin(), polytopes_.members[r].end());
+    std::sort(possible.begin(), possible.end());
+    if (options_.may_matter(possible)) return true;
+    ++stats_.pruned;
+    return false;
+  }
+
+  // Children of `chosen` are the later polytopes meeting all of its members
+  // (`common`); returns false when the callback asked to stop.
+  bool descend(const LexSimplex& parent, std::vector<std::size_t>& chosen, const Bitset& common) {
     if (chosen.size() == problem_.dimension) return true;
     const std::size_t first = chosen.empty() ? 0 : chosen.back() + 1;
     for (std::size_t s = first; s < polytopes_.rows.size(); ++s) {
+      if (!common[s]) continue;
+      Bitset child_common(common.size());
+      for (std::size_t t = 0; t < common.size(); ++t) child_common[t] = common[t] && neighbours_[s][t];
+      if (!may_matter(child_common)) continue;
       chosen.push_back(s);
       ++stats_.candidates;
       bool keep_going = true;
-      if (contains(parent, s)) {
-        keep_going = descend(parent, chosen);  // same lexmin, no LP
+      if (chosen.size() == 1) {
+        keep_going = record(*singletons_[s]) && descend(*singletons_[s], chosen, child_common);
+      } else if (contains(parent, s)) {
+        keep_going = descend(parent, chosen, child_common);  // same lexmin, no LP
       } else {
         LexSimplex child = parent;
         const LexminResult result = solve(child, active_ranges(chosen));
         if (result.status == LpStatus::infeasible) {
           ++stats_.empty;
         } else {
-          keep_going = record(child) && descend(child, chosen);
+          keep_going = record(child) && descend(child, chosen, child_common);
         }
       }
       chosen.pop_back();
@@ -129,6 +194,8 @@ class CoverSearch {
   std::vector<Halfspace> table_;
   RowRange domain_range_;
   std::vector<RowRange> polytope_ranges_;
+  std::vector<std::optional<LexSimplex>> singletons_;  // lexmin of each polytope alone (nullopt: empty)
+  std::vector<std::vector<bool>> neighbours_;
   std::set<std::vector<std::size_t>> seen_;
   CoveredCellsStats stats_;
 };

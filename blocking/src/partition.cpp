@@ -118,6 +118,11 @@ class Engine {
       }
       bool stopped = false;
       CoveredCellsOptions cell_options;
+      // Only separating covers matter: skip the parts of the search where
+      // even the most permissive blocking graph possible is strongly connected.
+      cell_options.may_matter = [this](const std::vector<std::size_t>& possible) {
+        return !sink_components(body_count(), arcs_outside(possible)).empty();
+      };
       cell_options.check_certificates = options_.check_certificates;
       cell_options.corrupt_answers_for_testing = options_.corrupt_answers_for_testing;
       const CoveredCellsStats stats = stream_covering_sets(
@@ -137,11 +142,11 @@ class Engine {
     }
   }
 
-  // Tests the DBG of a covering set; false = stop searching.
-  bool test_cover(const CoveringSet& set, std::size_t chart) {
-    // Arc i -> j unless some piece of C_ij covers the point.
+  // The DBG at a point whose cover is `cover`: arc i -> j unless some piece
+  // of C_ij is in the cover.
+  std::vector<Arc> arcs_outside(const std::vector<std::size_t>& cover) const {
     std::vector<bool> forward_free(cones_.size(), false), backward_free(cones_.size(), false);
-    for (std::size_t r : set.cover) {
+    for (std::size_t r : cover) {
       const auto [p, forward] = polytope_owner_[r];
       (forward ? forward_free : backward_free)[p] = true;
     }
@@ -150,7 +155,12 @@ class Engine {
       if (!forward_free[p]) arcs.emplace_back(cones_[p].first, cones_[p].second);
       if (!backward_free[p]) arcs.emplace_back(cones_[p].second, cones_[p].first);
     }
-    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs);
+    return arcs;
+  }
+
+  // Tests the DBG of a covering set; false = stop searching.
+  bool test_cover(const CoveringSet& set, std::size_t chart) {
+    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs_outside(set.cover));
     if (sinks.empty()) {
       ++result_.stats.strongly_connected;
       return true;

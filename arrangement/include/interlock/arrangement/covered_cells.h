@@ -12,10 +12,12 @@
 // polytopes (the empty set included), the lexicographic minimum of
 // F ∩ (∩_{r in R} P_r). Every maximal covering set T is the covering set of
 // lexmin(F ∩ ∩_T P_r), and that vertex is certified by a basis of at most d
-// rows whose owners form such an R. Sets R are walked depth-first in
-// increasing index order; empty intersections prune their supersets, and a
-// child whose polytope already contains the parent's point inherits it with
-// no LP.
+// rows whose owners form such an R. First the pairwise intersection graph of
+// the polytopes is computed (one LP per pair at most); then the sets R are
+// walked depth-first in increasing index order over its cliques only (a set
+// whose members do not all meet pairwise has an empty intersection), empty
+// intersections prune their supersets, and a child whose polytope already
+// contains the parent's point inherits it with no LP.
 #pragma once
 
 #include <cstddef>
@@ -42,6 +44,8 @@ struct CoveredCellsStats {
   std::size_t lps = 0;            // lexicographic LPs solved (children inheriting a point need none)
   std::size_t pivots = 0;         // dual simplex pivots over all LPs
   std::size_t empty = 0;          // sets R whose intersection is empty (subtree pruned)
+  std::size_t pair_lps = 0;       // LPs of the pairwise intersection graph (included in lps)
+  std::size_t pruned = 0;         // subtrees skipped because may_matter said no
   std::size_t covering_sets = 0;  // distinct covering sets met at candidate points
 };
 
@@ -54,6 +58,12 @@ struct CoveredCellsOptions {
   // Tests only: move each optimal point before it is checked, so that the
   // failure path of check_certificates (an internal error) can be exercised.
   bool corrupt_answers_for_testing = false;
+  // Optional pruning for callers that want only some covers (a decision).
+  // Called with a superset of every cover the search could still meet below
+  // the current set R (the polytopes meeting every member of R, sorted); if
+  // it returns false that part of the search is skipped. Only covers the
+  // predicate accepts are then guaranteed to be found.
+  std::function<bool(const std::vector<std::size_t>& possible_cover)> may_matter;
 };
 
 // Calls `on_new_cover` once per distinct covering set met at a candidate
