@@ -104,11 +104,32 @@ Rational Rational::operator-() const {
   return result;
 }
 
+namespace {
+
+// One scratch rational per thread, kept for the thread's lifetime.
+mpq_ptr scratch() {
+  thread_local struct Scratch {
+    mpq_t value;
+    Scratch() { mpq_init(value); }
+    ~Scratch() { mpq_clear(value); }
+  } s;
+  return s.value;
+}
+
+}  // namespace
+
 void Rational::add_product(const Rational& a, const Rational& b) {
   if (a.is_zero() || b.is_zero()) return;
-  Rational product;
-  mpq_mul(q(product.storage_), q(a.storage_), q(b.storage_));
-  mpq_add(q(storage_), q(storage_), q(product.storage_));
+  mpq_ptr product = scratch();
+  mpq_mul(product, q(a.storage_), q(b.storage_));
+  mpq_add(q(storage_), q(storage_), product);
+}
+
+void Rational::sub_product(const Rational& a, const Rational& b) {
+  if (a.is_zero() || b.is_zero()) return;
+  mpq_ptr product = scratch();
+  mpq_mul(product, q(a.storage_), q(b.storage_));
+  mpq_sub(q(storage_), q(storage_), product);
 }
 
 int Rational::sign() const { return mpq_sgn(q(storage_)); }

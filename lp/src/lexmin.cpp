@@ -130,8 +130,7 @@ LexminResult LexSimplex::solve(const std::vector<RowRange>& active) {
     for (std::size_t j = 0; j < dimension_; ++j) basis_inverse_[j][leaving] /= pivot;
     for (std::size_t k = 0; k < dimension_; ++k) {
       if (k == leaving || w[k].is_zero()) continue;
-      for (std::size_t j = 0; j < dimension_; ++j)
-        basis_inverse_[j][k] -= w[k] * basis_inverse_[j][leaving];
+      for (std::size_t j = 0; j < dimension_; ++j) basis_inverse_[j][k].sub_product(w[k], basis_inverse_[j][leaving]);
     }
     basis_[leaving] = entering;
     recompute_point();

@@ -43,8 +43,10 @@ class Rational {
   friend Rational operator*(Rational a, const Rational& b) { return a *= b; }
   friend Rational operator/(Rational a, const Rational& b) { return a /= b; }
 
-  // this += a * b, without a temporary.
+  // this += a * b and this -= a * b, with a per-thread scratch value instead
+  // of a temporary (no allocation in the simplex's inner loops).
   void add_product(const Rational& a, const Rational& b);
+  void sub_product(const Rational& a, const Rational& b);
 
   int sign() const;
   bool is_zero() const { return sign() == 0; }
