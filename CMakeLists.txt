@@ -33,6 +33,7 @@ add_subdirectory(kernel)
 add_subdirectory(lp)
 add_subdirectory(arrangement)
 add_subdirectory(blocking)
+add_subdirectory(contact)
 add_subdirectory(apps)
 
 if(INTERLOCK_BUILD_TESTS)

@@ -2,10 +2,12 @@
 # tests (fuzzing of the readers included) can link them; main.cpp is the CLI.
 add_library(interlock_app
   src/exact_json.cpp
-  src/input_files.cpp)
+  src/input_files.cpp
+  src/puz_reader.cpp
+  src/solve.cpp)
 add_library(interlock::app ALIAS interlock_app)
 target_include_directories(interlock_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_app PUBLIC interlock::blocking PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(interlock_app PUBLIC interlock::blocking interlock::contact PRIVATE nlohmann_json::nlohmann_json)
 target_sources(interlock_app PRIVATE src/report.cpp)
 
 add_executable(interlock src/main.cpp)

@@ -12,9 +12,11 @@ interlock_module_test(kernel interlock::kernel)
 interlock_module_test(lp interlock::lp CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
+interlock_module_test(contact interlock::contact)
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.
 add_dependencies(apps_tests interlock)
 target_compile_definitions(apps_tests PRIVATE INTERLOCK_CLI="$<TARGET_FILE:interlock>"
-                                              INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                              INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                              INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

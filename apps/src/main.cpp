@@ -10,7 +10,9 @@
 #include <iostream>
 
 #include "interlock/apps/input_files.h"
+#include "interlock/apps/puz_reader.h"
 #include "interlock/apps/report.h"
+#include "interlock/apps/solve.h"
 #include "interlock/kernel/parse_number.h"
 
 namespace interlock {
@@ -92,7 +94,30 @@ struct Arguments {
   bool all = false;
   bool quiet = false;
   bool check = false;
+  bool summary = false;
+  std::string bound = "outer";
+  std::string fixed;
 };
+
+// The assembly inputs read so far: voxel puzzles (.puz, or DESIA's files
+// without an extension).
+VoxelGrid read_assembly(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  const std::string extension = dot == std::string::npos ? "" : name.substr(dot);
+  if (extension != ".puz" && !extension.empty())
+    throw InputError(path + ": unsupported assembly format \"" + extension +
+                     "\" (this version reads voxel puzzles, .puz; meshes are not supported yet)");
+  return read_puz_file(path);
+}
+
+std::vector<std::vector<std::size_t>> grid_groups(const Assembly& assembly, const Arguments& args) {
+  std::vector<std::vector<std::size_t>> groups;
+  for (const std::string& group : args.groups) groups.push_back(resolve_parts(assembly, group, "--group"));
+  if (!args.fixed.empty()) groups.push_back(resolve_parts(assembly, args.fixed, "--fixed"));
+  return groups;
+}
 
 int run_partition(const Arguments& args) {
   const Assembly assembly = read_contacts_file(args.file);
@@ -157,6 +182,46 @@ int run_cells(const Arguments& args) {
   return kExitAnswer;
 }
 
+int run_contacts(const Arguments& args) {
+  const VoxelGrid grid = read_assembly(args.file);
+  const VoxelContacts contacts =
+      voxel_contacts(grid, args.bound == "inner" ? ContactBound::inner : ContactBound::outer);
+  if (!args.summary) {
+    std::cout << contacts_json(contacts.assembly, "contacts of " + args.file + " (" + args.bound + " bound)");
+    return kExitAnswer;
+  }
+  const VoxelContactStats& s = contacts.stats;
+  std::cout << args.file << ": " << grid.ids.size() << " parts, " << contacts.assembly.contacts.size()
+            << " point contacts, " << contacts.assembly.union_contacts.size() << " union contacts (" << args.bound
+            << " bound)\n"
+            << "cube pairs of different parts: " << s.face_pairs << " sharing a face, " << s.edge_pairs
+            << " an edge, " << s.vertex_pairs << " a vertex; union contacts dropped as implied: " << s.implied_unions
+            << ", merged: " << s.merged_unions << ", implied by other unions: " << s.dominated_unions << "\n";
+  for (const UnionContactInfo& info : contacts.union_info) std::cout << "  union: " << info.description << "\n";
+  return kExitAnswer;
+}
+
+int run_solve(const Arguments& args) {
+  const VoxelGrid grid = read_assembly(args.file);
+  Assembly names;  // part names only, to resolve --group and --fixed
+  names.parts = grid.ids;
+  PartitionOptions options;
+  options.motion = parse_motion(args.motion);
+  options.all = args.all;
+  options.check_certificates = args.check;
+  options.groups = grid_groups(names, args);
+  Progress progress(args.quiet);
+  options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
+  SolveResult result;
+  try {
+    result = solve_voxels(grid, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.file + ": " + e.what());
+  }
+  std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
+  return kExitAnswer;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"interlock: exact infinitesimal partitioning of assemblies (maximally covered cells)"};
   app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
@@ -188,6 +253,22 @@ int run(int argc, char** argv) {
   cells_cmd->add_flag("--json", args.json, "JSON output");
   cells_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
 
+  CLI::App* contacts_cmd = app.add_subcommand("contacts", "Exact contacts of an assembly, as interlock-contacts/1");
+  contacts_cmd->add_option("ASSEMBLY", args.file, "voxel puzzle (.puz)")->required();
+  contacts_cmd->add_option("--bound", args.bound, "outer (default) or inner bound for edge contacts under rotation")
+      ->check(CLI::IsMember({"outer", "inner"}));
+  contacts_cmd->add_flag("--summary", args.summary, "Counts and the degenerate contacts instead of the file");
+
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
+  solve_cmd->add_option("ASSEMBLY", args.file, "voxel puzzle (.puz)")->required();
+  solve_cmd->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(motions));
+  solve_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  solve_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
+  solve_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
+  solve_cmd->add_flag("--json", args.json, "JSON output");
+  solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -199,6 +280,8 @@ int run(int argc, char** argv) {
   try {
     if (partition_cmd->parsed()) return run_partition(args);
     if (verify_cmd->parsed()) return run_verify(args);
+    if (contacts_cmd->parsed()) return run_contacts(args);
+    if (solve_cmd->parsed()) return run_solve(args);
     return run_cells(args);
   } catch (const InputError& e) {
     std::cerr << "interlock: error: " << e.what() << "\n";

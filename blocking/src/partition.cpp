@@ -61,7 +61,7 @@ class Engine {
   }
 
   PartitionResult run() {
-    if (!disconnected_shortcut()) {
+    if (!disconnected_shortcut() && !translation_shortcut()) {
       if (options_.method == PartitionMethod::mcc) {
         run_mcc();
       } else {
@@ -91,6 +91,34 @@ class Engine {
         if (component[b] == c) subset.push_back(b);
       if (!report(subset, twist)) break;
     }
+    return true;
+  }
+
+  // A translation is a rigid motion: for the rigid decision, first run the
+  // much smaller translation search (d = D_translation - 1) and stop if it
+  // separates. Not with --all (which wants every subset the rigid search
+  // finds) and not for the subsets baseline (kept independent).
+  bool translation_shortcut() {
+    if (options_.motion != MotionKind::rigid || options_.all || options_.method != PartitionMethod::mcc) return false;
+    PartitionOptions translation = options_;
+    translation.motion = MotionKind::translation;
+    const PartitionResult r = partition(assembly_, translation);
+    result_.stats.charts += r.stats.charts;
+    result_.stats.candidates += r.stats.candidates;
+    result_.stats.lps += r.stats.lps;
+    result_.stats.pivots += r.stats.pivots;
+    result_.stats.covering_sets += r.stats.covering_sets;
+    result_.stats.strongly_connected += r.stats.strongly_connected;
+    if (!r.separable) return false;
+    const Separation& s = r.separations.front();
+    std::vector<std::size_t> bodies;
+    for (std::size_t p : s.subset) bodies.push_back(bodies_.body_of_part[p]);
+    std::sort(bodies.begin(), bodies.end());
+    bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
+    Vector twist = s.twist;
+    twist.resize(static_cast<std::size_t>(space_.dimension()));  // w = 0
+    result_.shortcut = "a translation separates";
+    report(bodies, twist);
     return true;
   }
 

@@ -75,8 +75,13 @@ TEST(CrossCheck, MccAgreesWithSubsets) {
       options.method = PartitionMethod::subsets;
       const PartitionResult subsets = partition(a, options);
       ASSERT_EQ(mcc.separable, subsets.separable) << f.name << " instance " << i;
+      options.method = PartitionMethod::mcc;
+      options.all = false;  // the decision alone (rigid: translations are tried first)
+      const PartitionResult first = partition(a, options);
+      ASSERT_EQ(first.separable, subsets.separable) << f.name << " instance " << i;
+      ASSERT_LE(first.separations.size(), 1u);
       const MotionSpace space{a.ambient, f.motion};
-      for (const PartitionResult* r : {&mcc, &subsets})
+      for (const PartitionResult* r : {&mcc, &subsets, &first})
         for (const Separation& s : r->separations)
           ASSERT_TRUE(verify_separation(a, space, s.subset, s.twist).valid) << f.name << " instance " << i;
       // Every partition mcc finds is one the exhaustive baseline finds.

@@ -1,0 +1,6 @@
+# Voxel puzzles -> exact point-plane and union contact constraints.
+add_library(interlock_contact
+  src/voxel_contacts.cpp)
+add_library(interlock::contact ALIAS interlock_contact)
+target_include_directories(interlock_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(interlock_contact PUBLIC interlock::blocking)
