@@ -210,6 +210,7 @@ int run_solve(const Arguments& args) {
   options.all = args.all;
   options.check_certificates = args.check;
   options.groups = grid_groups(names, args);
+  if (!args.fixed.empty()) options.stationary = resolve_parts(names, args.fixed, "--fixed");
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;

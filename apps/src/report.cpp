@@ -29,7 +29,7 @@ nlohmann::json stats_json(const PartitionStats& s) {
           {"constraints", s.constraints}, {"charts", s.charts},
           {"candidates", s.candidates}, {"lps", s.lps},
           {"pivots", s.pivots},       {"covering_sets", s.covering_sets},
-          {"strongly_connected", s.strongly_connected}, {"seconds", s.seconds}};
+          {"strongly_connected", s.strongly_connected}, {"pruned", s.pruned}, {"seconds", s.seconds}};
 }
 
 }  // namespace
@@ -58,7 +58,10 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
   std::ostringstream out;
   if (!result.separable) {
     out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move ("
-        << result.stats.covering_sets << " covering sets examined, all blocking graphs strongly connected)\n";
+        << result.stats.covering_sets << " covering sets examined, all blocking graphs strongly connected";
+    if (result.stats.pruned)
+      out << "; " << result.stats.pruned << " parts of the search skipped where even the most permissive blocking graph was";
+    out << ")\n";
   }
   for (const Separation& s : result.separations) {
     out << "SEPARABLE: {";

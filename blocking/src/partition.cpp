@@ -109,6 +109,7 @@ class Engine {
     result_.stats.pivots += r.stats.pivots;
     result_.stats.covering_sets += r.stats.covering_sets;
     result_.stats.strongly_connected += r.stats.strongly_connected;
+    result_.stats.pruned += r.stats.pruned;
     if (!r.separable) return false;
     const Separation& s = r.separations.front();
     std::vector<std::size_t> bodies;
@@ -166,6 +167,7 @@ class Engine {
       result_.stats.candidates += stats.candidates;
       result_.stats.lps += stats.lps;
       result_.stats.pivots += stats.pivots;
+      result_.stats.pruned += stats.pruned;
       if (stopped) return;
     }
   }
@@ -267,8 +269,8 @@ class Engine {
   }
 
   // Records body set `subset` moving with `twist` after an exact check;
-  // false = stop searching. The smaller side is reported (the rest moves with
-  // the opposite twist), which is what people expect to see move.
+  // false = stop searching. The side without stationary parts, or else the
+  // smaller side, is reported (the rest moves with the opposite twist).
   bool report(const std::vector<std::size_t>& subset, const Vector& twist) {
     std::vector<bool> in_subset(body_count(), false);
     for (std::size_t b : subset) in_subset[b] = true;
@@ -276,7 +278,11 @@ class Engine {
     for (std::size_t b = 0; b < body_count(); ++b)
       if (in_subset[b] != in_subset[0]) key.push_back(b);
     if (!seen_.insert(key).second) return options_.all;
-    const bool flip = 2 * subset.size() > body_count();
+    bool flip = 2 * subset.size() > body_count();
+    if (!options_.stationary.empty()) {
+      flip = false;
+      for (std::size_t p : options_.stationary) flip = flip || in_subset[bodies_.body_of_part.at(p)];
+    }
     Separation separation;
     for (std::size_t b = 0; b < body_count(); ++b)
       if (in_subset[b] != flip)

@@ -169,9 +169,47 @@ TEST(Cli, AFailedCertificateIsAnInternalError) {
   EXPECT_EQ(p.status, 1) << p.out;
 }
 
+std::string puzzle(const std::string& name) {
+  return std::string(INTERLOCK_SOURCE_DIR) + "/tests/data/datasets/desia/" + name;
+}
+
+TEST(Cli, SolveAVoxelPuzzle) {
+  for (const char* motion : {"translation", "rigid"}) {
+    const CliRun r = run_cli("solve " + puzzle("Cube_4x4x4_K9.puz") + " --json --motion " + motion);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["result"], "separable");
+    EXPECT_EQ(j["subset"], nlohmann::json({"1"}));
+    EXPECT_EQ(j["contacts"]["parts"], 9);
+  }
+  const CliRun fixed = run_cli("solve " + puzzle("bunny_15x14x11_K80.puz") + " --fixed 1,2");
+  EXPECT_EQ(fixed.status, 0);
+  EXPECT_NE(fixed.out.find("INTERLOCKED"), std::string::npos) << fixed.out;
+}
+
+TEST(Cli, ContactsFileFeedsPartition) {
+  const CliRun c = run_cli("contacts " + puzzle("Cube_Hollow_4x4x4_K7"));
+  ASSERT_EQ(c.status, 0);
+  const std::string path = write_temp("hollow_contacts.json", c.out);
+  const CliRun p = run_cli("partition " + path + " --json");
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_EQ(nlohmann::json::parse(p.out)["subset"], nlohmann::json({"1"}));
+  const CliRun summary = run_cli("contacts " + puzzle("Cube_Hollow_4x4x4_K7") + " --summary");
+  EXPECT_EQ(summary.status, 0);
+  EXPECT_NE(summary.out.find("7 parts"), std::string::npos) << summary.out;
+}
+
+TEST(Cli, BadAssembliesExitWithTwo) {
+  EXPECT_EQ(run_cli("solve " + example("drawer.json")).status, 2);  // not an assembly format yet
+  EXPECT_EQ(run_cli("solve " + write_temp("bad.puz", "2 2 x\n")).status, 2);
+  EXPECT_EQ(run_cli("solve " + puzzle("Cube_4x4x4_K9.puz") + " --fixed 42").status, 2);
+  EXPECT_EQ(run_cli("contacts /nonexistent.puz").status, 2);
+}
+
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(run_cli("--version").status, 0);
-  for (const char* cmd : {"--help", "partition --help", "verify --help", "cells --help"}) {
+  for (const char* cmd : {"--help", "partition --help", "verify --help", "cells --help", "contacts --help",
+                          "solve --help"}) {
     const CliRun r = run_cli(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

@@ -27,6 +27,7 @@ struct PartitionStats {
   std::size_t lps = 0;            // exact LPs solved
   std::size_t pivots = 0;
   std::size_t covering_sets = 0;  // distinct covering sets examined (DBGs tested)
+  std::size_t pruned = 0;         // subtrees skipped: no blocking graph below could be separating
   std::size_t strongly_connected = 0;
   double seconds = 0;
 };
@@ -36,6 +37,9 @@ struct PartitionOptions {
   PartitionMethod method = PartitionMethod::mcc;
   bool all = false;  // report every distinct movable subset found, not only the first
   std::vector<std::vector<std::size_t>> groups;  // parts glued into one body
+  // Parts that stay (the ground): a separation is reported from the side
+  // without them. Otherwise the smaller side is reported.
+  std::vector<std::size_t> stationary;
   bool check_certificates = false;               // re-verify every LP answer
   bool corrupt_answers_for_testing = false;      // see CoveredCellsOptions
   // Called now and then with the running statistics (for progress displays).

@@ -1,0 +1,79 @@
+// The voxel data sets' known answers (tests/data/datasets/README.md), from
+// the .puz file to the decision.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "interlock/apps/puz_reader.h"
+#include "interlock/apps/solve.h"
+#include "interlock/blocking/verify.h"
+
+namespace interlock {
+namespace {
+
+std::string data(const std::string& name) { return std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/" + name; }
+
+const char* const kPuzzles[] = {"desia/Cube_4x4x4_K9.puz", "desia/Cube_Hollow_4x4x4_K7", "desia/cube_5x5x5_K16.puz",
+                                "desia/cartoon_dog.puz", "desia/bunny_15x14x11_K80.puz"};
+
+// Can part p alone move away from all the others (glued together)?
+bool single_part_moves(const Assembly& assembly, std::size_t p, MotionKind motion) {
+  PartitionOptions options;
+  options.motion = motion;
+  std::vector<std::size_t> rest;
+  for (std::size_t q = 0; q < assembly.parts.size(); ++q)
+    if (q != p) rest.push_back(q);
+  options.groups = {rest};
+  return partition(assembly, options).separable;
+}
+
+TEST(VoxelDataSets, TheKeyPartTranslatesOutAndNoOtherSinglePartMoves) {
+  for (const char* name : kPuzzles) {
+    SCOPED_TRACE(name);
+    const VoxelGrid grid = read_puz_file(data(name));
+    const Assembly assembly = voxel_contacts(grid, ContactBound::outer).assembly;
+    std::vector<std::string> movable;
+    for (std::size_t p = 0; p < assembly.parts.size(); ++p)
+      if (single_part_moves(assembly, p, MotionKind::translation)) movable.push_back(assembly.parts[p]);
+    EXPECT_EQ(movable, std::vector<std::string>{"1"});
+    RecordProperty(name, "movable single parts under translation: " +
+                             std::accumulate(movable.begin(), movable.end(), std::string(),
+                                             [](std::string a, const std::string& b) { return a + b + " "; }));
+  }
+}
+
+TEST(VoxelDataSets, WholePuzzlesSeparateBothMotions) {
+  for (const char* name : kPuzzles) {
+    SCOPED_TRACE(name);
+    const VoxelGrid grid = read_puz_file(data(name));
+    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+      PartitionOptions options;
+      options.motion = motion;
+      const SolveResult r = solve_voxels(grid, options);
+      ASSERT_EQ(r.answer, Answer::separable);
+      const Separation& s = r.partition.separations.front();
+      EXPECT_TRUE(verify_separation(r.assembly, {3, motion}, s.subset, s.twist).valid);
+    }
+  }
+}
+
+TEST(VoxelDataSets, BunnyWithPartsOneAndTwoFixedIsInterlockedUnderTranslation) {
+  // TopoLite's expectation (multi-handed, parts 1 and 2 fixed): interlocking,
+  // which implies the two-handed answer with 1 and 2 glued.
+  const VoxelGrid grid = read_puz_file(data("topolite/bunny_15x14x11_K80.puz"));
+  PartitionOptions options;
+  options.groups = {{0, 1}};  // ids "1" and "2"
+  ASSERT_EQ(grid.ids[0], "1");
+  ASSERT_EQ(grid.ids[1], "2");
+  const SolveResult r = solve_voxels(grid, options);
+  EXPECT_EQ(r.answer, Answer::interlocked);
+  // With only part 1 fixed the key part still moves: the two-handed answer.
+  options.groups = {};
+  options.stationary = {0};
+  const SolveResult one = solve_voxels(grid, options);
+  ASSERT_EQ(one.answer, Answer::separable);
+  EXPECT_EQ(one.partition.separations.front().subset.size(), 79u);  // everything but part 1 moves
+}
+
+}  // namespace
+}  // namespace interlock
