@@ -57,11 +57,12 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
 std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
   std::ostringstream out;
   if (!result.separable) {
-    out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move ("
-        << result.stats.covering_sets << " covering sets examined, all blocking graphs strongly connected";
+    out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n"
+        << "  evidence: " << result.stats.covering_sets << " blocking graphs tested, all strongly connected";
     if (result.stats.pruned)
-      out << "; " << result.stats.pruned << " parts of the search skipped where even the most permissive blocking graph was";
-    out << ")\n";
+      out << "; " << result.stats.pruned
+          << " parts of the search excluded because their most permissive blocking graph is strongly connected";
+    out << "\n";
   }
   for (const Separation& s : result.separations) {
     out << "SEPARABLE: {";
