@@ -31,7 +31,7 @@ void add(Timing& t, const PartitionResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::size_t max_parts = 16, max_rigid_parts = 10, per_size = 3;
+  std::size_t max_parts = 16, max_rigid_parts = 16, per_size = 3;
   unsigned seed = 1;
   bool csv = false;
   for (int i = 1; i < argc; ++i) {
