@@ -1,6 +1,7 @@
 #include "interlock/arrangement/covered_cells.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -81,15 +82,25 @@ class CoverSearch {
   }
 
   // neighbours_[r][s]: P_r and P_s meet inside the domain (r itself included).
+  // A pair meets for certain when some singleton's lexmin lies in both (each
+  // lies in its own polytope); only the other pairs need an LP.
   void build_intersection_graph() {
     const std::size_t k = polytopes_.rows.size();
+    const std::size_t words = (k + 63) / 64;
+    std::vector<std::vector<std::uint64_t>> witnesses(k, std::vector<std::uint64_t>(words, 0));
+    for (std::size_t w = 0; w < k; ++w) {
+      if (!singletons_[w]) continue;
+      for (std::size_t r = 0; r < k; ++r)
+        if (singletons_[r] && (r == w || contains(*singletons_[w], r))) witnesses[r][w / 64] |= 1ull << (w % 64);
+    }
     neighbours_.assign(k, Bitset(k, false));
     for (std::size_t r = 0; r < k; ++r) {
       if (!singletons_[r]) continue;
       neighbours_[r][r] = true;
       for (std::size_t s = r + 1; s < k; ++s) {
         if (!singletons_[s]) continue;
-        bool meet = contains(*singletons_[r], s) || contains(*singletons_[s], r);
+        bool meet = false;
+        for (std::size_t i = 0; i < words && !meet; ++i) meet = (witnesses[r][i] & witnesses[s][i]) != 0;
         if (!meet) {
           LexSimplex state = *singletons_[r];
           ++stats_.pair_lps;
