@@ -112,15 +112,8 @@ VoxelGrid read_assembly(const std::string& path) {
   return read_puz_file(path);
 }
 
-std::vector<std::vector<std::size_t>> grid_groups(const Assembly& assembly, const Arguments& args) {
-  std::vector<std::vector<std::size_t>> groups;
-  for (const std::string& group : args.groups) groups.push_back(resolve_parts(assembly, group, "--group"));
-  if (!args.fixed.empty()) groups.push_back(resolve_parts(assembly, args.fixed, "--fixed"));
-  return groups;
-}
-
-int run_partition(const Arguments& args) {
-  const Assembly assembly = read_contacts_file(args.file);
+// The engine's options from the command line; `assembly` names the parts.
+PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
   PartitionOptions options;
   options.motion = parse_motion(args.motion);
   options.method = args.method == "subsets" ? PartitionMethod::subsets : PartitionMethod::mcc;
@@ -128,6 +121,16 @@ int run_partition(const Arguments& args) {
   options.check_certificates = args.check;
   options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
+  if (!args.fixed.empty()) {
+    options.stationary = resolve_parts(assembly, args.fixed, "--fixed");
+    options.groups.push_back(options.stationary);
+  }
+  return options;
+}
+
+int run_partition(const Arguments& args) {
+  const Assembly assembly = read_contacts_file(args.file);
+  PartitionOptions options = partition_options(args, assembly);
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
@@ -205,12 +208,7 @@ int run_solve(const Arguments& args) {
   const VoxelGrid grid = read_assembly(args.file);
   Assembly names;  // part names only, to resolve --group and --fixed
   names.parts = grid.ids;
-  PartitionOptions options;
-  options.motion = parse_motion(args.motion);
-  options.all = args.all;
-  options.check_certificates = args.check;
-  options.groups = grid_groups(names, args);
-  if (!args.fixed.empty()) options.stationary = resolve_parts(names, args.fixed, "--fixed");
+  PartitionOptions options = partition_options(args, names);
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
