@@ -2,6 +2,7 @@
 // regular and degenerate, both motions, 2-D and 3-D.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "interlock/blocking/partition.h"
@@ -61,7 +62,9 @@ TEST(CrossCheck, MccAgreesWithSubsets) {
       {"spatial rigid degenerate", MotionKind::rigid, generator(3, 4, 10, true), 35},
       {"spatial rigid dense", MotionKind::rigid, generator(3, 4, 5, true, true), 20},
   };
-  std::mt19937 rng(424242);
+  // INTERLOCK_CROSSCHECK_SEED=N runs other instances (for longer runs by hand).
+  const char* seed = std::getenv("INTERLOCK_CROSSCHECK_SEED");
+  std::mt19937 rng(seed != nullptr ? static_cast<std::uint32_t>(std::strtoul(seed, nullptr, 10)) : 424242u);
   int total = 0, separable = 0;
   for (const Family& f : families) {
     int family_separable = 0;
