@@ -53,7 +53,8 @@ TEST(Cli, PartitionTextAndJson) {
 }
 
 TEST(Cli, PartitionMethodsAgreeOnExamples) {
-  for (const char* name : {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json"}) {
+  for (const char* name : {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json",
+                           "corner_touch_2d.json"}) {
     for (const char* motion : {"translation", "rigid"}) {
       const CliRun mcc = run_cli(std::string("partition ") + example(name) + " --json --motion " + motion);
       const CliRun subsets =
