@@ -43,22 +43,19 @@ class CoverSearch {
       table_.insert(table_.end(), polytope.begin(), polytope.end());
       polytope_ranges_.emplace_back(begin, table_.size());
     }
-    Rational radius;
-    for (std::size_t l = 0; l < problem_.dimension; ++l)
-      radius = std::max({radius, box->lower[l].abs(), box->upper[l].abs()});
-    std::optional<LexSimplex> root = start_at_lexmin(table_, domain_range_, problem_.dimension, radius + Rational(1));
+    const LexSimplex root = start_at_lexmin(table_, domain_range_, *box);
     ++stats_.lps;
-    stats_.pivots += root->pivots();
+    stats_.pivots += root.pivots();
     ++stats_.candidates;
     const std::size_t k = polytopes_.rows.size();
     Bitset all(k, true);
-    if (!may_matter(all) || !record(*root)) return stats_;
-    solve_singletons(*root);
+    if (!may_matter(all) || !record(root)) return stats_;
+    solve_singletons(root);
     build_intersection_graph();
     std::vector<std::size_t> chosen;
     Bitset nonempty(k, false);
     for (std::size_t s = 0; s < k; ++s) nonempty[s] = singletons_[s].has_value();
-    descend(*root, chosen, nonempty);
+    descend(root, chosen, nonempty);
     return stats_;
   }
 

@@ -26,13 +26,14 @@ std::optional<LexSimplex> start_at_lexmin(std::vector<Halfspace>& table, RowRang
                                    table.begin() + static_cast<std::ptrdiff_t>(rows.second));
   const std::optional<Box> box = bounding_box(set, dimension);
   if (!box) return std::nullopt;
-  Rational radius;
-  for (std::size_t l = 0; l < dimension; ++l) radius = std::max({radius, box->lower[l].abs(), box->upper[l].abs()});
-  return start_at_lexmin(table, rows, dimension, radius + Rational(1));
+  return start_at_lexmin(table, rows, *box);
 }
 
-LexSimplex start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension,
-                           const Rational& radius) {
+LexSimplex start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, const Box& box) {
+  const std::size_t dimension = box.lower.size();
+  Rational radius;  // every point of the set has |x_l| < radius
+  for (std::size_t l = 0; l < dimension; ++l) radius = std::max({radius, box.lower[l].abs(), box.upper[l].abs()});
+  radius += Rational(1);
   const std::size_t artificial_begin = table.size();
   std::vector<std::size_t> basis;
   for (std::size_t l = 0; l < dimension; ++l) {

@@ -32,10 +32,6 @@ LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_
 // result's basis is left empty (CGAL reports no lexicographic basis).
 LexminResult cgal_lexmin(const std::vector<Halfspace>& rows, std::size_t dimension);
 
-struct Box {
-  Vector lower, upper;
-};
-
 // The smallest axis-aligned box containing { x : rows }, by 2 d CGAL LPs;
 // nullopt if the set is empty; throws std::invalid_argument if unbounded.
 std::optional<Box> bounding_box(const std::vector<Halfspace>& rows, std::size_t dimension);

@@ -19,6 +19,11 @@ Rational excess(const Halfspace& h, const Vector& x);
 bool contains(const Halfspace& h, const Vector& x);
 bool contains_all(const std::vector<Halfspace>& rows, const Vector& x);
 
+// An axis-aligned box [lower, upper].
+struct Box {
+  Vector lower, upper;
+};
+
 // Half-open range [begin, end) of indices into a row table.
 using RowRange = std::pair<std::size_t, std::size_t>;
 

@@ -68,9 +68,8 @@ class LexSimplex {
 // leave the basis. Returns the state at the minimum, or nullopt if the set is
 // empty. Throws std::invalid_argument if the set is unbounded.
 std::optional<LexSimplex> start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension);
-// The same with the radius given: every point of the set has |x_l| < radius.
-LexSimplex start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, std::size_t dimension,
-                           const Rational& radius);
+// The same with a box around the (nonempty) set already known.
+LexSimplex start_at_lexmin(std::vector<Halfspace>& table, RowRange rows, const Box& box);
 
 // The lexicographic order as a list of coordinates, most significant first.
 std::vector<std::size_t> lex_priority(std::size_t dimension);
