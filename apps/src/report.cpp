@@ -181,6 +181,7 @@ std::string cells_json(const std::vector<std::string>& names, const CoveredCells
                           {"lps", s.lps},
                           {"pivots", s.pivots},
                           {"empty", s.empty},
+                          {"pair_lps", s.pair_lps},
                           {"covering_sets", s.covering_sets},
                           {"seconds", seconds}}}};
   return out.dump(2) + "\n";

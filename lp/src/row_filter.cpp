@@ -59,16 +59,9 @@ int RowFilter::excess_sign(std::size_t i, const Vector& x, const ApproxPoint& ap
     // Each input carries relative error < 2^-52, each product and sum adds
     // 2^-53: the total is below (n + 4) 2^-52 * magnitude; doubled for margin.
     const double bound = 2.0 * static_cast<double>(row.a.size() + 4) * 0x1p-52 * magnitude;
-    if (sum > bound) {
-      ++filtered_;
-      return 1;
-    }
-    if (sum < -bound) {
-      ++filtered_;
-      return -1;
-    }
+    if (sum > bound) return 1;
+    if (sum < -bound) return -1;
   }
-  ++exact_;
   return excess((*table_)[i], x).sign();
 }
 

@@ -36,10 +36,6 @@ class RowFilter {
 
   bool all_contain(std::size_t begin, std::size_t end, const Vector& x, const ApproxPoint& approx) const;
 
-  // How often the exact path was taken, and how often the filter sufficed.
-  std::size_t exact_evaluations() const { return exact_; }
-  std::size_t filtered_evaluations() const { return filtered_; }
-
  private:
   struct Row {
     std::vector<double> a;
@@ -50,8 +46,6 @@ class RowFilter {
 
   const std::vector<Halfspace>* table_;
   std::vector<Row> rows_;
-  mutable std::size_t exact_ = 0;
-  mutable std::size_t filtered_ = 0;
 };
 
 }  // namespace interlock
