@@ -1,6 +1,11 @@
-# Voxel puzzles -> exact point-plane and union contact constraints.
+# Voxel puzzles and polyhedral meshes -> exact point-plane and union contact constraints.
 add_library(interlock_contact
-  src/voxel_contacts.cpp)
+  src/voxel_contacts.cpp
+  src/solid.cpp
+  src/local_cone.cpp
+  src/broad_phase.cpp
+  src/boundary_intersection.cpp
+  src/polyhedral_contacts.cpp)
 add_library(interlock::contact ALIAS interlock_contact)
 target_include_directories(interlock_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_contact PUBLIC interlock::blocking)
+target_link_libraries(interlock_contact PUBLIC interlock::blocking PRIVATE CGAL::CGAL)

@@ -85,15 +85,10 @@
 #include <vector>
 
 #include "interlock/blocking/assembly.h"
+#include "interlock/contact/contact_analysis.h"
 #include "interlock/contact/voxel_grid.h"
 
 namespace interlock {
-
-// Which polyhedral bound to use for edge (segment) contacts under rigid
-// motion; both are exact under translation. See the header comment.
-enum class ContactBound { outer, inner };
-
-const char* to_string(ContactBound bound);  // "outer", "inner"
 
 using GridPoint = std::array<long long, 3>;
 

@@ -1,0 +1,42 @@
+// Polyhedral parts as the contact analysis reads them: exact polygon meshes.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "interlock/kernel/linear_algebra.h"
+
+namespace interlock {
+
+// One part's boundary: polygon faces over exact 3-D points (size-3 Vectors).
+// Faces list vertex indices counter-clockwise seen from outside the part
+// (outward normals by the right-hand rule). Faces may be non-convex, may
+// repeat or have collinear vertices, and neighbouring faces may meet in
+// T-junctions; the contact analysis copes with all of these.
+struct PartMesh {
+  std::string name;
+  std::vector<Vector> vertices;
+  std::vector<std::vector<std::size_t>> faces;
+  std::string source;  // where it came from, for messages: "dir/a.obj", "x.obj (object lid)"
+};
+
+// A planar part: a simple polygon, its exact 2-D vertices counter-clockwise.
+struct PolygonPart {
+  std::string name;
+  std::vector<Vector> boundary;
+  std::string source;
+};
+
+// What an assembly file describes, before contact analysis. `ambient` is 3
+// for meshes (parts), 2 for planar polygons (polygons).
+struct MeshAssembly {
+  int ambient = 3;
+  std::vector<PartMesh> parts;
+  std::vector<PolygonPart> polygons;
+  std::vector<std::vector<std::string>> groups;  // part names glued into one body each
+  std::vector<std::string> fixed;                // part names glued together as the ground
+  std::vector<std::string> notes;                // what loading changed or assumed, one line each
+};
+
+}  // namespace interlock

@@ -1,0 +1,119 @@
+#include "boundary_intersection.h"
+
+#include <algorithm>
+#include <set>
+
+#include "broad_phase.h"
+
+namespace interlock {
+namespace {
+
+using PointSet = std::set<Vec3, Vec3Less>;
+
+struct Pieces {
+  PointSet points;
+  std::vector<std::array<Vec3, 2>> segments;
+};
+
+// Parameter of the point p (on the line a + t (b - a)).
+Rational parameter(const Vec3& a, const Vec3& b, const Vec3& p) {
+  const Vec3 d = b - a;
+  return dot(p - a, d) / dot(d, d);
+}
+
+// The edge [a, b] lies in face f's plane: its parts inside the closed face.
+void clip_coplanar(const Solid& solid, const SolidFace& f, const Vec3& a, const Vec3& b, Pieces& out) {
+  const Vec3 d = b - a;
+  std::vector<Rational> cuts{Rational(0), Rational(1)};
+  for (std::size_t i = 0; i < f.loop.size(); ++i) {
+    const Vec3& u = solid.vertices[f.loop[i]];
+    const Vec3& w = solid.vertices[f.loop[(i + 1) % f.loop.size()]];
+    const Vec3 e = w - u;
+    const Vec3 n = cross(d, e);
+    if (is_zero(n)) {
+      if (!is_zero(cross(d, u - a))) continue;  // parallel, not collinear
+      for (const Vec3* end : {&u, &w}) {
+        const Rational t = parameter(a, b, *end);
+        if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
+      }
+      continue;
+    }
+    // a + t d = u + s e, in the common plane: t = ((u - a) x e) . n / |n|^2.
+    const Rational nn = dot(n, n);
+    const Rational t = dot(cross(u - a, e), n) / nn;
+    const Rational s = dot(cross(u - a, d), n) / nn;
+    if (t.sign() > 0 && t < Rational(1) && s.sign() >= 0 && s <= Rational(1)) cuts.push_back(t);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<bool> piece_inside(cuts.size() - 1);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+    piece_inside[k] = face_contains(solid, f, a + ((cuts[k] + cuts[k + 1]) / Rational(2)) * d);
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const bool before = k > 0 && piece_inside[k - 1], after = k + 1 < cuts.size() && piece_inside[k];
+    const Vec3 p = a + cuts[k] * d;
+    if (before || after || face_contains(solid, f, p)) out.points.insert(p);
+    if (after) out.segments.push_back({p, a + cuts[k + 1] * d});
+  }
+}
+
+// Edges of `edges_of` against faces of `faces_of`.
+void edges_against_faces(const Solid& edges_of, const Solid& faces_of, Pieces& out) {
+  std::vector<OuterBox> edge_boxes, face_boxes;
+  for (const auto& [i, j] : edges_of.edges) {
+    Vec3 lo = edges_of.vertices[i], hi = edges_of.vertices[i];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], edges_of.vertices[j][k]);
+      hi[k] = std::max(hi[k], edges_of.vertices[j][k]);
+    }
+    edge_boxes.push_back(outer_box(lo, hi));
+  }
+  for (const SolidFace& f : faces_of.faces) face_boxes.push_back(outer_box(f.box_lo, f.box_hi));
+  for (const auto& [e, fi] : overlapping_pairs(edge_boxes, face_boxes)) {
+    const Vec3& a = edges_of.vertices[edges_of.edges[e][0]];
+    const Vec3& b = edges_of.vertices[edges_of.edges[e][1]];
+    const SolidFace& f = faces_of.faces[fi];
+    const Rational da = dot(f.normal, a) - f.offset, db = dot(f.normal, b) - f.offset;
+    if (da.sign() * db.sign() > 0) continue;
+    if (da.is_zero() && db.is_zero()) {
+      clip_coplanar(faces_of, f, a, b, out);
+      continue;
+    }
+    const Vec3 p = a + (da / (da - db)) * (b - a);
+    if (face_contains(faces_of, f, p)) out.points.insert(p);
+  }
+}
+
+}  // namespace
+
+BoundaryIntersection boundary_intersection(const Solid& a, const Solid& b) {
+  Pieces pieces;
+  edges_against_faces(a, b, pieces);
+  edges_against_faces(b, a, pieces);
+  BoundaryIntersection out;
+  out.points.assign(pieces.points.begin(), pieces.points.end());
+  // Split the segments at every point on them, so that the local cones are
+  // constant inside each piece.
+  std::set<std::array<Vec3, 2>, bool (*)(const std::array<Vec3, 2>&, const std::array<Vec3, 2>&)> segments(
+      [](const std::array<Vec3, 2>& x, const std::array<Vec3, 2>& y) {
+        if (lex_less(x[0], y[0])) return true;
+        if (lex_less(y[0], x[0])) return false;
+        return lex_less(x[1], y[1]);
+      });
+  for (std::array<Vec3, 2> s : pieces.segments) {
+    if (lex_less(s[1], s[0])) std::swap(s[0], s[1]);
+    std::vector<Rational> cuts{Rational(0), Rational(1)};
+    const Vec3 d = s[1] - s[0];
+    for (const Vec3& p : out.points) {
+      if (!is_zero(cross(p - s[0], d))) continue;
+      const Rational t = parameter(s[0], s[1], p);
+      if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) segments.insert({s[0] + cuts[k] * d, s[0] + cuts[k + 1] * d});
+  }
+  out.segments.assign(segments.begin(), segments.end());
+  return out;
+}
+
+}  // namespace interlock

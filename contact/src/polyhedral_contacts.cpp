@@ -1,0 +1,312 @@
+#include "interlock/contact/polyhedral_contacts.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "boundary_intersection.h"
+#include "broad_phase.h"
+#include "exact3.h"
+#include "local_cone.h"
+#include "solid.h"
+
+namespace interlock {
+namespace {
+
+using PointPlane3 = std::pair<Vec3, Vec3>;  // (point, normal)
+using Alternative3 = std::vector<PointPlane3>;
+
+bool point_plane_less(const PointPlane3& x, const PointPlane3& y) {
+  if (lex_less(x.first, y.first)) return true;
+  if (lex_less(y.first, x.first)) return false;
+  return lex_less(x.second, y.second);
+}
+bool alternative_less(const Alternative3& x, const Alternative3& y) {
+  return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), point_plane_less);
+}
+bool alternatives_less(const std::vector<Alternative3>& x, const std::vector<Alternative3>& y) {
+  return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), alternative_less);
+}
+
+// A contact plane of a pair: the normal and the plane's offset normal . p.
+struct PlaneKey {
+  Vec3 normal;
+  Rational offset;
+  friend bool operator<(const PlaneKey& x, const PlaneKey& y) {
+    if (lex_less(x.normal, y.normal)) return true;
+    if (lex_less(y.normal, x.normal)) return false;
+    return x.offset < y.offset;
+  }
+};
+
+struct Point2 {
+  Rational u, v;
+  Vec3 point;
+};
+
+int drop_axis_of(const Vec3& n) {
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (n[k].abs() > n[axis].abs()) axis = k;
+  return axis;
+}
+
+Rational turn(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.u - o.u) * (b.v - o.v) - (a.v - o.v) * (b.u - o.u);
+}
+
+// Vertices of the convex hull of coplanar points (strictly convex; one or
+// two points for degenerate sets), counter-clockwise in the 2-D view.
+std::vector<Point2> hull_2d(const std::vector<Vec3>& points, int drop_axis) {
+  std::vector<Point2> p;
+  for (const Vec3& x : points) p.push_back({x[(drop_axis + 1) % 3], x[(drop_axis + 2) % 3], x});
+  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
+  p.erase(std::unique(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.u == b.u && a.v == b.v; }),
+          p.end());
+  if (p.size() <= 2) return p;
+  std::vector<Point2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (const Point2& x : p) {
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], x).sign() <= 0) --k;
+    hull[k++] = x;
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && turn(hull[k - 2], hull[k - 1], p[i]).sign() <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+bool in_hull(const std::vector<Point2>& hull, const Vec3& x, int drop_axis) {
+  const Point2 q{x[(drop_axis + 1) % 3], x[(drop_axis + 2) % 3], x};
+  if (hull.size() == 1) return hull[0].u == q.u && hull[0].v == q.v;
+  if (hull.size() == 2) {
+    if (!turn(hull[0], hull[1], q).is_zero()) return false;
+    const Rational along = (q.u - hull[0].u) * (hull[1].u - hull[0].u) + (q.v - hull[0].v) * (hull[1].v - hull[0].v);
+    const Rational length = (hull[1].u - hull[0].u) * (hull[1].u - hull[0].u) +
+                            (hull[1].v - hull[0].v) * (hull[1].v - hull[0].v);
+    return along.sign() >= 0 && along <= length;
+  }
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    if (turn(hull[i], hull[(i + 1) % hull.size()], q).sign() < 0) return false;
+  return true;
+}
+
+struct PendingUnion {
+  std::vector<Alternative3> alternatives;
+  UnionContactNote note;
+};
+
+class PairAnalysis {
+ public:
+  PairAnalysis(const Solid& a, const Solid& b, std::size_t ia, std::size_t ib, ContactBound bound)
+      : a_(a), b_(b), bound_(bound) {
+    summary_.moving = ia;
+    summary_.fixed = ib;
+  }
+
+  void analyse(const BoundaryIntersection& set) {
+    for (const Vec3& p : set.points) {
+      const LocalConstraint c = constraint_at(p);
+      (c.unions.empty() ? summary_.regular_points : summary_.degenerate_points) += 1;
+      for (const Vec3& n : c.regular) regular_[{n, dot(n, p)}].push_back(p);
+      for (const std::vector<Vec3>& u : c.unions) {
+        PendingUnion pending;
+        for (const Vec3& n : u) pending.alternatives.push_back({{p, n}});
+        pending.note.description = names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
+        unions_.push_back(std::move(pending));
+      }
+    }
+    for (const std::array<Vec3, 2>& s : set.segments) {
+      const LocalConstraint c = constraint_at((Rational(1, 2)) * (s[0] + s[1]));
+      (c.unions.empty() ? summary_.regular_segments : summary_.degenerate_segments) += 1;
+      for (const Vec3& n : c.regular)
+        for (const Vec3& q : s) regular_[{n, dot(n, q)}].push_back(q);
+      for (const std::vector<Vec3>& u : c.unions) add_segment_union(s, u);
+    }
+  }
+
+  // Appends the pair's rows and union contacts.
+  void emit(ContactAnalysis& out) {
+    std::map<PlaneKey, std::vector<Point2>> hulls;
+    for (const auto& [key, points] : regular_) {
+      std::vector<Point2>& hull = hulls[key] = hull_2d(points, drop_axis_of(key.normal));
+      for (const Point2& h : hull)
+        out.assembly.contacts.push_back({summary_.moving, summary_.fixed, to_vector(h.point), to_vector(key.normal)});
+      summary_.contacts += hull.size();
+    }
+    summary_.planes = hulls.size();
+    const auto implied = [&](const Alternative3& alternative) {
+      return std::all_of(alternative.begin(), alternative.end(), [&](const PointPlane3& pp) {
+        const auto it = hulls.find({pp.second, dot(pp.second, pp.first)});
+        return it != hulls.end() && in_hull(it->second, pp.first, drop_axis_of(pp.second));
+      });
+    };
+    const auto contains = [](const Alternative3& big, const Alternative3& small) {
+      return std::includes(big.begin(), big.end(), small.begin(), small.end(), point_plane_less);
+    };
+    // Alternatives are made an antichain (X or (X and Y) is X); identical
+    // unions merge (a segment's note wins: the bound matters); a union
+    // implied by another one (each of the other's alternatives contains one
+    // of its alternatives) is dropped. Distinct antichains never imply each
+    // other both ways, so no two unions drop each other.
+    std::map<std::vector<Alternative3>, UnionContactNote, decltype(&alternatives_less)> merged(&alternatives_less);
+    for (PendingUnion& u : unions_) {
+      for (Alternative3& alternative : u.alternatives) std::sort(alternative.begin(), alternative.end(), point_plane_less);
+      std::sort(u.alternatives.begin(), u.alternatives.end(), alternative_less);
+      u.alternatives.erase(std::unique(u.alternatives.begin(), u.alternatives.end()), u.alternatives.end());
+      std::vector<Alternative3> antichain;
+      for (const Alternative3& a : u.alternatives)
+        if (std::none_of(u.alternatives.begin(), u.alternatives.end(),
+                         [&](const Alternative3& b) { return b != a && contains(a, b); }))
+          antichain.push_back(a);
+      u.alternatives = std::move(antichain);
+      if (std::any_of(u.alternatives.begin(), u.alternatives.end(), implied)) continue;
+      const auto [it, added] = merged.emplace(u.alternatives, u.note);
+      if (!added && u.note.from_segment && !it->second.from_segment) it->second = u.note;
+    }
+    const auto implies = [&](const std::vector<Alternative3>& u1, const std::vector<Alternative3>& u2) {
+      return std::all_of(u1.begin(), u1.end(), [&](const Alternative3& a1) {
+        return std::any_of(u2.begin(), u2.end(), [&](const Alternative3& a2) { return contains(a1, a2); });
+      });
+    };
+    std::vector<std::pair<std::vector<Alternative3>, UnionContactNote>> kept;
+    for (const auto& [alternatives, note] : merged) {
+      const bool dominated = std::any_of(merged.begin(), merged.end(), [&](const auto& other) {
+        return other.first != alternatives && implies(other.first, alternatives);
+      });
+      if (!dominated) kept.emplace_back(alternatives, note);
+    }
+    std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return alternatives_less(x.first, y.first); });
+    for (auto& [alternatives, note] : kept) {
+      UnionContact contact{summary_.moving, summary_.fixed, {}};
+      for (const Alternative3& alternative : alternatives) {
+        std::vector<PointPlane> conjunction;
+        for (const auto& [point, normal] : alternative) conjunction.push_back({to_vector(point), to_vector(normal)});
+        contact.alternatives.push_back(std::move(conjunction));
+      }
+      out.assembly.union_contacts.push_back(std::move(contact));
+      out.union_notes.push_back(std::move(note));
+    }
+    summary_.union_contacts = kept.size();
+    if (summary_.contacts + summary_.union_contacts > 0) out.pairs.push_back(summary_);
+  }
+
+ private:
+  std::string names() const { return "\"" + a_.name + "\" / \"" + b_.name + "\""; }
+
+  std::vector<std::size_t> faces_containing(const Solid& solid, const Vec3& p) const {
+    std::vector<std::size_t> out;
+    for (std::size_t f = 0; f < solid.faces.size(); ++f)
+      if (dot(solid.faces[f].normal, p) == solid.faces[f].offset && face_contains(solid, solid.faces[f], p))
+        out.push_back(f);
+    return out;
+  }
+
+  LocalConstraint constraint_at(const Vec3& p) const {
+    try {
+      const LocalCone moving = local_cone(a_, p, faces_containing(a_, p));
+      const LocalCone fixed = local_cone(b_, p, faces_containing(b_, p));
+      LocalConstraint c = local_constraint(moving, fixed);
+      if (c.overlap) throw ContactError(overlap_message(p, *c.overlap));
+      return c;
+    } catch (const MeshError& e) {
+      throw ContactError(e.what());
+    }
+  }
+
+  // A point inside both parts near p, along the common interior direction d.
+  std::string overlap_message(const Vec3& p, const Vec3& d) const {
+    Rational scale(1);
+    for (const Rational& x : d) scale = std::max(scale, x.abs());
+    Rational step = Rational(1) / scale;
+    for (int halvings = 0; halvings < 200; ++halvings, step /= Rational(2)) {
+      const Vec3 q = p + step * d;
+      if (locate(a_, q) == Location::inside && locate(b_, q) == Location::inside)
+        return "parts " + names() + " overlap: the point " + to_text(q) + " is inside both";
+    }
+    return "parts " + names() + " overlap near " + to_text(p) + " in direction " + to_text(d);
+  }
+
+  void add_segment_union(const std::array<Vec3, 2>& s, const std::vector<Vec3>& u) {
+    const std::string where = names() + ": segment " + to_text(s[0]) + "-" + to_text(s[1]) + ", " +
+                              std::to_string(u.size()) + " separating planes";
+    if (bound_ == ContactBound::inner) {
+      PendingUnion pending;
+      for (const Vec3& n : u) pending.alternatives.push_back({{s[0], n}, {s[1], n}});
+      pending.note = {true, where + ", inner bound (one plane for the whole segment)"};
+      unions_.push_back(std::move(pending));
+      return;
+    }
+    for (const Vec3& q : s) {
+      PendingUnion pending;
+      for (const Vec3& n : u) pending.alternatives.push_back({{q, n}});
+      pending.note = {true, where + ", outer bound at " + to_text(q)};
+      unions_.push_back(std::move(pending));
+    }
+  }
+
+  const Solid& a_;
+  const Solid& b_;
+  ContactBound bound_;
+  PairSummary summary_;
+  std::map<PlaneKey, std::vector<Vec3>> regular_;
+  std::vector<PendingUnion> unions_;
+};
+
+std::vector<Solid> make_solids(const std::vector<PartMesh>& parts, std::vector<std::string>& notes) {
+  std::vector<Solid> solids;
+  for (const PartMesh& part : parts) {
+    try {
+      solids.push_back(make_solid(part));
+    } catch (const MeshError& e) {
+      throw ContactError(e.what());
+    }
+    notes.insert(notes.end(), solids.back().notes.begin(), solids.back().notes.end());
+  }
+  return solids;
+}
+
+}  // namespace
+
+ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const PolyhedralContactOptions& options) {
+  ContactAnalysis out;
+  out.assembly.ambient = 3;
+  for (const PartMesh& part : parts) out.assembly.parts.push_back(part.name);
+  const std::vector<Solid> solids = make_solids(parts, out.notes);
+  std::vector<OuterBox> boxes;
+  for (const Solid& s : solids) boxes.push_back(outer_box(s.box_lo, s.box_hi));
+  const std::vector<std::pair<std::size_t, std::size_t>> candidates = overlapping_pairs(boxes);
+  std::size_t touching = 0, points = 0, segments = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto [i, j] = candidates[k];
+    const BoundaryIntersection set = boundary_intersection(solids[i], solids[j]);
+    if (set.points.empty()) {
+      // Boundaries apart: the parts are disjoint unless one holds the other.
+      for (const auto& [inner, outer] : {std::pair{i, j}, std::pair{j, i}})
+        if (locate(solids[outer], solids[inner].vertices[0]) == Location::inside)
+          throw ContactError("parts \"" + solids[inner].name + "\" and \"" + solids[outer].name + "\" overlap: \"" +
+                             solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
+                             to_text(solids[inner].vertices[0]) + " is inside)");
+    } else {
+      ++touching;
+      points += set.points.size();
+      segments += set.segments.size();
+      PairAnalysis pair(solids[i], solids[j], i, j, options.bound);
+      pair.analyse(set);
+      pair.emit(out);
+    }
+    if (options.progress) options.progress(k + 1, candidates.size());
+  }
+  out.counts = {{"parts", parts.size()},
+                {"box_overlapping_pairs", candidates.size()},
+                {"touching_pairs", touching},
+                {"contact_points_analysed", points},
+                {"contact_segments_analysed", segments},
+                {"point_contacts", out.assembly.contacts.size()},
+                {"union_contacts", out.assembly.union_contacts.size()}};
+  return out;
+}
+
+}  // namespace interlock

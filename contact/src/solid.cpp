@@ -1,0 +1,258 @@
+#include "solid.h"
+
+#include <algorithm>
+#include <map>
+
+namespace interlock {
+namespace {
+
+struct Point2 {
+  Rational u, v;
+};
+
+Point2 project(const Vec3& p, int drop_axis) { return {p[(drop_axis + 1) % 3], p[(drop_axis + 2) % 3]}; }
+
+Rational cross2(const Point2& a, const Point2& b) { return a.u * b.v - a.v * b.u; }
+Point2 minus(const Point2& a, const Point2& b) { return {a.u - b.u, a.v - b.v}; }
+
+// p on the closed segment [a, b] (2-D).
+bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
+  const Point2 ab = minus(b, a), ap = minus(p, a);
+  if (!cross2(ab, ap).is_zero()) return false;
+  const Rational along = ab.u * ap.u + ab.v * ap.v;
+  return along.sign() >= 0 && along <= ab.u * ab.u + ab.v * ab.v;
+}
+
+bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
+  const Point2 q = project(p, f.drop_axis);
+  for (std::size_t i = 0; i < f.loop.size(); ++i)
+    if (on_segment(q, project(solid.vertices[f.loop[i]], f.drop_axis),
+                   project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis)))
+      return true;
+  return false;
+}
+
+std::string face_name(const Solid& solid, std::size_t f) {
+  return "part \"" + solid.name + "\" (" + solid.source + "): face " + std::to_string(f + 1);
+}
+
+// Along every line the directed edges must cancel: a closed, consistently
+// oriented surface crosses each edge once in each direction, however its
+// edges are split (T-junctions).
+void check_closed(const Solid& solid) {
+  struct Directed {
+    Rational from, to;  // positions along the line
+    std::size_t face;
+  };
+  std::map<std::pair<Vec3, Vec3>, std::vector<Directed>, bool (*)(const std::pair<Vec3, Vec3>&, const std::pair<Vec3, Vec3>&)>
+      lines([](const std::pair<Vec3, Vec3>& a, const std::pair<Vec3, Vec3>& b) {
+        if (lex_less(a.first, b.first)) return true;
+        if (lex_less(b.first, a.first)) return false;
+        return lex_less(a.second, b.second);
+      });
+  for (std::size_t f = 0; f < solid.faces.size(); ++f) {
+    const std::vector<std::size_t>& loop = solid.faces[f].loop;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Vec3& a = solid.vertices[loop[i]];
+      const Vec3& b = solid.vertices[loop[(i + 1) % loop.size()]];
+      Vec3 dir = primitive(b - a);
+      for (int k = 0; k < 3; ++k)
+        if (!dir[k].is_zero()) {
+          if (dir[k].sign() < 0) dir = -dir;
+          break;
+        }
+      // The line's point closest to the origin identifies it.
+      const Rational t = dot(a, dir) / dot(dir, dir);
+      const Vec3 foot = a - t * dir;
+      lines[{dir, foot}].push_back({dot(a, dir), dot(b, dir), f});
+    }
+  }
+  for (const auto& [line, edges] : lines) {
+    std::map<Rational, int, bool (*)(const Rational&, const Rational&)> change(
+        [](const Rational& a, const Rational& b) { return a < b; });
+    for (const Directed& e : edges) {
+      const int s = e.from < e.to ? 1 : -1;
+      change[std::min(e.from, e.to)] += s;
+      change[std::max(e.from, e.to)] -= s;
+    }
+    int coverage = 0;
+    for (const auto& [position, delta] : change) {
+      coverage += delta;
+      if (coverage != 0) {
+        const Directed* culprit = &edges.front();
+        for (const Directed& e : edges)
+          if (std::min(e.from, e.to) <= position && position < std::max(e.from, e.to)) culprit = &e;
+        const Vec3 at = line.second + (position / dot(line.first, line.first)) * line.first;
+        throw MeshError(face_name(solid, culprit->face) +
+                        ": the surface is not closed and consistently oriented: the edge through " + to_text(at) +
+                        " along " + to_text(line.first) + " is not matched by an opposite edge of a neighbouring face");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Solid make_solid(const PartMesh& mesh) {
+  Solid solid;
+  solid.name = mesh.name;
+  solid.source = mesh.source;
+  std::map<Vec3, std::size_t, Vec3Less> index_of;
+  std::vector<std::size_t> merged(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (mesh.vertices[i].size() != 3) throw MeshError("part \"" + mesh.name + "\": vertex without 3 coordinates");
+    const Vec3 p{mesh.vertices[i][0], mesh.vertices[i][1], mesh.vertices[i][2]};
+    const auto [it, added] = index_of.emplace(p, solid.vertices.size());
+    if (added) solid.vertices.push_back(p);
+    merged[i] = it->second;
+  }
+  std::size_t degenerate = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    std::vector<std::size_t> loop;
+    for (const std::size_t v : mesh.faces[f]) {
+      if (v >= merged.size()) throw MeshError(face_name(solid, f) + ": vertex index out of range");
+      if (loop.empty() || loop.back() != merged[v]) loop.push_back(merged[v]);
+    }
+    while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
+    Vec3 normal{Rational(0), Rational(0), Rational(0)};
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      normal = normal + cross(solid.vertices[loop[i]], solid.vertices[loop[(i + 1) % loop.size()]]);
+    if (loop.size() < 3 || is_zero(normal)) {
+      ++degenerate;
+      continue;
+    }
+    SolidFace face;
+    face.normal = primitive(normal);
+    face.offset = dot(face.normal, solid.vertices[loop[0]]);
+    for (const std::size_t v : loop)
+      if (dot(face.normal, solid.vertices[v]) != face.offset)
+        throw MeshError(face_name(solid, f) + ": not planar (vertex " + to_text(solid.vertices[v]) +
+                        " is off the plane of the others)");
+    face.drop_axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (face.normal[k].abs() > face.normal[face.drop_axis].abs()) face.drop_axis = k;
+    face.loop = std::move(loop);
+    solid.faces.push_back(std::move(face));
+  }
+  if (solid.faces.empty()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
+  if (degenerate > 0)
+    solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(degenerate) + " face(s) of zero area");
+  check_closed(solid);
+
+  Rational volume6;
+  for (const SolidFace& face : solid.faces)
+    for (std::size_t i = 1; i + 1 < face.loop.size(); ++i)
+      volume6 += dot(solid.vertices[face.loop[0]],
+                     cross(solid.vertices[face.loop[i]], solid.vertices[face.loop[i + 1]]));
+  if (volume6.is_zero()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): encloses no volume");
+  if (volume6.sign() < 0) {
+    for (SolidFace& face : solid.faces) {
+      std::reverse(face.loop.begin(), face.loop.end());
+      face.normal = -face.normal;
+      face.offset = -face.offset;
+    }
+    solid.notes.push_back("part \"" + mesh.name + "\": faces were oriented inward; flipped all of them");
+  }
+
+  std::map<std::array<std::size_t, 2>, bool> edges;
+  for (SolidFace& face : solid.faces) {
+    face.box_lo = face.box_hi = solid.vertices[face.loop[0]];
+    for (std::size_t i = 0; i < face.loop.size(); ++i) {
+      const Vec3& p = solid.vertices[face.loop[i]];
+      for (int k = 0; k < 3; ++k) {
+        if (p[k] < face.box_lo[k]) face.box_lo[k] = p[k];
+        if (p[k] > face.box_hi[k]) face.box_hi[k] = p[k];
+      }
+      const std::size_t a = face.loop[i], b = face.loop[(i + 1) % face.loop.size()];
+      edges[{std::min(a, b), std::max(a, b)}] = true;
+    }
+  }
+  for (const auto& [edge, unused] : edges) solid.edges.push_back(edge);
+  solid.box_lo = solid.faces[0].box_lo;
+  solid.box_hi = solid.faces[0].box_hi;
+  for (const SolidFace& face : solid.faces)
+    for (int k = 0; k < 3; ++k) {
+      if (face.box_lo[k] < solid.box_lo[k]) solid.box_lo[k] = face.box_lo[k];
+      if (face.box_hi[k] > solid.box_hi[k]) solid.box_hi[k] = face.box_hi[k];
+    }
+  return solid;
+}
+
+bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < f.box_lo[k] || p[k] > f.box_hi[k]) return false;
+  const Point2 q = project(p, f.drop_axis);
+  bool inside = false;
+  for (std::size_t i = 0; i < f.loop.size(); ++i) {
+    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
+    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
+    if (on_segment(q, a, b)) return true;
+    // Half-open rule on v: a vertex on the ray's line is counted once.
+    if ((a.v > q.v) != (b.v > q.v)) {
+      const Rational side = cross2(minus(b, a), minus(q, a));  // > 0: q left of a->b
+      if ((side.sign() > 0) == (b.v > a.v)) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x) {
+  const Point2 q = project(p, f.drop_axis);
+  const Point2 d = project(x, f.drop_axis);
+  bool inside = false;
+  for (std::size_t i = 0; i < f.loop.size(); ++i) {
+    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
+    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
+    const Point2 ab = minus(b, a);
+    if (on_segment(q, a, b)) {
+      // An edge through p: q + e d runs along it unless d leaves its line or
+      // points away from an edge that ends at p.
+      if (!cross2(ab, d).is_zero()) continue;
+      const Rational toward_b = ab.u * d.u + ab.v * d.v;
+      const bool at_a = a.u == q.u && a.v == q.v, at_b = b.u == q.u && b.v == q.v;
+      if ((at_a && toward_b.sign() < 0) || (at_b && toward_b.sign() > 0)) continue;
+      return std::nullopt;
+    }
+    // Crossings of the ray q + t d, t > 0, counted with the half-open rule
+    // on the side of the ray's line.
+    const int side_a = cross2(d, minus(a, q)).sign(), side_b = cross2(d, minus(b, q)).sign();
+    if ((side_a > 0) == (side_b > 0)) continue;
+    const Rational t_num = cross2(minus(a, q), ab), t_den = cross2(d, ab);
+    if (t_num.sign() * t_den.sign() > 0) inside = !inside;
+  }
+  return inside;
+}
+
+Location locate(const Solid& solid, const Vec3& q) {
+  for (const SolidFace& f : solid.faces)
+    if (dot(f.normal, q) == f.offset && face_contains(solid, f, q)) return Location::boundary;
+  // Fixed, unremarkable directions; a ray that grazes an edge or lies in a
+  // face plane is replaced by the next one (finitely many are bad).
+  static const long directions[][3] = {{1, 2, 3},   {7, -3, 5},   {-2, 9, 4},  {11, 5, -13}, {3, -17, 8},
+                                       {-19, 6, 23}, {29, 31, -7}, {5, 37, 41}, {-43, -11, 3}, {53, -29, 61}};
+  for (const auto& dir : directions) {
+    const Vec3 r{Rational(dir[0]), Rational(dir[1]), Rational(dir[2])};
+    bool inside = false, grazes = false;
+    for (const SolidFace& f : solid.faces) {
+      const Rational along = dot(f.normal, r);
+      const Rational gap = f.offset - dot(f.normal, q);
+      if (along.is_zero()) {
+        if (gap.is_zero()) grazes = true;  // the ray lies in the face's plane
+        continue;
+      }
+      const Rational t = gap / along;
+      if (t.sign() <= 0) continue;
+      const Vec3 hit = q + t * r;
+      if (!face_contains(solid, f, hit)) continue;
+      if (on_face_boundary(solid, f, hit)) {  // the ray touches an edge: ambiguous
+        grazes = true;
+        break;
+      }
+      inside = !inside;
+    }
+    if (!grazes) return inside ? Location::inside : Location::outside;
+  }
+  throw std::logic_error("locate: every fixed ray direction grazed the mesh of part \"" + solid.name + "\"");
+}
+
+}  // namespace interlock

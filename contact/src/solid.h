@@ -1,0 +1,60 @@
+// A part's mesh prepared for exact contact analysis (internal).
+//
+// make_solid merges vertices with equal coordinates, drops repeated
+// consecutive vertices and faces of zero area, checks that every face is
+// planar and that the faces form a closed, consistently oriented surface
+// (T-junctions allowed: along every line, the directed edges cancel), and
+// orients the surface outward (positive volume), flipping it if needed.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "exact3.h"
+#include "interlock/contact/mesh.h"
+
+namespace interlock {
+
+struct SolidFace {
+  std::vector<std::size_t> loop;  // vertex indices, counter-clockwise from outside
+  Vec3 normal;                    // outward, primitive integer vector
+  Rational offset;                // normal . x == offset on the face
+  int drop_axis = 2;              // the 2-D view drops this coordinate (largest |normal|)
+  Vec3 box_lo, box_hi;
+};
+
+struct Solid {
+  std::string name;
+  std::string source;
+  std::vector<Vec3> vertices;
+  std::vector<SolidFace> faces;
+  std::vector<std::array<std::size_t, 2>> edges;  // distinct undirected face edges
+  Vec3 box_lo, box_hi;
+  std::vector<std::string> notes;  // repairs made, one line each
+};
+
+// Thrown for meshes that cannot be a solid's boundary; what() names the part.
+class MeshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Solid make_solid(const PartMesh& mesh);
+
+// p (on f's plane) lies in the closed polygon f.
+bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p);
+
+// For p in the closed face f and a direction x in f's plane: whether p + e x
+// lies in f's relative interior for all small e > 0; nullopt when p + e x
+// runs along f's boundary (x is along an edge of f through p).
+std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x);
+
+enum class Location { inside, outside, boundary };
+// Exact point location by ray parity (rays that graze edges are replaced).
+Location locate(const Solid& solid, const Vec3& q);
+
+}  // namespace interlock

@@ -1,0 +1,70 @@
+// Small exact meshes for the tests: boxes and voxel parts.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "interlock/contact/mesh.h"
+#include "interlock/contact/voxel_grid.h"
+
+namespace interlock::test {
+
+inline Vector point3(const Rational& x, const Rational& y, const Rational& z) { return {x, y, z}; }
+
+// The box [lo, hi] as six outward quads.
+inline PartMesh box_mesh(const std::string& name, const std::array<Rational, 3>& lo, const std::array<Rational, 3>& hi) {
+  PartMesh m;
+  m.name = name;
+  m.source = "test box " + name;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(point3(i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]));
+  m.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  return m;
+}
+
+// Part `id` (1-based cell value) of a voxel grid as the unit squares of its
+// cubes' faces that do not face another cube of the same part.
+inline PartMesh voxel_part_mesh(const VoxelGrid& grid, std::size_t id) {
+  PartMesh m;
+  m.name = grid.ids[id - 1];
+  m.source = "voxel part " + m.name;
+  const auto owner = [&](long x, long y, long z) -> std::size_t {
+    if (x < 0 || y < 0 || z < 0 || x >= static_cast<long>(grid.nx) || y >= static_cast<long>(grid.ny) ||
+        z >= static_cast<long>(grid.nz))
+      return 0;
+    return grid.at(x, y, z);
+  };
+  for (long z = 0; z < static_cast<long>(grid.nz); ++z)
+    for (long y = 0; y < static_cast<long>(grid.ny); ++y)
+      for (long x = 0; x < static_cast<long>(grid.nx); ++x) {
+        if (owner(x, y, z) != id) continue;
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side) {
+            long n[3] = {x, y, z};
+            n[axis] += side ? 1 : -1;
+            if (owner(n[0], n[1], n[2]) == id) continue;
+            // The square at coordinate c[axis] = cell + side, counter-clockwise seen from outside.
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            std::array<std::array<long, 3>, 4> corners;
+            const int du[4] = {0, 1, 1, 0}, dv[4] = {0, 0, 1, 1};
+            for (int k = 0; k < 4; ++k) {
+              std::array<long, 3> c = {x, y, z};
+              c[axis] += side;
+              c[u] += du[k];
+              c[v] += dv[k];
+              corners[k] = c;
+            }
+            if (!side) std::swap(corners[1], corners[3]);
+            std::vector<std::size_t> face;
+            for (const auto& c : corners) {
+              face.push_back(m.vertices.size());
+              m.vertices.push_back(point3(Rational(c[0]), Rational(c[1]), Rational(c[2])));
+            }
+            m.faces.push_back(face);
+          }
+      }
+  return m;
+}
+
+}  // namespace interlock::test
