@@ -4,6 +4,16 @@ add_library(interlock_app
   src/exact_json.cpp
   src/input_files.cpp
   src/puz_reader.cpp
+  src/mesh_readers.cpp
+  src/off_reader.cpp
+  src/obj_reader.cpp
+  src/stl_reader.cpp
+  src/ply_reader.cpp
+  src/assembly_loader.cpp
+  src/assembly_input.cpp
+  src/manifest_reader.cpp
+  src/compas_reader.cpp
+  src/polygon_reader.cpp
   src/solve.cpp)
 add_library(interlock::app ALIAS interlock_app)
 target_include_directories(interlock_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

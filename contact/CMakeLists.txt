@@ -1,11 +1,13 @@
 # Voxel puzzles and polyhedral meshes -> exact point-plane and union contact constraints.
 add_library(interlock_contact
+  src/contact_analysis.cpp
   src/voxel_contacts.cpp
   src/solid.cpp
   src/local_cone.cpp
   src/broad_phase.cpp
   src/boundary_intersection.cpp
-  src/polyhedral_contacts.cpp)
+  src/polyhedral_contacts.cpp
+  src/planar_contacts.cpp)
 add_library(interlock::contact ALIAS interlock_contact)
 target_include_directories(interlock_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(interlock_contact PUBLIC interlock::blocking PRIVATE CGAL::CGAL)

@@ -251,7 +251,9 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
   const Reader reader(doc, source);
   const json& root = doc.root;
   reader.check_format(root, kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
-  reader.check_keys(root, "", {"format", "description", "parts", "contacts", "union_contacts"},
+  // "analysis" is what `interlock contacts` reports about how the contacts
+  // were found: information for people, not read.
+  reader.check_keys(root, "", {"format", "description", "parts", "contacts", "union_contacts", "analysis"},
                     "an interlock-contacts/1 file");
   reader.check_description(root);
 

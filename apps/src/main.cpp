@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "interlock/apps/assembly_input.h"
 #include "interlock/apps/input_files.h"
-#include "interlock/apps/puz_reader.h"
 #include "interlock/apps/report.h"
 #include "interlock/apps/solve.h"
 #include "interlock/kernel/parse_number.h"
@@ -21,6 +21,10 @@ namespace {
 constexpr int kExitAnswer = 0;
 constexpr int kExitInternal = 1;
 constexpr int kExitInput = 2;
+
+constexpr const char* kAssemblyHelp =
+    "voxel puzzle (.puz), mesh file or directory (OFF, OBJ, STL, PLY), interlock-assembly/1 manifest, "
+    "COMPAS assembly JSON, or interlock-polygons/1";
 
 std::vector<std::string> split_commas(const std::string& text) {
   std::vector<std::string> out;
@@ -64,20 +68,32 @@ MotionKind parse_motion(const std::string& text) {
 class Progress {
  public:
   explicit Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
-  ~Progress() {
+  ~Progress() { clear(); }
+  void clear() {
     if (shown_) std::fputs("\r\033[K", stderr);
+    shown_ = false;
+  }
+  void contacts(std::size_t done, std::size_t total) {
+    if (!due()) return;
+    std::fprintf(stderr, "\r\033[Kcontacts: %zu of %zu pairs of parts with overlapping boxes", done, total);
   }
   void update(const PartitionStats& s) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200)) return;
-    last_ = now;
-    shown_ = true;
+    if (!due()) return;
     std::fprintf(stderr, "\r\033[Kchart %zu, %zu candidates, %zu LPs, %zu covering sets", s.charts, s.candidates,
                  s.lps, s.covering_sets);
   }
 
  private:
+  // At most five updates a second.
+  bool due() {
+    if (!enabled_) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return false;
+    last_ = now;
+    shown_ = true;
+    return true;
+  }
+
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point last_{};
@@ -99,19 +115,6 @@ struct Arguments {
   std::string fixed;
 };
 
-// The assembly inputs read so far: voxel puzzles (.puz, or DESIA's files
-// without an extension).
-VoxelGrid read_assembly(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = name.find_last_of('.');
-  const std::string extension = dot == std::string::npos ? "" : name.substr(dot);
-  if (extension != ".puz" && !extension.empty())
-    throw InputError(path + ": unsupported assembly format \"" + extension +
-                     "\" (this version reads voxel puzzles, .puz; meshes are not supported yet)");
-  return read_puz_file(path);
-}
-
 // The engine's options from the command line; `assembly` names the parts.
 PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
   PartitionOptions options;
@@ -123,6 +126,26 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   if (!args.fixed.empty()) {
     options.stationary = resolve_parts(assembly, args.fixed, "--fixed");
+    options.groups.push_back(options.stationary);
+  }
+  return options;
+}
+
+// The same for an assembly file, whose own groups and ground come first
+// (--fixed replaces the file's ground).
+PartitionOptions partition_options(const Arguments& args, const AssemblyInput& input) {
+  Assembly names;
+  names.parts = input.parts;
+  PartitionOptions options = partition_options(args, names);
+  for (const std::vector<std::string>& group : input.groups) {
+    std::string list;
+    for (const std::string& name : group) list += (list.empty() ? "" : ",") + name;
+    options.groups.push_back(resolve_parts(names, list, args.file + ": groups"));
+  }
+  if (args.fixed.empty() && !input.fixed.empty()) {
+    std::string list;
+    for (const std::string& name : input.fixed) list += (list.empty() ? "" : ",") + name;
+    options.stationary = resolve_parts(names, list, args.file + ": fixed");
     options.groups.push_back(options.stationary);
   }
   return options;
@@ -186,37 +209,34 @@ int run_cells(const Arguments& args) {
 }
 
 int run_contacts(const Arguments& args) {
-  const VoxelGrid grid = read_assembly(args.file);
-  const VoxelContacts contacts =
-      voxel_contacts(grid, args.bound == "inner" ? ContactBound::inner : ContactBound::outer);
-  if (!args.summary) {
-    std::cout << contacts_json(contacts.assembly, "contacts of " + args.file + " (" + args.bound + " bound)");
+  Progress progress(args.quiet);
+  const AssemblyInput input =
+      open_assembly(args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); });
+  const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
+  const ContactAnalysis contacts = input.analyse(bound);
+  progress.clear();
+  if (args.summary) {
+    std::cout << args.file << ": " << analysis_text(contacts);
+    for (const UnionContactNote& note : contacts.union_notes) std::cout << "  union: " << note.description << "\n";
     return kExitAnswer;
   }
-  const VoxelContactStats& s = contacts.stats;
-  std::cout << args.file << ": " << grid.ids.size() << " parts, " << contacts.assembly.contacts.size()
-            << " point contacts, " << contacts.assembly.union_contacts.size() << " union contacts (" << args.bound
-            << " bound)\n"
-            << "cube pairs of different parts: " << s.face_pairs << " sharing a face, " << s.edge_pairs
-            << " an edge, " << s.vertex_pairs << " a vertex; union contacts dropped as implied: " << s.implied_unions
-            << ", merged: " << s.merged_unions << ", implied by other unions: " << s.dominated_unions << "\n";
-  for (const UnionContactInfo& info : contacts.union_info) std::cout << "  union: " << info.description << "\n";
+  std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)");
   return kExitAnswer;
 }
 
 int run_solve(const Arguments& args) {
-  const VoxelGrid grid = read_assembly(args.file);
-  Assembly names;  // part names only, to resolve --group and --fixed
-  names.parts = grid.ids;
-  PartitionOptions options = partition_options(args, names);
   Progress progress(args.quiet);
+  const AssemblyInput input =
+      open_assembly(args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); });
+  PartitionOptions options = partition_options(args, input);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
-    result = solve_voxels(grid, options);
+    result = solve(input.analyse, options);
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file + ": " + e.what());
   }
+  progress.clear();
   std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
   return kExitAnswer;
 }
@@ -253,13 +273,15 @@ int run(int argc, char** argv) {
   cells_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
 
   CLI::App* contacts_cmd = app.add_subcommand("contacts", "Exact contacts of an assembly, as interlock-contacts/1");
-  contacts_cmd->add_option("ASSEMBLY", args.file, "voxel puzzle (.puz)")->required();
+  contacts_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
   contacts_cmd->add_option("--bound", args.bound, "outer (default) or inner bound for edge contacts under rotation")
       ->check(CLI::IsMember({"outer", "inner"}));
-  contacts_cmd->add_flag("--summary", args.summary, "Counts and the degenerate contacts instead of the file");
+  contacts_cmd->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
+  contacts_cmd->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
+  contacts_cmd->add_flag("--quiet", args.quiet, "No progress display");
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
-  solve_cmd->add_option("ASSEMBLY", args.file, "voxel puzzle (.puz)")->required();
+  solve_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
   solve_cmd->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(motions));
   solve_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
   solve_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");

@@ -1,5 +1,6 @@
 #include "interlock/apps/solve.h"
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -10,15 +11,42 @@ namespace interlock {
 namespace {
 
 // Segment union contacts between different bodies: where the bounds differ.
-std::vector<std::string> segment_contacts(const VoxelContacts& contacts, const PartitionOptions& options) {
+std::vector<std::string> segment_contacts(const ContactAnalysis& contacts, const PartitionOptions& options) {
   const Bodies bodies = glue(contacts.assembly.parts.size(), options.groups);
   std::vector<std::string> out;
-  for (std::size_t u = 0; u < contacts.union_info.size(); ++u) {
+  for (std::size_t u = 0; u < contacts.union_notes.size(); ++u) {
     const UnionContact& c = contacts.assembly.union_contacts[u];
-    if (contacts.union_info[u].from_segment && bodies.body_of_part[c.moving] != bodies.body_of_part[c.fixed])
-      out.push_back(contacts.union_info[u].description);
+    if (contacts.union_notes[u].from_segment && bodies.body_of_part[c.moving] != bodies.body_of_part[c.fixed])
+      out.push_back(contacts.union_notes[u].description);
   }
   return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+nlohmann::json pair_json(const ContactAnalysis& contacts, const PairSummary& s) {
+  return {{"moving", contacts.assembly.parts[s.moving]},
+          {"fixed", contacts.assembly.parts[s.fixed]},
+          {"contacts", s.contacts},
+          {"union_contacts", s.union_contacts},
+          {"planes", s.planes},
+          {"regular_points", s.regular_points},
+          {"regular_segments", s.regular_segments},
+          {"degenerate_points", s.degenerate_points},
+          {"degenerate_segments", s.degenerate_segments}};
+}
+
+nlohmann::json analysis_member(const ContactAnalysis& contacts) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [name, value] : contacts.counts) counts[name] = value;
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const PairSummary& s : contacts.pairs) pairs.push_back(pair_json(contacts, s));
+  nlohmann::json unions = nlohmann::json::array();
+  for (const UnionContactNote& note : contacts.union_notes)
+    unions.push_back({{"from_segment", note.from_segment}, {"description", note.description}});
+  return {{"counts", counts}, {"pairs", pairs}, {"union_contacts", unions}, {"notes", contacts.notes}};
 }
 
 }  // namespace
@@ -34,30 +62,39 @@ const char* to_string(Answer answer) {
   }
 }
 
-SolveResult solve_voxels(const VoxelGrid& grid, const PartitionOptions& options) {
+SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options) {
   SolveResult result;
-  VoxelContacts outer = voxel_contacts(grid, ContactBound::outer);
-  result.contact_stats = outer.stats;
+  auto start = std::chrono::steady_clock::now();
+  ContactAnalysis outer = analyse(ContactBound::outer);
+  result.contact_seconds = seconds_since(start);
   const std::vector<std::string> segments = segment_contacts(outer, options);
   if (options.motion == MotionKind::translation || segments.empty()) {
-    result.bound = "exact";
+    start = std::chrono::steady_clock::now();
     result.partition = partition(outer.assembly, options);
+    result.partition_seconds = seconds_since(start);
+    result.bound = "exact";
     result.answer = result.partition.separable ? Answer::separable : Answer::interlocked;
-    result.assembly = std::move(outer.assembly);
+    result.contacts = std::move(outer);
     return result;
   }
-  VoxelContacts inner = voxel_contacts(grid, ContactBound::inner);
+  start = std::chrono::steady_clock::now();
+  ContactAnalysis inner = analyse(ContactBound::inner);
+  result.contact_seconds += seconds_since(start);
+  start = std::chrono::steady_clock::now();
   PartitionResult inner_result = partition(inner.assembly, options);
+  result.partition_seconds = seconds_since(start);
   if (inner_result.separable) {
     result.answer = Answer::separable;
     result.bound = "inner";
     result.partition = std::move(inner_result);
-    result.assembly = std::move(inner.assembly);
+    result.contacts = std::move(inner);
     return result;
   }
+  start = std::chrono::steady_clock::now();
   result.partition = partition(outer.assembly, options);
+  result.partition_seconds += seconds_since(start);
   result.bound = "outer";
-  result.assembly = std::move(outer.assembly);
+  result.contacts = std::move(outer);
   if (result.partition.separable) {
     result.answer = Answer::undecided;
     result.reasons = segments;
@@ -67,40 +104,69 @@ SolveResult solve_voxels(const VoxelGrid& grid, const PartitionOptions& options)
   return result;
 }
 
-std::string solve_text(const SolveResult& result, MotionKind motion) {
-  const MotionSpace space{3, motion};
+std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
-  out << "contacts: " << result.assembly.parts.size() << " parts, " << result.assembly.contacts.size() << " point contacts, "
-      << result.assembly.union_contacts.size() << " union contacts (" << result.bound << " bound)\n";
+  const Assembly& a = contacts.assembly;
+  out << "contacts: " << a.parts.size() << " parts, " << contacts.pairs.size() << " pairs in contact, "
+      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
+  for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
+  for (const PairSummary& s : contacts.pairs) {
+    out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << s.contacts << " point contacts on "
+        << s.planes << " planes, " << s.union_contacts << " union contacts";
+    if (s.regular_points + s.regular_segments + s.degenerate_points + s.degenerate_segments > 0)
+      out << " (analysed: " << s.regular_points << " regular points, " << s.regular_segments << " regular segments, "
+          << s.degenerate_points << " degenerate points, " << s.degenerate_segments << " degenerate segments)";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string analysis_json(const ContactAnalysis& contacts, const std::string& description) {
+  nlohmann::json out = nlohmann::json::parse(contacts_json(contacts.assembly, description));
+  out["analysis"] = analysis_member(contacts);
+  return out.dump(1) + "\n";
+}
+
+std::string solve_text(const SolveResult& result, MotionKind motion) {
+  const MotionSpace space{result.contacts.assembly.ambient, motion};
+  std::ostringstream out;
+  const Assembly& a = result.contacts.assembly;
+  out << "contacts: " << a.parts.size() << " parts, " << result.contacts.pairs.size() << " pairs in contact, "
+      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
+      << " bound)\n";
+  for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
   if (result.answer == Answer::undecided) {
-    out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the edge contacts, "
+    out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the segment contacts, "
            "separable with the outer bound; the first-order answer depends on these "
-        << result.reasons.size() << " edge contacts:\n";
+        << result.reasons.size() << " segment contacts:\n";
     for (std::size_t i = 0; i < result.reasons.size() && i < 10; ++i) out << "  " << result.reasons[i] << "\n";
     if (result.reasons.size() > 10) out << "  ... and " << result.reasons.size() - 10 << " more (see --json)\n";
     return out.str();
   }
-  out << partition_text(result.assembly, space, result.partition);
+  out << partition_text(a, space, result.partition);
   return out.str();
 }
 
 std::string solve_json(const SolveResult& result, MotionKind motion) {
-  const MotionSpace space{3, motion};
-  nlohmann::json out = nlohmann::json::parse(partition_json(result.assembly, space, result.partition));
+  const MotionSpace space{result.contacts.assembly.ambient, motion};
+  nlohmann::json out = nlohmann::json::parse(partition_json(result.contacts.assembly, space, result.partition));
   out["result"] = to_string(result.answer);
   out["bound"] = result.bound;
   if (result.answer == Answer::undecided) {
     for (const char* key : {"subset", "twist", "description", "separations"}) out.erase(key);
     out["reasons"] = result.reasons;
   }
-  const VoxelContactStats& s = result.contact_stats;
-  out["contacts"] = {{"parts", result.assembly.parts.size()},
-                     {"point_contacts", result.assembly.contacts.size()},
-                     {"union_contacts", result.assembly.union_contacts.size()},
-                     {"face_cube_pairs", s.face_pairs},
-                     {"edge_cube_pairs", s.edge_pairs},
-                     {"vertex_cube_pairs", s.vertex_pairs},
-                     {"implied_unions_dropped", s.implied_unions}};
+  nlohmann::json contacts = {{"parts", result.contacts.assembly.parts.size()},
+                             {"pairs_in_contact", result.contacts.pairs.size()},
+                             {"point_contacts", result.contacts.assembly.contacts.size()},
+                             {"union_contacts", result.contacts.assembly.union_contacts.size()}};
+  for (const auto& [name, value] : result.contacts.counts) contacts[name] = value;
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const PairSummary& s : result.contacts.pairs) pairs.push_back(pair_json(result.contacts, s));
+  contacts["pairs"] = pairs;
+  contacts["notes"] = result.contacts.notes;
+  out["contacts"] = contacts;
+  out["seconds"] = {{"contacts", result.contact_seconds}, {"partition", result.partition_seconds}};
   return out.dump(2) + "\n";
 }
 

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "broad_phase.h"
+#include "plane_view.h"
 
 namespace interlock {
 namespace {
@@ -21,6 +22,18 @@ Rational parameter(const Vec3& a, const Vec3& b, const Vec3& p) {
   return dot(p - a, d) / dot(d, d);
 }
 
+// The boxes of the segments [a, b] and [u, w] meet (comparisons only).
+bool boxes_meet(const Vec3& a, const Vec3& b, const Vec3& u, const Vec3& w) {
+  for (int k = 0; k < 3; ++k) {
+    const Rational& lo1 = a[k] < b[k] ? a[k] : b[k];
+    const Rational& hi1 = a[k] < b[k] ? b[k] : a[k];
+    const Rational& lo2 = u[k] < w[k] ? u[k] : w[k];
+    const Rational& hi2 = u[k] < w[k] ? w[k] : u[k];
+    if (hi1 < lo2 || hi2 < lo1) return false;
+  }
+  return true;
+}
+
 // The edge [a, b] lies in face f's plane: its parts inside the closed face.
 void clip_coplanar(const Solid& solid, const SolidFace& f, const Vec3& a, const Vec3& b, Pieces& out) {
   const Vec3 d = b - a;
@@ -28,21 +41,23 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Vec3& a, const 
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
     const Vec3& u = solid.vertices[f.loop[i]];
     const Vec3& w = solid.vertices[f.loop[(i + 1) % f.loop.size()]];
-    const Vec3 e = w - u;
-    const Vec3 n = cross(d, e);
-    if (is_zero(n)) {
-      if (!is_zero(cross(d, u - a))) continue;  // parallel, not collinear
+    if (!boxes_meet(a, b, u, w)) continue;
+    const Point2 pa = project(a, f.drop_axis), pb = project(b, f.drop_axis);
+    const Point2 pu = project(u, f.drop_axis), pw = project(w, f.drop_axis);
+    const int side_u = turn_sign(pa, pb, pu), side_w = turn_sign(pa, pb, pw);
+    if (side_u == 0 && side_w == 0) {  // collinear: the edge's ends cut [a, b]
       for (const Vec3* end : {&u, &w}) {
         const Rational t = parameter(a, b, *end);
         if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
       }
       continue;
     }
-    // a + t d = u + s e, in the common plane: t = ((u - a) x e) . n / |n|^2.
-    const Rational nn = dot(n, n);
-    const Rational t = dot(cross(u - a, e), n) / nn;
-    const Rational s = dot(cross(u - a, d), n) / nn;
-    if (t.sign() > 0 && t < Rational(1) && s.sign() >= 0 && s <= Rational(1)) cuts.push_back(t);
+    if (side_u * side_w > 0 || turn_sign(pu, pw, pa) * turn_sign(pu, pw, pb) > 0) continue;
+    // The segments cross (or touch) at one point: a + t d on the face edge.
+    const Vec3 e = w - u;
+    const Vec3 n = cross(d, e);
+    const Rational t = dot(cross(u - a, e), n) / dot(n, n);
+    if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
   }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
@@ -104,7 +119,10 @@ BoundaryIntersection boundary_intersection(const Solid& a, const Solid& b) {
     if (lex_less(s[1], s[0])) std::swap(s[0], s[1]);
     std::vector<Rational> cuts{Rational(0), Rational(1)};
     const Vec3 d = s[1] - s[0];
-    for (const Vec3& p : out.points) {
+    // Points inside the segment lie strictly between its ends in
+    // lexicographic order (the order is monotone along a line).
+    for (auto it = pieces.points.upper_bound(s[0]); it != pieces.points.end() && lex_less(*it, s[1]); ++it) {
+      const Vec3& p = *it;
       if (!is_zero(cross(p - s[0], d))) continue;
       const Rational t = parameter(s[0], s[1], p);
       if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);

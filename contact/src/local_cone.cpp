@@ -8,24 +8,38 @@
 namespace interlock {
 namespace {
 
+Rational det3(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
+
 std::size_t rank_of(const std::vector<Vec3>& vectors) {
-  Matrix rows;
-  for (const Vec3& v : vectors) rows.push_back(to_vector(v));
-  return rows.empty() ? 0 : rank(rows);
+  std::size_t first = 0;
+  while (first < vectors.size() && is_zero(vectors[first])) ++first;
+  if (first == vectors.size()) return 0;
+  for (std::size_t j = first + 1; j < vectors.size(); ++j) {
+    const Vec3 c = cross(vectors[first], vectors[j]);
+    if (is_zero(c)) continue;
+    for (std::size_t k = j + 1; k < vectors.size(); ++k)
+      if (!dot(c, vectors[k]).is_zero()) return 3;
+    return 2;
+  }
+  return 1;
 }
 
 // Some x with m . x > 0 for every m, if there is one.
 std::optional<Vec3> interior_direction(const std::vector<Vec3>& inward) {
   if (inward.empty()) return Vec3{Rational(1), Rational(0), Rational(0)};
-  if (inward.size() <= 3 && rank_of(inward) == inward.size()) {
-    // Independent constraints: x = sum c_j m_j with Gram c = 1 gives m_i . x = 1.
-    Matrix gram(inward.size(), Vector(inward.size()));
-    for (std::size_t i = 0; i < inward.size(); ++i)
-      for (std::size_t j = 0; j < inward.size(); ++j) gram[i][j] = dot(inward[i], inward[j]);
-    const std::optional<Vector> c = solve(gram, Vector(inward.size(), Rational(1)));
-    Vec3 x{Rational(0), Rational(0), Rational(0)};
-    for (std::size_t j = 0; j < inward.size(); ++j) x = x + (*c)[j] * inward[j];
-    return x;
+  if (inward.size() == 1) return inward[0];
+  if (inward.size() == 2 && !is_zero(cross(inward[0], inward[1]))) {
+    // x = a m0 + b m1 with m0 . x = m1 . x = g00 g11 - g01^2 > 0.
+    const Rational g00 = dot(inward[0], inward[0]), g01 = dot(inward[0], inward[1]), g11 = dot(inward[1], inward[1]);
+    return (g11 - g01) * inward[0] + (g00 - g01) * inward[1];
+  }
+  if (inward.size() == 3) {
+    const Rational det = det3(inward[0], inward[1], inward[2]);
+    if (!det.is_zero()) {
+      // m_i . (m_j x m_k) is det for (i, j, k) cyclic and 0 otherwise.
+      const Vec3 x = cross(inward[1], inward[2]) + cross(inward[2], inward[0]) + cross(inward[0], inward[1]);
+      return det.sign() > 0 ? x : -x;
+    }
   }
   std::vector<Halfspace> rows;
   for (const Vec3& m : inward) rows.push_back({{-m[0], -m[1], -m[2]}, Rational(-1)});
@@ -117,6 +131,18 @@ Vec3 plane_key(const Vec3& normal) {
 LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces) {
   std::vector<Vec3> planes;
   for (const std::size_t f : faces) add_unique(planes, plane_key(solid.faces[f].normal));
+  // Faces of one plane and orientation: p is inside their union (on its rim
+  // a face of another plane would pass through p: the surface is closed),
+  // so the cone is a halfspace; no cells or winding numbers needed.
+  if (planes.size() == 1 && std::all_of(faces.begin(), faces.end(), [&](std::size_t f) {
+        return solid.faces[f].normal == solid.faces[faces[0]].normal;
+      })) {
+    const Vec3& outward = solid.faces[faces[0]].normal;
+    LocalCone cone;
+    cone.cells.push_back({{-outward}, generators_of({-outward})});
+    cone.halfspace_normal = outward;
+    return cone;
+  }
   struct Candidate {
     std::vector<Vec3> inward;
     Vec3 direction;

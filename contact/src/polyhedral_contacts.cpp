@@ -107,23 +107,17 @@ class PairAnalysis {
   }
 
   void analyse(const BoundaryIntersection& set) {
-    for (const Vec3& p : set.points) {
-      const LocalConstraint c = constraint_at(p);
-      (c.unions.empty() ? summary_.regular_points : summary_.degenerate_points) += 1;
-      for (const Vec3& n : c.regular) regular_[{n, dot(n, p)}].push_back(p);
-      for (const std::vector<Vec3>& u : c.unions) {
-        PendingUnion pending;
-        for (const Vec3& n : u) pending.alternatives.push_back({{p, n}});
-        pending.note.description = names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
-        unions_.push_back(std::move(pending));
+    std::vector<Vec3> queries = set.points;
+    for (const std::array<Vec3, 2>& s : set.segments) queries.push_back(Rational(1, 2) * (s[0] + s[1]));
+    const std::vector<std::vector<std::size_t>> faces_a = faces_containing(a_, queries);
+    const std::vector<std::vector<std::size_t>> faces_b = faces_containing(b_, queries);
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      const LocalConstraint c = constraint_at(queries[q], faces_a[q], faces_b[q]);
+      if (q < set.points.size()) {
+        add_point(queries[q], c);
+      } else {
+        add_segment(set.segments[q - set.points.size()], c);
       }
-    }
-    for (const std::array<Vec3, 2>& s : set.segments) {
-      const LocalConstraint c = constraint_at((Rational(1, 2)) * (s[0] + s[1]));
-      (c.unions.empty() ? summary_.regular_segments : summary_.degenerate_segments) += 1;
-      for (const Vec3& n : c.regular)
-        for (const Vec3& q : s) regular_[{n, dot(n, q)}].push_back(q);
-      for (const std::vector<Vec3>& u : c.unions) add_segment_union(s, u);
     }
   }
 
@@ -196,24 +190,48 @@ class PairAnalysis {
  private:
   std::string names() const { return "\"" + a_.name + "\" / \"" + b_.name + "\""; }
 
-  std::vector<std::size_t> faces_containing(const Solid& solid, const Vec3& p) const {
-    std::vector<std::size_t> out;
-    for (std::size_t f = 0; f < solid.faces.size(); ++f)
-      if (dot(solid.faces[f].normal, p) == solid.faces[f].offset && face_contains(solid, solid.faces[f], p))
-        out.push_back(f);
+  // For each query point, the faces of `solid` that contain it.
+  static std::vector<std::vector<std::size_t>> faces_containing(const Solid& solid, const std::vector<Vec3>& queries) {
+    std::vector<OuterBox> point_boxes, face_boxes;
+    for (const Vec3& q : queries) point_boxes.push_back(outer_box(q, q));
+    for (const SolidFace& f : solid.faces) face_boxes.push_back(outer_box(f.box_lo, f.box_hi));
+    std::vector<std::vector<std::size_t>> out(queries.size());
+    for (const auto& [q, f] : overlapping_pairs(point_boxes, face_boxes)) {
+      const SolidFace& face = solid.faces[f];
+      if (dot(face.normal, queries[q]) == face.offset && face_contains(solid, face, queries[q])) out[q].push_back(f);
+    }
     return out;
   }
 
-  LocalConstraint constraint_at(const Vec3& p) const {
+  LocalConstraint constraint_at(const Vec3& p, const std::vector<std::size_t>& faces_a,
+                                const std::vector<std::size_t>& faces_b) const {
     try {
-      const LocalCone moving = local_cone(a_, p, faces_containing(a_, p));
-      const LocalCone fixed = local_cone(b_, p, faces_containing(b_, p));
+      const LocalCone moving = local_cone(a_, p, faces_a);
+      const LocalCone fixed = local_cone(b_, p, faces_b);
       LocalConstraint c = local_constraint(moving, fixed);
       if (c.overlap) throw ContactError(overlap_message(p, *c.overlap));
       return c;
     } catch (const MeshError& e) {
       throw ContactError(e.what());
     }
+  }
+
+  void add_point(const Vec3& p, const LocalConstraint& c) {
+    (c.unions.empty() ? summary_.regular_points : summary_.degenerate_points) += 1;
+    for (const Vec3& n : c.regular) regular_[{n, dot(n, p)}].push_back(p);
+    for (const std::vector<Vec3>& u : c.unions) {
+      PendingUnion pending;
+      for (const Vec3& n : u) pending.alternatives.push_back({{p, n}});
+      pending.note.description = names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
+      unions_.push_back(std::move(pending));
+    }
+  }
+
+  void add_segment(const std::array<Vec3, 2>& s, const LocalConstraint& c) {
+    (c.unions.empty() ? summary_.regular_segments : summary_.degenerate_segments) += 1;
+    for (const Vec3& n : c.regular)
+      for (const Vec3& q : s) regular_[{n, dot(n, q)}].push_back(q);
+    for (const std::vector<Vec3>& u : c.unions) add_segment_union(s, u);
   }
 
   // A point inside both parts near p, along the common interior direction d.

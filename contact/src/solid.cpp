@@ -1,26 +1,18 @@
 #include "solid.h"
 
+#include "plane_view.h"
+
 #include <algorithm>
 #include <map>
 
 namespace interlock {
 namespace {
 
-struct Point2 {
-  Rational u, v;
-};
+bool between(const Rational& x, const Rational& a, const Rational& b) { return a <= b ? a <= x && x <= b : b <= x && x <= a; }
 
-Point2 project(const Vec3& p, int drop_axis) { return {p[(drop_axis + 1) % 3], p[(drop_axis + 2) % 3]}; }
-
-Rational cross2(const Point2& a, const Point2& b) { return a.u * b.v - a.v * b.u; }
-Point2 minus(const Point2& a, const Point2& b) { return {a.u - b.u, a.v - b.v}; }
-
-// p on the closed segment [a, b] (2-D).
+// p on the closed segment [a, b] (2-D): in its box and on its line.
 bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const Point2 ab = minus(b, a), ap = minus(p, a);
-  if (!cross2(ab, ap).is_zero()) return false;
-  const Rational along = ab.u * ap.u + ab.v * ap.v;
-  return along.sign() >= 0 && along <= ab.u * ab.u + ab.v * ab.v;
+  return between(p.u, a.u, b.u) && between(p.v, a.v, b.v) && turn_sign(a, b, p) == 0;
 }
 
 bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
@@ -189,8 +181,8 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
     if (on_segment(q, a, b)) return true;
     // Half-open rule on v: a vertex on the ray's line is counted once.
     if ((a.v > q.v) != (b.v > q.v)) {
-      const Rational side = cross2(minus(b, a), minus(q, a));  // > 0: q left of a->b
-      if ((side.sign() > 0) == (b.v > a.v)) inside = !inside;
+      const int side = turn_sign(a, b, q);  // > 0: q left of a->b
+      if ((side > 0) == (b.v > a.v)) inside = !inside;
     }
   }
   return inside;
@@ -198,27 +190,32 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
 
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x) {
   const Point2 q = project(p, f.drop_axis);
-  const Point2 d = project(x, f.drop_axis);
+  const Vec3 ahead_point = p + x;  // q + d in the 2-D view
+  const Point2 ahead = project(ahead_point, f.drop_axis);
   bool inside = false;
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
     const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
     const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
-    const Point2 ab = minus(b, a);
     if (on_segment(q, a, b)) {
       // An edge through p: q + e d runs along it unless d leaves its line or
       // points away from an edge that ends at p.
-      if (!cross2(ab, d).is_zero()) continue;
-      const Rational toward_b = ab.u * d.u + ab.v * d.v;
+      if (turn_sign(a, b, ahead) != 0) continue;
       const bool at_a = a.u == q.u && a.v == q.v, at_b = b.u == q.u && b.v == q.v;
-      if ((at_a && toward_b.sign() < 0) || (at_b && toward_b.sign() > 0)) continue;
+      if (at_a || at_b) {
+        // d points along the edge's line: into the edge iff toward its other end.
+        const Point2& other = at_a ? b : a;
+        const Rational toward = (other.u - q.u) * (ahead.u - q.u) + (other.v - q.v) * (ahead.v - q.v);
+        if (toward.sign() < 0) continue;
+      }
       return std::nullopt;
     }
     // Crossings of the ray q + t d, t > 0, counted with the half-open rule
     // on the side of the ray's line.
-    const int side_a = cross2(d, minus(a, q)).sign(), side_b = cross2(d, minus(b, q)).sign();
+    const int side_a = turn_sign(q, ahead, a), side_b = turn_sign(q, ahead, b);
     if ((side_a > 0) == (side_b > 0)) continue;
-    const Rational t_num = cross2(minus(a, q), ab), t_den = cross2(d, ab);
-    if (t_num.sign() * t_den.sign() > 0) inside = !inside;
+    // q + t d meets the edge's line at t = ((a - q) x (b - a)) / (d x (b - a)),
+    // and d x (b - a) has the sign of side_b - side_a (q + d against a, b).
+    if (turn_sign(q, a, b) * (side_b - side_a) > 0) inside = !inside;
   }
   return inside;
 }

@@ -169,8 +169,6 @@ void check_grid(const VoxelGrid& grid) {
 
 }  // namespace
 
-const char* to_string(ContactBound bound) { return bound == ContactBound::outer ? "outer" : "inner"; }
-
 VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
   check_grid(grid);
   VoxelContacts out;
@@ -374,6 +372,25 @@ Assembly voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<s
     for (UnionContactInfo& info : result.union_info) notes->push_back(std::move(info.description));
   }
   return std::move(result.assembly);
+}
+
+ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound) {
+  VoxelContacts contacts = voxel_contacts(grid, bound);
+  ContactAnalysis out;
+  out.pairs = pair_summaries(contacts.assembly);
+  for (const UnionContactInfo& info : contacts.union_info) out.union_notes.push_back({info.from_segment, info.description});
+  const VoxelContactStats& s = contacts.stats;
+  out.counts = {{"parts", grid.ids.size()},
+                {"point_contacts", contacts.assembly.contacts.size()},
+                {"union_contacts", contacts.assembly.union_contacts.size()},
+                {"face_cube_pairs", s.face_pairs},
+                {"edge_cube_pairs", s.edge_pairs},
+                {"vertex_cube_pairs", s.vertex_pairs},
+                {"implied_unions_dropped", s.implied_unions},
+                {"merged_unions", s.merged_unions},
+                {"dominated_unions_dropped", s.dominated_unions}};
+  out.assembly = std::move(contacts.assembly);
+  return out;
 }
 
 }  // namespace interlock

@@ -7,6 +7,7 @@
 #include "interlock/apps/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
+#include "interlock/contact/voxel_contacts.h"
 
 namespace interlock {
 namespace {
@@ -49,10 +50,10 @@ TEST(VoxelDataSets, WholePuzzlesSeparateBothMotions) {
     for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
       PartitionOptions options;
       options.motion = motion;
-      const SolveResult r = solve_voxels(grid, options);
+      const SolveResult r = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
       ASSERT_EQ(r.answer, Answer::separable);
       const Separation& s = r.partition.separations.front();
-      EXPECT_TRUE(verify_separation(r.assembly, {3, motion}, s.subset, s.twist).valid);
+      EXPECT_TRUE(verify_separation(r.contacts.assembly, {3, motion}, s.subset, s.twist).valid);
     }
   }
 }
@@ -65,12 +66,12 @@ TEST(VoxelDataSets, BunnyWithPartsOneAndTwoFixedIsInterlockedUnderTranslation) {
   options.groups = {{0, 1}};  // ids "1" and "2"
   ASSERT_EQ(grid.ids[0], "1");
   ASSERT_EQ(grid.ids[1], "2");
-  const SolveResult r = solve_voxels(grid, options);
+  const SolveResult r = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
   EXPECT_EQ(r.answer, Answer::interlocked);
   // With only part 1 fixed the key part still moves: the two-handed answer.
   options.groups = {};
   options.stationary = {0};
-  const SolveResult one = solve_voxels(grid, options);
+  const SolveResult one = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
   ASSERT_EQ(one.answer, Answer::separable);
   EXPECT_EQ(one.partition.separations.front().subset.size(), 79u);  // everything but part 1 moves
 }

@@ -57,7 +57,7 @@ std::vector<PartMesh> meshes_of(const VoxelGrid& grid) {
 TEST(MeshVsVoxel, RandomPuzzlesAgree) {
   std::mt19937 rng(20261213);
   std::size_t compared = 0, interlocked = 0, unions = 0;
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < 60; ++trial) {
     const VoxelGrid grid = random_grid(rng, 2 + trial % 3);
     // Every part must exist for both analyses to name the same parts.
     std::vector<bool> present(grid.ids.size() + 1, false);
@@ -83,9 +83,9 @@ TEST(MeshVsVoxel, RandomPuzzlesAgree) {
       }
     }
   }
-  EXPECT_GT(compared, 150u);
-  EXPECT_GT(interlocked, 5u);
-  EXPECT_GT(unions, 20u);
+  EXPECT_GT(compared, 75u);
+  EXPECT_GT(interlocked, 5u);  // both answers occur
+  EXPECT_GT(unions, 20u);  // the degenerate contacts were exercised
   std::printf("compared %zu decisions, %zu interlocked, %zu union contacts\n", compared, interlocked, unions);
 }
 

@@ -68,3 +68,35 @@ inline PartMesh voxel_part_mesh(const VoxelGrid& grid, std::size_t id) {
 }
 
 }  // namespace interlock::test
+
+namespace interlock::test {
+
+// A mesh from integer coordinates and faces (counter-clockwise from outside).
+inline PartMesh mesh_of(const std::string& name, const std::vector<std::array<long, 3>>& points,
+                        const std::vector<std::vector<std::size_t>>& faces) {
+  PartMesh m;
+  m.name = name;
+  m.source = "test mesh " + name;
+  for (const auto& p : points) m.vertices.push_back(point3(Rational(p[0]), Rational(p[1]), Rational(p[2])));
+  m.faces = faces;
+  return m;
+}
+
+// The prism over the triangle (a, b, c) (counter-clockwise in the (u, v)
+// plane) along axis `along` from lo to hi; u, v are the other two axes in
+// cyclic order.
+inline PartMesh triangular_prism(const std::string& name, int along, long lo, long hi,
+                                 const std::array<std::array<long, 2>, 3>& triangle) {
+  std::vector<std::array<long, 3>> points;
+  for (const long t : {lo, hi})
+    for (const auto& uv : triangle) {
+      std::array<long, 3> p{};
+      p[along] = t;
+      p[(along + 1) % 3] = uv[0];
+      p[(along + 2) % 3] = uv[1];
+      points.push_back(p);
+    }
+  return mesh_of(name, points, {{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}});
+}
+
+}  // namespace interlock::test

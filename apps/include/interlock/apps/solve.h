@@ -1,20 +1,21 @@
-// From an assembly file to the answer: contact analysis, then partitioning.
+// From an assembly to the answer: contact analysis, then partitioning.
 //
-// Under rigid motion, contacts along a degenerate segment (voxels sharing an
-// edge) have no exact polyhedral form; the engine is run on the inner bound
-// (one separating plane for the whole segment: fewer motions allowed) and,
-// if that is interlocked, on the outer bound (the union at each endpoint:
-// more allowed). Inner separable means separable; outer interlocked means
-// interlocked; otherwise the answer is undecided, with the responsible
-// contacts named. Translation needs no bounds: the velocity is the same at
-// every point of a segment.
+// Under rigid motion, union contacts along a degenerate segment (e.g. parts
+// sharing only an edge) have no exact polyhedral form; the engine is run on
+// the inner bound (one separating plane for the whole segment: fewer motions
+// allowed) and, if that is interlocked, on the outer bound (the union at each
+// endpoint: more allowed). Inner separable means separable; outer
+// interlocked means interlocked; otherwise the answer is undecided, with the
+// responsible contacts named. Translations need no bounds: the velocity is
+// the same at every point of a segment.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "interlock/blocking/partition.h"
-#include "interlock/contact/voxel_contacts.h"
+#include "interlock/contact/contact_analysis.h"
 
 namespace interlock {
 
@@ -24,16 +25,24 @@ const char* to_string(Answer answer);
 
 struct SolveResult {
   Answer answer = Answer::interlocked;
-  Assembly assembly;         // the contacts the deciding run used
-  PartitionResult partition; // the deciding run (the outer bound's when undecided)
-  std::string bound;         // "exact", "inner" or "outer": which contacts decided
+  ContactAnalysis contacts;   // the contacts the deciding run used
+  PartitionResult partition;  // the deciding run (the outer bound's when undecided)
+  std::string bound;          // "exact", "inner" or "outer": which contacts decided
   std::vector<std::string> reasons;  // undecided: the segment contacts between different bodies
-  VoxelContactStats contact_stats;
+  double contact_seconds = 0;        // time in contact analysis (all runs)
+  double partition_seconds = 0;      // time in the engine (all runs)
 };
 
-SolveResult solve_voxels(const VoxelGrid& grid, const PartitionOptions& options);
+// `analyse(bound)` computes the contacts with the given bound for segment
+// union contacts (called once with outer, and once with inner if needed).
+SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options);
 
 std::string solve_text(const SolveResult& result, MotionKind motion);
 std::string solve_json(const SolveResult& result, MotionKind motion);
+// The contacts file (interlock-contacts/1) with an informational "analysis"
+// member: counts, per-pair summaries, notes and the union contacts' origins.
+std::string analysis_json(const ContactAnalysis& contacts, const std::string& description);
+// The same information for people.
+std::string analysis_text(const ContactAnalysis& contacts);
 
 }  // namespace interlock

@@ -45,4 +45,8 @@ struct ContactAnalysis {
   std::vector<std::string> notes;                           // repairs and assumptions, one line each
 };
 
+// contacts, union_contacts and planes of every pair with constraints (the
+// kind counts are left zero), in the order of first appearance.
+std::vector<PairSummary> pair_summaries(const Assembly& assembly);
+
 }  // namespace interlock

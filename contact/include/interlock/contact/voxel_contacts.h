@@ -143,4 +143,7 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound);
 // UnionContactInfo::description).
 Assembly voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes = nullptr);
 
+// The same as a ContactAnalysis (for `interlock solve` and `contacts`).
+ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound);
+
 }  // namespace interlock

@@ -1,0 +1,93 @@
+// Internals of the mesh readers (interlock/apps/mesh_readers.h): one parse
+// function per format, and the pieces they share (mesh_readers.cpp).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "interlock/contact/mesh.h"
+#include "interlock/kernel/linear_algebra.h"
+#include "interlock/kernel/rational.h"
+
+namespace interlock::mesh_reading {
+
+// The per-format halves of parse_mesh, same contract.
+std::vector<PartMesh> parse_off(const std::string& bytes, const std::string& source, const std::string& stem);
+std::vector<PartMesh> parse_obj(const std::string& bytes, const std::string& source, const std::string& stem);
+std::vector<PartMesh> parse_stl(const std::string& bytes, const std::string& source, const std::string& stem);
+std::vector<PartMesh> parse_ply(const std::string& bytes, const std::string& source, const std::string& stem);
+
+// InputError "SOURCE:LINE: PROBLEM" and "SOURCE: byte OFFSET: PROBLEM".
+[[noreturn]] void fail_at_line(const std::string& source, std::size_t line, const std::string& problem);
+[[noreturn]] void fail_at_byte(const std::string& source, std::size_t offset, const std::string& problem);
+
+// The exact value of a number word at `line`, or the InputError
+// 'malformed number "WORD": WHY'.
+Rational number_at_line(std::string_view word, const std::string& source, std::size_t line);
+
+// A word of decimal digits as an integer; values beyond 2^64 - 1 saturate
+// there (they are out of every range anyway). nullopt if not all digits.
+std::optional<std::uint64_t> parse_digits(std::string_view word);
+
+// Blank characters inside a line.
+bool is_blank(char c);
+std::vector<std::string_view> split_words(std::string_view line);
+// ASCII case-insensitive equality (STL keywords).
+bool equals_ignoring_case(std::string_view a, std::string_view b);
+
+// The lines of a text, without their "\n" or "\r\n"; a UTF-8 byte order mark
+// at the start is skipped. A final line terminator does not start a line.
+class TextLines {
+ public:
+  explicit TextLines(std::string_view text);
+  // The next line; false after the last.
+  bool next(std::string_view& line);
+  // The number (from 1) of the line last returned; at the end, of the last
+  // line (at least 1, also for an empty text).
+  std::size_t number() const { return number_ == 0 ? 1 : number_; }
+  // The offset just after the last line returned and its terminator.
+  std::size_t offset() const { return pos_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t number_ = 0;
+};
+
+// The words of a text across lines, each with its line number.
+class TextWords {
+ public:
+  explicit TextWords(TextLines lines) : lines_(lines) {}
+  // The next word; false at the end of the text.
+  bool next(std::string_view& word);
+  // The line of the word last returned (at the end, the last line).
+  std::size_t line() const { return lines_.number(); }
+  // Drops the remaining words of the current line.
+  void skip_rest_of_line() { words_.clear(); }
+
+ private:
+  TextLines lines_;
+  std::vector<std::string_view> words_;
+  std::size_t next_word_ = 0;
+};
+
+// Builds parts from faces over one shared vertex list: each part keeps only
+// the vertices its faces use, renumbered in first-use order.
+class PartCompactor {
+ public:
+  explicit PartCompactor(const std::vector<Vector>& vertices)
+      : vertices_(vertices), new_index_(vertices.size(), kUnused) {}
+  // `faces` index `vertices`; they are renumbered in place.
+  PartMesh part(std::string name, std::string source, std::vector<std::vector<std::size_t>> faces);
+
+ private:
+  static constexpr std::size_t kUnused = static_cast<std::size_t>(-1);
+  const std::vector<Vector>& vertices_;
+  std::vector<std::size_t> new_index_;  // kUnused except during part()
+};
+
+}  // namespace interlock::mesh_reading
