@@ -7,7 +7,9 @@ add_library(interlock_contact
   src/broad_phase.cpp
   src/boundary_intersection.cpp
   src/polyhedral_contacts.cpp
-  src/planar_contacts.cpp)
+  src/planar_contacts.cpp
+  src/triangulate.cpp
+  src/tolerance.cpp)
 add_library(interlock::contact ALIAS interlock_contact)
 target_include_directories(interlock_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(interlock_contact PUBLIC interlock::blocking PRIVATE CGAL::CGAL)

@@ -22,18 +22,27 @@ void fail_at_byte(const std::string& source, std::size_t offset, const std::stri
   throw InputError(printable(source, 1000) + ": byte " + std::to_string(offset) + ": " + problem);
 }
 
+namespace {
+
+// "nan", "-inf", "Infinity": what some writers print for non-finite values.
+bool spells_non_finite(std::string_view word) {
+  if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.remove_prefix(1);
+  return equals_ignoring_case(word, "nan") || equals_ignoring_case(word, "inf") ||
+         equals_ignoring_case(word, "infinity");
+}
+
+}  // namespace
+
 Rational number_at_line(std::string_view word, const std::string& source, std::size_t line) {
   try {
     return parse_number(word);
   } catch (const NumberSyntaxError& error) {
-    // parse_number says 'malformed number "WORD": WHY' with WORD unbounded;
-    // keep only WHY and quote the word shortened and escaped.
+    // parse_number says 'malformed number "WORD": WHY' with WORD as is; keep
+    // WHY and quote the word shortened and escaped, for one bounded line.
     const std::string what = error.what();
     const std::string prefix = "malformed number \"" + std::string(word) + "\": ";
     std::string why = what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
-    std::string bare(word.substr(word.empty() || (word[0] != '+' && word[0] != '-') ? 0 : 1));
-    std::transform(bare.begin(), bare.end(), bare.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (bare == "nan" || bare == "inf" || bare == "infinity") why = "not a finite number";
+    if (spells_non_finite(word)) why = "not a finite number";
     fail_at_line(source, line, "malformed number " + in_quotes(word, 60) + ": " + printable(why, 100));
   }
 }

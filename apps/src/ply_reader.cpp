@@ -282,19 +282,15 @@ class BinaryData {
   void at(const Instance& instance) { instance_ = instance; }
 
   Rational coordinate(PlyType type) {
-    const std::size_t start = offset_;
     if (is_integer(type)) return Rational(static_cast<long>(integer(type)));
     const double value = real(type);
-    if (!std::isfinite(value))
-      fail_at_byte(source_, start, instance_.describe() + "coordinate is " + (std::isnan(value) ? "nan" : "infinite"));
+    if (!std::isfinite(value)) fail(std::string("coordinate is ") + (std::isnan(value) ? "nan" : "infinite"));
     return Rational::from_double(value);
   }
 
   std::uint64_t natural(PlyType type, const char* what) {
-    const std::size_t start = offset_;
     const std::int64_t value = integer(type);
-    if (value < 0)
-      fail_at_byte(source_, start, instance_.describe() + "negative " + what + " " + std::to_string(value));
+    if (value < 0) fail(std::string("negative ") + what + " " + std::to_string(value));
     return static_cast<std::uint64_t>(value);
   }
 
@@ -303,10 +299,9 @@ class BinaryData {
       take(size_of(property.type));
       return;
     }
-    const std::uint64_t length = natural(*property.length_type, "list length");
-    const std::size_t item = size_of(property.type);
-    if (length > (bytes_.size() - offset_) / item) truncated();
-    take(static_cast<std::size_t>(length) * item);
+    // At most 2^32 - 1 items of at most 8 bytes: the product does not overflow.
+    const std::uint64_t size = natural(*property.length_type, "list length") * size_of(property.type);
+    take(size > bytes_.size() ? bytes_.size() + 1 : static_cast<std::size_t>(size));
   }
 
   void check_end() const {
@@ -315,8 +310,9 @@ class BinaryData {
                    std::to_string(bytes_.size() - offset_) + " bytes after the last element the header declares");
   }
 
+  // A problem with the value read last (or tried to read), at its offset.
   [[noreturn]] void fail(const std::string& problem) const {
-    fail_at_byte(source_, offset_, instance_.describe() + problem);
+    fail_at_byte(source_, value_start_, instance_.describe() + problem);
   }
 
  private:
@@ -327,10 +323,10 @@ class BinaryData {
 
   // The next `size` bytes, their offset.
   std::size_t take(std::size_t size) {
+    value_start_ = offset_;
     if (size > bytes_.size() - offset_) truncated();
-    const std::size_t start = offset_;
     offset_ += size;
-    return start;
+    return value_start_;
   }
 
   // The unsigned value of the next `size` bytes in the file's byte order.
@@ -373,6 +369,7 @@ class BinaryData {
 
   const std::string& bytes_;
   std::size_t offset_;
+  std::size_t value_start_ = 0;
   bool big_endian_;
   const std::string& source_;
   Instance instance_;

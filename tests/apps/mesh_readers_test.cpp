@@ -181,7 +181,13 @@ TEST(MeshReaderOff, Errors) {
   EXPECT_EQ(off("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "in.off:6: the file ends after 1 of the 2 faces");
   EXPECT_EQ(off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n"),
             "in.off:7: unexpected data after the last of the 1 faces the counts declare: \"3\"");
-  // Absurd counts fail at the end of the data, without allocating for them.
+  // Quoted text is escaped and shortened: one bounded line.
+  EXPECT_EQ(off("OFF\n3 1 0\n0 0 0\n1\x01 0 0\n"),
+            "in.off:4: malformed number \"1\\u0001\": unexpected character '\\u0001'");
+  const std::string long_word = "1" + std::string(500, '9') + "x";
+  EXPECT_EQ(off("OFF\n3 1 0\n0 0 0\n" + long_word + " 0 0\n"),
+            "in.off:4: malformed number \"" + long_word.substr(0, 60) + "...\": unexpected character 'x'");
+  // Counts beyond what the file can hold fail before anything is allocated for them.
   EXPECT_EQ(off("OFF\n999999999999999999999 1 0\n0 0 0\n"),
             "in.off:2: vertex count \"999999999999999999999\" is more than a file of 36 bytes can hold");
   EXPECT_EQ(off("OFF\n3 1000000 0\n0 0 0\n"),
@@ -549,6 +555,10 @@ TEST(MeshReaderPly, Errors) {
                                                        std::to_string(good.data.size() + 1) + " bytes)");
   EXPECT_EQ(ply(good.data + std::string(4, '\0') + "xy"), "in.ply: byte " + std::to_string(good.data.size() + 4) +
                                                               ": 2 bytes after the last element the header declares");
+  Bytes beyond = good;
+  beyond.i32(3);
+  EXPECT_EQ(ply(beyond.data), "in.ply: byte " + std::to_string(good.data.size()) +
+                                  ": face 0: vertex index 3 out of range (3 vertices, indices from 0)");
   Bytes negative = good;
   negative.i32(-2);
   EXPECT_EQ(ply(negative.data),

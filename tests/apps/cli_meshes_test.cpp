@@ -1,0 +1,108 @@
+// End-to-end on assemblies of meshes and polygons: the bundled examples'
+// answers (known by reasoning), the contacts file round trip, and errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const std::string command = std::string(INTERLOCK_CLI) + " " + arguments + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+std::string example(const std::string& name) { return std::string(INTERLOCK_SOURCE_DIR) + "/examples/" + name; }
+
+nlohmann::json solve_json(const std::string& input, const std::string& motion) {
+  const CliRun r = run_cli("solve " + input + " --json --motion " + motion);
+  EXPECT_EQ(r.status, 0) << r.out;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(CliMeshes, ExamplesGiveTheirKnownAnswers) {
+  struct Case {
+    const char* file;
+    const char* translation;
+    const char* rigid;
+  };
+  for (const Case& c : {Case{"meshes/stack/assembly.json", "separable", "separable"},
+                        Case{"meshes/dovetail/assembly.json", "separable", "separable"},
+                        Case{"meshes/peg_in_hole/peg_in_hole.obj", "separable", "separable"},
+                        Case{"polygons/pinwheel.json", "interlocked", "separable"}}) {
+    SCOPED_TRACE(c.file);
+    EXPECT_EQ(solve_json(example(c.file), "translation")["result"], c.translation);
+    EXPECT_EQ(solve_json(example(c.file), "rigid")["result"], c.rigid);
+  }
+  // The dovetail's tail slides out only along its axis; the pinwheel's
+  // square turns counter-clockwise about the origin.
+  const nlohmann::json dovetail = solve_json(example("meshes/dovetail/assembly.json"), "translation");
+  EXPECT_EQ(dovetail["subset"], nlohmann::json::array({"tail"}));
+  EXPECT_EQ(dovetail["twist"][0], "0");
+  EXPECT_EQ(dovetail["twist"][1], "0");
+  const nlohmann::json pinwheel = solve_json(example("polygons/pinwheel.json"), "rigid");
+  EXPECT_EQ(pinwheel["subset"], nlohmann::json::array({"A"}));
+  EXPECT_EQ(pinwheel["twist"], nlohmann::json::array({"0", "0", "1"}));
+}
+
+TEST(CliMeshes, ContactsFileFeedsPartition) {
+  const CliRun contacts = run_cli("contacts " + example("meshes/dovetail/assembly.json") + " --quiet");
+  ASSERT_EQ(contacts.status, 0) << contacts.out;
+  const nlohmann::json file = nlohmann::json::parse(contacts.out);
+  EXPECT_EQ(file["format"], "interlock-contacts/1");
+  ASSERT_EQ(file["analysis"]["pairs"].size(), 1u);
+  EXPECT_EQ(file["analysis"]["pairs"][0]["moving"], "socket");
+  const std::string path = ::testing::TempDir() + "dovetail_contacts.json";
+  std::ofstream(path) << contacts.out;
+  const CliRun partition = run_cli("partition " + path + " --json");
+  ASSERT_EQ(partition.status, 0) << partition.out;
+  EXPECT_EQ(nlohmann::json::parse(partition.out)["result"], "separable");
+  const CliRun summary = run_cli("contacts " + example("meshes/dovetail/assembly.json") + " --summary");
+  ASSERT_EQ(summary.status, 0) << summary.out;
+  EXPECT_NE(summary.out.find("socket / tail"), std::string::npos) << summary.out;
+}
+
+TEST(CliMeshes, OverlappingPartsAreAnInputError) {
+  const std::string dir = ::testing::TempDir() + "overlapping_boxes";
+  std::filesystem::create_directories(dir);
+  const char* cube = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+                     "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  std::ofstream(dir + "/a.off") << cube;
+  std::ofstream(dir + "/b.off") << "OFF\n8 6 0\n0.5 0.5 0.5\n1.5 0.5 0.5\n0.5 1.5 0.5\n1.5 1.5 0.5\n0.5 0.5 1.5\n"
+                                   "1.5 0.5 1.5\n0.5 1.5 1.5\n1.5 1.5 1.5\n"
+                                   "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  const CliRun r = run_cli("solve " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("\"a\" / \"b\" overlap"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("inside both"), std::string::npos) << r.out;
+}
+
+TEST(CliMeshes, OpenMeshIsAnInputError) {
+  const std::string dir = ::testing::TempDir() + "open_box";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/a.off") << "OFF\n8 5 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+                                   "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n";
+  const CliRun r = run_cli("contacts " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("not closed"), std::string::npos) << r.out;
+}
+
+}  // namespace

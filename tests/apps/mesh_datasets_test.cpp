@@ -1,0 +1,117 @@
+// The data sets' meshes, from the files to the decision (SOURCES.md,
+// tests/data/datasets/README.md): TopoLite's OBJ parts (T-junctions) agree
+// with the same puzzles as voxels, and the known answers come out.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "interlock/apps/assembly_input.h"
+#include "interlock/apps/puz_reader.h"
+#include "interlock/apps/solve.h"
+#include "interlock/blocking/verify.h"
+#include "interlock/contact/voxel_contacts.h"
+
+namespace interlock {
+namespace {
+
+std::string data(const std::string& name) { return std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/" + name; }
+
+std::size_t index_of(const AssemblyInput& input, const std::string& name) {
+  const auto it = std::find(input.parts.begin(), input.parts.end(), name);
+  EXPECT_NE(it, input.parts.end()) << name;
+  return static_cast<std::size_t>(it - input.parts.begin());
+}
+
+// Can part p alone move away from all the others (glued together)?
+bool single_part_moves(const Assembly& assembly, std::size_t p, MotionKind motion) {
+  PartitionOptions options;
+  options.motion = motion;
+  std::vector<std::size_t> rest;
+  for (std::size_t q = 0; q < assembly.parts.size(); ++q)
+    if (q != p) rest.push_back(q);
+  options.groups = {rest};
+  return partition(assembly, options).separable;
+}
+
+TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
+  const AssemblyInput input = open_assembly(data("topolite/cube4x4x4_K9"));
+  ASSERT_EQ(input.parts.size(), 9u);
+  const ContactAnalysis mesh = input.analyse(ContactBound::outer);
+  const ContactAnalysis voxel = voxel_analysis(read_puz_file(data("topolite/Cube_4x4x4_K9.puz")), ContactBound::outer);
+  // The meshes are a rigid image of the voxels: the same numbers of rows.
+  EXPECT_EQ(mesh.assembly.contacts.size(), voxel.assembly.contacts.size());
+  EXPECT_EQ(mesh.assembly.union_contacts.size(), voxel.assembly.union_contacts.size());
+  EXPECT_EQ(mesh.pairs.size(), voxel.pairs.size());
+  std::vector<std::string> movable;
+  for (std::size_t p = 0; p < mesh.assembly.parts.size(); ++p)
+    if (single_part_moves(mesh.assembly, p, MotionKind::translation)) movable.push_back(mesh.assembly.parts[p]);
+  EXPECT_EQ(movable, std::vector<std::string>{"cube4x4x4_K9_part_1"});
+}
+
+TEST(MeshDataSets, BunnyObjParts) {
+  const AssemblyInput input = open_assembly(data("topolite/bunny"));
+  ASSERT_EQ(input.parts.size(), 80u);
+  const ContactAnalysis outer = input.analyse(ContactBound::outer);
+  const ContactAnalysis voxel =
+      voxel_analysis(read_puz_file(data("topolite/bunny_15x14x11_K80.puz")), ContactBound::outer);
+  EXPECT_EQ(outer.assembly.contacts.size(), voxel.assembly.contacts.size());
+  EXPECT_EQ(outer.assembly.union_contacts.size(), voxel.assembly.union_contacts.size());
+
+  // Parts 1 and 2 glued as the ground: interlocked under translation
+  // (TopoLite's expectation, two-handed consequence).
+  PartitionOptions options;
+  options.stationary = {index_of(input, "part_1"), index_of(input, "part_2")};
+  std::sort(options.stationary.begin(), options.stationary.end());
+  options.groups = {options.stationary};
+  const SolveResult glued = solve([&](ContactBound) { return outer; }, options);
+  EXPECT_EQ(glued.answer, Answer::interlocked);
+
+  // Only part 1 fixed: the two-handed answer is "separable": everything
+  // but part 1 translates away from it.
+  options.stationary = {index_of(input, "part_1")};
+  options.groups = {options.stationary};
+  const SolveResult one = solve([&](ContactBound) { return outer; }, options);
+  ASSERT_EQ(one.answer, Answer::separable);
+  const Separation& s = one.partition.separations.front();
+  EXPECT_EQ(s.subset.size(), 79u);
+  EXPECT_TRUE(verify_separation(outer.assembly, {3, MotionKind::translation}, s.subset, s.twist).valid);
+}
+
+TEST(MeshDataSets, CompasBlocksLiftOff) {
+  for (const char* name : {"compas_assembly/stack_assembly.json", "compas_assembly/two-blocks_assembly.json",
+                           "compas_assembly/arch_assembly.json", "compas_assembly/wall.json"}) {
+    SCOPED_TRACE(name);
+    const AssemblyInput input = open_assembly(data(name));
+    const ContactAnalysis contacts = input.analyse(ContactBound::outer);
+    EXPECT_TRUE(contacts.assembly.union_contacts.empty());  // face-face contacts only
+    EXPECT_FALSE(contacts.assembly.contacts.empty());
+    // The highest block (largest contact-free top) moves alone: find the
+    // part that is never the fixed part of a contact with an upward normal.
+    std::vector<bool> supports_something(contacts.assembly.parts.size(), false);
+    for (const Contact& c : contacts.assembly.contacts) {
+      // normal points from fixed into moving; upward means fixed is below.
+      if (c.normal[2].sign() > 0) supports_something[c.fixed] = true;
+      if (c.normal[2].sign() < 0) supports_something[c.moving] = true;
+    }
+    std::size_t lifted = 0;
+    for (std::size_t p = 0; p < contacts.assembly.parts.size(); ++p) {
+      if (supports_something[p]) continue;
+      EXPECT_TRUE(single_part_moves(contacts.assembly, p, MotionKind::translation)) << contacts.assembly.parts[p];
+      ++lifted;
+    }
+    EXPECT_GT(lifted, 0u);
+  }
+}
+
+TEST(MeshDataSets, FloatMeshesAreRefusedInExactMode) {
+  // Ania_200417_multihand has faces that are planar only up to float noise.
+  try {
+    open_assembly(data("topolite/Ania_200417_multihand")).analyse(ContactBound::outer);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not planar"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace interlock
