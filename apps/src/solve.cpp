@@ -107,7 +107,7 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
 std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
   const Assembly& a = contacts.assembly;
-  out << "contacts: " << a.parts.size() << " parts, " << contacts.pairs.size() << " pairs in contact, "
+  out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
   for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
   for (const PairSummary& s : contacts.pairs) {
@@ -131,7 +131,7 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   const MotionSpace space{result.contacts.assembly.ambient, motion};
   std::ostringstream out;
   const Assembly& a = result.contacts.assembly;
-  out << "contacts: " << a.parts.size() << " parts, " << result.contacts.pairs.size() << " pairs in contact, "
+  out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << result.contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
       << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";

@@ -231,10 +231,10 @@ class ToleranceTests {
     return dot(t.normal, s.normal) >= cos_max_angle_ && near_plane(t, s) && near_plane(s, t);
   }
 
-  // For touching t, s (opposite sides): the lowest and highest position of
-  // s's plane along t's normal over their overlap (positive: a gap).
+  // For touching t, s: the lowest and highest position of s's plane along
+  // t's normal over their overlap (positive: a gap).
   std::optional<std::pair<double, double>> touching(const Triangle& t, const Triangle& s) const {
-    if (dot(t.normal, s.normal) > -cos_max_angle_ || !near_plane(t, s) || !near_plane(s, t)) return std::nullopt;
+    if (dot(t.normal, s.normal) > -cos_max_angle_) return std::nullopt;
     // An orthonormal (u, w) in t's plane with u x w = t.normal: t projects counter-clockwise.
     int least = 0;
     for (int k = 1; k < 3; ++k)
@@ -282,6 +282,7 @@ class ToleranceTests {
       lowest = std::min(lowest, height);
       highest = std::max(highest, height);
     }
+    if (lowest < -eps_ || highest > eps_) return std::nullopt;
     return std::make_pair(lowest, highest);
   }
 
@@ -329,6 +330,20 @@ struct ContactPlane {
   std::set<std::size_t> parts;
 };
 
+// A plane has two orientations; the report shows the one whose first nonzero
+// normal entry is positive.
+ContactPlane with_positive_lead(ContactPlane plane) {
+  for (int k = 0; k < 3; ++k)
+    if (!plane.normal[k].is_zero()) {
+      if (plane.normal[k].sign() < 0) {
+        plane.normal = -plane.normal;
+        plane.offset = -plane.offset;
+      }
+      break;
+    }
+  return plane;
+}
+
 // Step 4: one exact plane for a cluster of triangles.
 ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
                            const std::vector<std::size_t>& members, double eps) {
@@ -355,7 +370,7 @@ ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::ve
       plane.normal = first_normal;
       plane.offset = first_offset;
       plane.given = true;
-      return plane;
+      return with_positive_lead(std::move(plane));
     }
   }
 
@@ -389,7 +404,7 @@ ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::ve
   std::frexp(norm(normal) * eps / 64, &exponent);
   const double step = std::ldexp(1.0, exponent - 1);
   plane.offset = Rational::from_double(std::nearbyint(dot(normal, centroid) / step)) * Rational::from_double(step);
-  return plane;
+  return with_positive_lead(std::move(plane));
 }
 
 std::string plane_text(const ContactPlane& plane) {
@@ -408,8 +423,9 @@ std::string plane_text(const ContactPlane& plane) {
   return text + " = " + (offset.is_integer() ? offset.to_string() : number(offset.to_double()) + " (" + offset.to_string() + ")");
 }
 
-// Step 5: the nearest point of the intersection of the planes, exactly.
-Vec3 project_onto(const Vec3& x, const std::vector<const ContactPlane*>& planes, const std::string& where) {
+// Step 5 for one vertex: the nearest point of the intersection of the
+// planes, exactly; nullopt if they have no common point.
+std::optional<Vec3> project_onto(const Vec3& x, const std::vector<const ContactPlane*>& planes) {
   Matrix independent;
   std::vector<const ContactPlane*> chosen;
   for (const ContactPlane* plane : planes) {
@@ -431,11 +447,83 @@ Vec3 project_onto(const Vec3& x, const std::vector<const ContactPlane*>& planes,
   Vec3 moved = x;
   for (std::size_t i = 0; i < chosen.size(); ++i) moved = moved - (*multipliers)[i] * chosen[i]->normal;
   for (const ContactPlane* plane : planes)
-    if (dot(plane->normal, moved) != plane->offset)
-      throw std::invalid_argument(where + " lies on " + std::to_string(planes.size()) +
-                                  " contact planes that have no common point (" + plane_text(*chosen.front()) +
-                                  " and " + plane_text(*plane) + ", ...)");
+    if (dot(plane->normal, moved) != plane->offset) return std::nullopt;
   return moved;
+}
+
+// Step 4's result: the clusters that contain a touching pair.
+struct ContactClusters {
+  std::vector<std::vector<std::size_t>> members;  // numbered by smallest triangle
+  std::vector<std::size_t> of_triangle;           // cluster of each triangle, or kNone
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+};
+
+ContactClusters contact_clusters(UnionFind& joined, const std::vector<bool>& touches) {
+  ContactClusters clusters;
+  clusters.of_triangle.assign(touches.size(), ContactClusters::kNone);
+  std::vector<bool> root_touches(touches.size(), false);
+  for (std::size_t t = 0; t < touches.size(); ++t)
+    if (touches[t]) root_touches[joined.find(t)] = true;
+  std::map<std::size_t, std::size_t> cluster_of_root;
+  for (std::size_t t = 0; t < touches.size(); ++t) {
+    const std::size_t root = joined.find(t);
+    if (!root_touches[root]) continue;
+    const auto [it, added] = cluster_of_root.emplace(root, clusters.members.size());
+    if (added) clusters.members.emplace_back();
+    clusters.members[it->second].push_back(t);
+    clusters.of_triangle[t] = it->second;
+  }
+  return clusters;
+}
+
+struct VertexMoves {
+  std::vector<std::vector<Vec3>> points;  // per part, after the moves
+  std::size_t moved = 0;
+  double largest = 0;
+  std::vector<std::size_t> moved_onto;  // per plane
+  // Vertices whose planes have no common point near them: (part, point, why).
+  std::vector<std::tuple<std::size_t, std::size_t, std::string>> failures;
+};
+
+VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
+                          const ContactClusters& clusters, const std::vector<ContactPlane>& planes, double max_move) {
+  VertexMoves moves;
+  moves.moved_onto.assign(planes.size(), 0);
+  std::vector<std::vector<std::set<std::size_t>>> planes_at(parts.size());
+  for (std::size_t p = 0; p < parts.size(); ++p) planes_at[p].resize(parts[p].points.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    if (clusters.of_triangle[t] != ContactClusters::kNone)
+      for (const std::size_t v : triangles[t].vertices) planes_at[triangles[t].part][v].insert(clusters.of_triangle[t]);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    std::vector<Vec3> points = parts[p].points;
+    for (std::size_t v = 0; v < points.size(); ++v) {
+      if (planes_at[p][v].empty()) continue;
+      std::vector<const ContactPlane*> on;
+      bool already = true;
+      for (const std::size_t id : planes_at[p][v]) {
+        on.push_back(&planes[id]);
+        already = already && dot(planes[id].normal, points[v]) == planes[id].offset;
+      }
+      if (already) continue;
+      const std::optional<Vec3> moved = project_onto(points[v], on);
+      if (!moved) {
+        moves.failures.emplace_back(p, v, "lies on " + std::to_string(on.size()) + " contact planes without a common point");
+        continue;
+      }
+      const double distance = norm(approx(*moved - points[v]));
+      if (distance > max_move) {
+        moves.failures.emplace_back(p, v, "would move by " + number(distance) + " onto the common point of its " +
+                                              std::to_string(on.size()) + " contact planes");
+        continue;
+      }
+      points[v] = *moved;
+      ++moves.moved;
+      moves.largest = std::max(moves.largest, distance);
+      for (const std::size_t id : planes_at[p][v]) ++moves.moved_onto[id];
+    }
+    moves.points.push_back(std::move(points));
+  }
+  return moves;
 }
 
 }  // namespace
@@ -447,6 +535,7 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     throw std::invalid_argument("tolerance: the angle bound must lie strictly between 0 and pi/2 radians");
   if (!(options.max_move_factor >= 1)) throw std::invalid_argument("tolerance: the move factor must be at least 1");
   const double eps = options.distance.to_double();
+  const double cos_max_angle = std::cos(options.max_angle);
   report = ToleranceReport{};
   report.distance = options.distance;
   report.max_angle = options.max_angle;
@@ -483,7 +572,7 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     }
     boxes.push_back(box);
   }
-  UnionFind clusters(triangles.size());
+  UnionFind joined(triangles.size());
   std::vector<bool> touches(triangles.size(), false);
   std::map<FacePair, FacePairGap> face_pairs;
   std::vector<std::pair<FacePair, std::size_t>> face_pair_triangles;  // a triangle of each touching face pair
@@ -492,101 +581,84 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     if (triangles[i].part > triangles[j].part) std::swap(i, j);
     const std::optional<std::pair<double, double>> heights = tests.touching(triangles[i], triangles[j]);
     if (!heights) continue;
-    clusters.join(i, j);
+    joined.join(i, j);
     touches[i] = touches[j] = true;
-    const FacePair key{triangles[i].part, parts[triangles[i].part].faces[triangles[i].face].input_index, triangles[j].part,
-                       parts[triangles[j].part].faces[triangles[j].face].input_index};
+    const FacePair key{triangles[i].part, parts[triangles[i].part].faces[triangles[i].face].input_index,
+                       triangles[j].part, parts[triangles[j].part].faces[triangles[j].face].input_index};
     FacePairGap& gap = face_pairs[key];
     gap.lowest = std::min(gap.lowest, heights->first);
     gap.highest = std::max(gap.highest, heights->second);
     face_pair_triangles.push_back({key, i});
   }
   // Step 4: the same part's nearly coplanar triangles around a vertex join.
-  {
-    std::vector<std::vector<std::vector<std::size_t>>> around(parts.size());
-    for (std::size_t p = 0; p < parts.size(); ++p) around[p].resize(parts[p].points.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-      for (const std::size_t v : triangles[t].vertices) around[triangles[t].part][v].push_back(t);
-    for (const auto& part_around : around)
-      for (const std::vector<std::size_t>& at_vertex : part_around)
-        for (std::size_t a = 0; a < at_vertex.size(); ++a)
-          for (std::size_t b = a + 1; b < at_vertex.size(); ++b)
-            if (tests.nearly_coplanar_same_side(triangles[at_vertex[a]], triangles[at_vertex[b]]))
-              clusters.join(at_vertex[a], at_vertex[b]);
-  }
-  std::vector<bool> root_touches(triangles.size(), false);
+  std::vector<std::vector<std::vector<std::size_t>>> around(parts.size());  // triangles at each point
+  for (std::size_t p = 0; p < parts.size(); ++p) around[p].resize(parts[p].points.size());
   for (std::size_t t = 0; t < triangles.size(); ++t)
-    if (touches[t]) root_touches[clusters.find(t)] = true;
-  std::map<std::size_t, std::size_t> plane_of_root;  // numbered by smallest member
-  std::vector<std::vector<std::size_t>> members;
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const std::size_t root = clusters.find(t);
-    if (!root_touches[root]) continue;
-    const auto [it, added] = plane_of_root.emplace(root, members.size());
-    if (added) members.emplace_back();
-    members[it->second].push_back(t);
-  }
-  std::vector<ContactPlane> planes;
-  for (const std::vector<std::size_t>& cluster : members) planes.push_back(cluster_plane(parts, triangles, cluster, eps));
-  report.contact_planes = planes.size();
-  for (const auto& [key, t] : face_pair_triangles) face_pairs[key].plane = plane_of_root.at(clusters.find(t));
+    for (const std::size_t v : triangles[t].vertices) around[triangles[t].part][v].push_back(t);
+  for (const auto& part_around : around)
+    for (const std::vector<std::size_t>& at_vertex : part_around)
+      for (std::size_t a = 0; a < at_vertex.size(); ++a)
+        for (std::size_t b = a + 1; b < at_vertex.size(); ++b)
+          if (tests.nearly_coplanar_same_side(triangles[at_vertex[a]], triangles[at_vertex[b]]))
+            joined.join(at_vertex[a], at_vertex[b]);
 
-  // Step 5: move every vertex onto the planes of its clusters.
+  // Steps 4 and 5, repeated while a vertex's planes have no common point near
+  // it and two of them face the same way within max_angle there (one surface
+  // bent by more than eps, e.g. a face split in two by rounded vertices):
+  // those clusters become one.
+  ContactClusters clusters;
+  std::vector<ContactPlane> planes;
+  VertexMoves moves;
   const double max_move = options.max_move_factor * eps;
-  std::vector<std::vector<Vec3>> moved_points;
-  std::vector<std::size_t> moved_per_plane(planes.size(), 0);
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    std::vector<std::set<std::size_t>> planes_at(parts[p].points.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      if (triangles[t].part != p) continue;
-      const auto found = plane_of_root.find(clusters.find(t));
-      if (found == plane_of_root.end()) continue;
-      for (const std::size_t v : triangles[t].vertices) planes_at[v].insert(found->second);
+  for (;;) {
+    clusters = contact_clusters(joined, touches);
+    planes.clear();
+    for (const std::vector<std::size_t>& cluster : clusters.members)
+      planes.push_back(cluster_plane(parts, triangles, cluster, eps));
+    moves = move_vertices(parts, triangles, clusters, planes, max_move);
+    if (moves.failures.empty()) break;
+    bool merged = false;
+    for (const auto& [p, v, why] : moves.failures)
+      for (const std::size_t t : around[p][v])
+        for (const std::size_t s : around[p][v]) {
+          const std::size_t ct = clusters.of_triangle[t], cs = clusters.of_triangle[s];
+          if (ct == ContactClusters::kNone || cs == ContactClusters::kNone || ct == cs) continue;
+          if (dot(triangles[t].normal, triangles[s].normal) < cos_max_angle || joined.find(t) == joined.find(s)) continue;
+          joined.join(t, s);
+          merged = true;
+          repairs.push_back(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
+                            point_text(parts[p].approx_points[v]) + " " + why +
+                            "; merged two of them that face the same way");
+        }
+    if (!merged) {
+      const auto& [p, v, why] = moves.failures.front();
+      throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
+                                  point_text(parts[p].approx_points[v]) + " " + why + " (tolerance " + number(eps) +
+                                  ", at most " + number(max_move) + " allowed)");
     }
-    std::vector<Vec3> points = parts[p].points;
-    for (std::size_t v = 0; v < points.size(); ++v) {
-      if (planes_at[v].empty()) continue;
-      std::vector<const ContactPlane*> on;
-      bool already = true;
-      for (const std::size_t id : planes_at[v]) {
-        on.push_back(&planes[id]);
-        already = already && dot(planes[id].normal, points[v]) == planes[id].offset;
-      }
-      if (already) continue;
-      const std::string where = part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
-                                point_text(parts[p].approx_points[v]);
-      const Vec3 moved = project_onto(points[v], on, where);
-      const double distance = norm(approx(moved - points[v]));
-      if (distance > max_move)
-        throw std::invalid_argument(where + " would move by " + number(distance) + ", more than " +
-                                    number(options.max_move_factor) + " times the tolerance " + number(eps) +
-                                    " (its contact planes meet far from it)");
-      points[v] = moved;
-      ++report.moved_vertices;
-      report.largest_move = std::max(report.largest_move, distance);
-      for (const std::size_t id : planes_at[v]) ++moved_per_plane[id];
-    }
-    moved_points.push_back(std::move(points));
   }
+  report.contact_planes = planes.size();
+  report.moved_vertices = moves.moved;
+  report.largest_move = moves.largest;
+  for (const auto& [key, t] : face_pair_triangles) face_pairs[key].plane = clusters.of_triangle[t];
 
   // Step 6: faces that stayed planar as they were, the others as triangles.
   std::vector<PartMesh> output;
   for (std::size_t p = 0; p < parts.size(); ++p) {
+    const std::vector<Vec3>& points = moves.points[p];
     PartMesh mesh;
     mesh.name = input[p].name;
     mesh.source = input[p].source;
-    for (const Vec3& point : moved_points[p]) mesh.vertices.push_back(to_vector(point));
+    for (const Vec3& point : points) mesh.vertices.push_back(to_vector(point));
     for (const PreparedFace& face : parts[p].faces) {
-      if (exactly_planar(moved_points[p], face.loop)) {
+      if (exactly_planar(points, face.loop)) {
         mesh.faces.push_back(face.loop);
         continue;
       }
       if (face.loop.size() > 3) ++report.triangulated_faces;
       for (const std::array<std::size_t, 3>& corners : face.triangles) {
         // A triangle collinear after the moves adds nothing: its edges cancel.
-        if (is_zero(cross(moved_points[p][corners[1]] - moved_points[p][corners[0]],
-                          moved_points[p][corners[2]] - moved_points[p][corners[0]])))
-          continue;
+        if (is_zero(cross(points[corners[1]] - points[corners[0]], points[corners[2]] - points[corners[0]]))) continue;
         mesh.faces.push_back({corners[0], corners[1], corners[2]});
       }
     }
@@ -612,7 +684,7 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     for (const std::size_t p : planes[id].parts) names += std::string(names.empty() ? "" : ", ") + "\"" + input[p].name + "\"";
     report.lines.push_back("plane " + std::to_string(id + 1) + ": " + plane_text(planes[id]) + " (parts " + names + "; " +
                            (planes[id].given ? "the faces were exactly coplanar already"
-                                             : std::to_string(moved_per_plane[id]) + " vertex(es) moved onto it") +
+                                             : std::to_string(moves.moved_onto[id]) + " vertex(es) moved onto it") +
                            ")");
   }
   report.lines.insert(report.lines.end(), repairs.begin(), repairs.end());

@@ -1,0 +1,233 @@
+#include "interlock/contact/tolerance.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "interlock/contact/polyhedral_contacts.h"
+#include "support/meshes.h"
+
+namespace interlock {
+namespace {
+
+using Point = std::array<double, 3>;
+
+// A mesh over double coordinates (taken exactly, as a float file would be).
+PartMesh float_mesh(const std::string& name, const std::vector<Point>& points,
+                    const std::vector<std::vector<std::size_t>>& faces) {
+  PartMesh m;
+  m.name = name;
+  m.source = "test float mesh " + name;
+  for (const Point& p : points)
+    m.vertices.push_back({Rational::from_double(p[0]), Rational::from_double(p[1]), Rational::from_double(p[2])});
+  m.faces = faces;
+  return m;
+}
+
+// The corners of the box [lo, hi], in test::box_mesh's order.
+std::vector<Point> box_corners(const Point& lo, const Point& hi) {
+  std::vector<Point> corners;
+  for (int i = 0; i < 8; ++i) corners.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  return corners;
+}
+const std::vector<std::vector<std::size_t>> kBoxFaces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+
+PartMesh float_box(const std::string& name, const Point& lo, const Point& hi) {
+  return float_mesh(name, box_corners(lo, hi), kBoxFaces);
+}
+
+ToleranceOptions tolerance(double distance) {
+  ToleranceOptions options;
+  options.distance = Rational::from_double(distance);
+  return options;
+}
+
+ContactAnalysis analyse(const std::vector<PartMesh>& parts) { return polyhedral_contacts(parts, {}); }
+
+void expect_four_contacts_along(const ContactAnalysis& c, const Vector& normal) {
+  ASSERT_EQ(c.assembly.contacts.size(), 4u);
+  EXPECT_TRUE(c.assembly.union_contacts.empty());
+  for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, normal);
+}
+
+const Vector kUp{Rational(0), Rational(0), Rational(1)};
+
+TEST(TolerancePlanes, GapOfOneNanometreSnapsToOnePlane) {
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1.000000001}, {1, 1, 2}),
+                                       float_box("bottom", {0, 0, 0}, {1, 1, 1})};
+  EXPECT_TRUE(analyse(parts).assembly.contacts.empty());  // exactly, a gap
+
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  ASSERT_EQ(snapped.size(), 2u);
+  EXPECT_EQ(snapped[0].name, "top");
+  expect_four_contacts_along(analyse(snapped), kUp);
+  EXPECT_EQ(report.contact_planes, 1u);
+  EXPECT_EQ(report.snapped_face_pairs, 1u);
+  EXPECT_EQ(report.triangulated_faces, 0u);  // the sides stay planar: the moves are vertical
+  EXPECT_GT(report.largest_gap, 0.5e-9);
+  EXPECT_LT(report.largest_gap, 2e-9);
+  EXPECT_EQ(report.largest_overlap, 0);
+  EXPECT_LE(report.largest_move, 1e-9);
+  EXPECT_EQ(report.distance, Rational::from_double(1e-6));
+  // The common plane is z = 1 exactly: the nearest coarse dyadic offset.
+  for (const PartMesh& part : snapped)
+    for (const Vector& p : part.vertices) EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
+}
+
+TEST(TolerancePlanes, PenetrationOfOneNanometreSnapsToOnePlane) {
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 0.999999999}, {1, 1, 2}),
+                                       float_box("bottom", {0, 0, 0}, {1, 1, 1})};
+  EXPECT_THROW(analyse(parts), ContactError);  // exactly, the parts overlap
+
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  expect_four_contacts_along(analyse(snapped), kUp);
+  EXPECT_EQ(report.largest_gap, 0);
+  EXPECT_GT(report.largest_overlap, 0.5e-9);
+  EXPECT_LT(report.largest_overlap, 2e-9);
+  EXPECT_EQ(report.moved_vertices, 8u);  // both faces' corners (different parts stay apart)
+  ASSERT_FALSE(report.lines.empty());
+  bool named = false;
+  for (const std::string& line : report.lines) named = named || line.find("\"top\" / \"bottom\"") != std::string::npos;
+  EXPECT_TRUE(named);
+}
+
+TEST(TolerancePlanes, DeepPenetrationStaysAnError) {
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 0.999}, {1, 1, 2}), float_box("bottom", {0, 0, 0}, {1, 1, 1})};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  EXPECT_EQ(report.contact_planes, 0u);
+  EXPECT_EQ(report.moved_vertices, 0u);
+  try {
+    analyse(snapped);
+    FAIL() << "no error";
+  } catch (const ContactError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"top\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"bottom\""), std::string::npos) << e.what();
+  }
+}
+
+// Rotation about x by a, then about z by b.
+Point rotate(const Point& p, double a, double b) {
+  const Point q{p[0], std::cos(a) * p[1] - std::sin(a) * p[2], std::sin(a) * p[1] + std::cos(a) * p[2]};
+  return {std::cos(b) * q[0] - std::sin(b) * q[1], std::sin(b) * q[0] + std::cos(b) * q[1], q[2]};
+}
+
+PartMesh rotated_box(const std::string& name, const Point& lo, const Point& hi, double a, double b) {
+  std::vector<Point> corners = box_corners(lo, hi);
+  for (Point& p : corners) p = rotate(p, a, b);
+  return float_mesh(name, corners, kBoxFaces);
+}
+
+TEST(TolerancePlanes, TiltedContactPlaneSnaps) {
+  const double a = 0.3, b = 0.5;
+  // The top box is smaller, so that the contact is exactly its bottom face.
+  const std::vector<PartMesh> parts = {rotated_box("top", {0.25, 0.25, 1.000000001}, {0.75, 0.75, 1.5}, a, b),
+                                       rotated_box("bottom", {0, 0, 0}, {1, 1, 1}, a, b)};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  const ContactAnalysis c = analyse(snapped);
+  ASSERT_EQ(c.assembly.contacts.size(), 4u);
+  EXPECT_TRUE(c.assembly.union_contacts.empty());
+  const Vector& normal = c.assembly.contacts[0].normal;
+  for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, normal);  // one plane
+  const Point up = rotate({0, 0, 1}, a, b);
+  const Point n{normal[0].to_double(), normal[1].to_double(), normal[2].to_double()};
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  EXPECT_GT((n[0] * up[0] + n[1] * up[1] + n[2] * up[2]) / length, std::cos(1e-6));
+  EXPECT_EQ(report.contact_planes, 1u);
+  EXPECT_GT(report.largest_gap, 0.5e-9);
+  EXPECT_LT(report.largest_gap, 2e-9);
+  EXPECT_LT(report.largest_overlap, 1e-12);
+}
+
+TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
+  std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
+  corners[3][2] = 1e-10;  // a bottom corner: the bottom face and two sides bend
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}), float_mesh("bottom", corners, kBoxFaces)};
+  EXPECT_THROW(analyse(parts), ContactError);  // not planar
+
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  EXPECT_EQ(report.triangulated_faces, 3u);
+  EXPECT_EQ(report.moved_vertices, 0u);  // the top face was exactly in contact already
+  EXPECT_EQ(snapped[1].faces.size(), 9u);
+  expect_four_contacts_along(analyse(snapped), kUp);
+}
+
+TEST(ToleranceFaces, TJunctionOffItsEdgeIsClosed) {
+  // The top face is split at x = 1 by a vertex 1e-12 off the front edge;
+  // the front face does not have that vertex: exactly, the surface has a slit.
+  const std::vector<Point> points = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}, {0, 0, 1},
+                                     {2, 0, 1}, {2, 1, 1}, {0, 1, 1}, {1, 1e-12, 1}, {1, 1, 1}};
+  const PartMesh bottom = float_mesh("bottom", points,
+                                     {{0, 3, 2, 1}, {4, 8, 9, 7}, {8, 5, 6, 9}, {0, 1, 5, 4}, {3, 7, 6, 2},
+                                      {0, 4, 7, 3}, {1, 2, 6, 5}});
+  const PartMesh top = float_box("top", {0, 0, 1}, {2, 1, 2});
+  EXPECT_THROW(analyse({top, bottom}), ContactError);
+
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance({top, bottom}, tolerance(1e-6), report);
+  EXPECT_EQ(report.t_junction_vertices, 2u);  // also the exact one on the back edge
+  const ContactAnalysis c = analyse(snapped);
+  EXPECT_EQ(c.assembly.contacts.size(), 4u);
+}
+
+TEST(ToleranceFaces, ExactInputIsLeftAsItIs) {
+  const std::vector<PartMesh> parts = {test::box_mesh("top", {Rational(0), Rational(0), Rational(1)},
+                                                      {Rational(1), Rational(1), Rational(2)}),
+                                       test::box_mesh("bottom", {Rational(0), Rational(0), Rational(0)},
+                                                      {Rational(1), Rational(1), Rational(1)})};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  EXPECT_EQ(report.contact_planes, 1u);
+  EXPECT_EQ(report.moved_vertices, 0u);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    EXPECT_EQ(snapped[p].vertices, parts[p].vertices);
+    EXPECT_EQ(snapped[p].faces, parts[p].faces);
+  }
+}
+
+TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
+  // A wedge (apex angle about 0.1 rad) between a slab below and a block
+  // above its slope, both 0.9 eps away: the two contact planes meet about
+  // 9 eps from the apex.
+  const double eps = 1e-6, gap = 0.9 * eps;
+  const PartMesh wedge = float_mesh("wedge", {{0, 0, 0}, {10, 0, 0}, {10, 0, 1}, {0, 1, 0}, {10, 1, 0}, {10, 1, 1}},
+                                    {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
+  const PartMesh slab = float_box("slab", {0, 0, -1}, {10, 1, -gap});
+  // Above the slope z = x / 10: a prism with its lower face parallel to it.
+  const double lift = gap * std::sqrt(1.01);  // vertical offset of a plane gap away along the slope normal
+  const PartMesh block =
+      float_mesh("block", {{0, 0, lift}, {10, 0, 1 + lift}, {0, 0, 2}, {0, 1, lift}, {10, 1, 1 + lift}, {0, 1, 2}},
+                 {{0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}, {0, 2, 1}, {3, 4, 5}});
+  ToleranceOptions options = tolerance(eps);
+  options.max_move_factor = 2;
+  ToleranceReport report;
+  try {
+    snap_to_tolerance({wedge, slab, block}, options, report);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"wedge\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("would move"), std::string::npos) << e.what();
+  }
+  options.max_move_factor = 20;
+  EXPECT_NO_THROW(snap_to_tolerance({wedge, slab, block}, options, report));
+  EXPECT_GT(report.largest_move, 2 * eps);
+}
+
+TEST(ToleranceErrors, InvalidOptionsAreRejected) {
+  const std::vector<PartMesh> parts = {float_box("a", {0, 0, 0}, {1, 1, 1})};
+  ToleranceReport report;
+  EXPECT_THROW(snap_to_tolerance(parts, tolerance(0), report), std::invalid_argument);
+  ToleranceOptions options = tolerance(1e-6);
+  options.max_angle = 2;
+  EXPECT_THROW(snap_to_tolerance(parts, options, report), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace interlock
