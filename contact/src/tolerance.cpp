@@ -667,7 +667,10 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
 
   // The account.
   for (const auto& [key, gap] : face_pairs) {
-    const double largest_gap = std::max(0.0, gap.highest), largest_overlap = std::max(0.0, -gap.lowest);
+    // On a plane given exactly, the floating-point heights are rounding noise.
+    const bool exact = planes[gap.plane].given;
+    const double largest_gap = exact ? 0 : std::max(0.0, gap.highest);
+    const double largest_overlap = exact ? 0 : std::max(0.0, -gap.lowest);
     report.largest_gap = std::max(report.largest_gap, largest_gap);
     report.largest_overlap = std::max(report.largest_overlap, largest_overlap);
     std::string line = "parts \"" + input[key.part_a].name + "\" / \"" + input[key.part_b].name + "\": faces " +

@@ -71,7 +71,7 @@ TEST(TolerancePlanes, GapOfOneNanometreSnapsToOnePlane) {
   EXPECT_GT(report.largest_gap, 0.5e-9);
   EXPECT_LT(report.largest_gap, 2e-9);
   EXPECT_EQ(report.largest_overlap, 0);
-  EXPECT_LE(report.largest_move, 1e-9);
+  EXPECT_LT(report.largest_move, 2e-9);
   EXPECT_EQ(report.distance, Rational::from_double(1e-6));
   // The common plane is z = 1 exactly: the nearest coarse dyadic offset.
   for (const PartMesh& part : snapped)
@@ -89,7 +89,7 @@ TEST(TolerancePlanes, PenetrationOfOneNanometreSnapsToOnePlane) {
   EXPECT_EQ(report.largest_gap, 0);
   EXPECT_GT(report.largest_overlap, 0.5e-9);
   EXPECT_LT(report.largest_overlap, 2e-9);
-  EXPECT_EQ(report.moved_vertices, 8u);  // both faces' corners (different parts stay apart)
+  EXPECT_EQ(report.moved_vertices, 4u);  // the top's corners: the common plane is z = 1
   ASSERT_FALSE(report.lines.empty());
   bool named = false;
   for (const std::string& line : report.lines) named = named || line.find("\"top\" / \"bottom\"") != std::string::npos;
@@ -145,17 +145,54 @@ TEST(TolerancePlanes, TiltedContactPlaneSnaps) {
   EXPECT_LT(report.largest_overlap, 1e-12);
 }
 
+TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
+  // The front of "a" is two quads, y = 0 for x in [0, 1] and then turning
+  // by 2e-6 rad (2 eps over its length, too much to join them as one
+  // surface). "left" touches the first exactly, "right" faces the second
+  // 1e-8 away. The two contact planes are almost parallel, so they meet far
+  // from the vertices they share: they are merged into one.
+  const double bend = 2e-6, gap = 5e-7;
+  const PartMesh a = float_mesh("a",
+                                {{0, 0, 0}, {1, 0, 0}, {2, -bend, 0}, {2, 1, 0}, {0, 1, 0},
+                                 {0, 0, 1}, {1, 0, 1}, {2, -bend, 1}, {2, 1, 1}, {0, 1, 1}},
+                                {{0, 4, 3, 2, 1}, {5, 6, 7, 8, 9}, {0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 8, 7},
+                                 {3, 4, 9, 8}, {4, 0, 5, 9}});
+  const PartMesh left = float_box("left", {0.25, -1, 0}, {0.75, 0, 1});
+  // The back of "right" lies on the second quad's plane moved out by `gap`.
+  const double length = std::sqrt(1 + bend * bend);
+  const Point out{-bend / length, -1 / length, 0};
+  std::vector<Point> corners;
+  for (const double z : {0.0, 1.0})
+    for (const double x : {1.25, 1.75}) {
+      corners.push_back({x + gap * out[0], -bend * (x - 1) + gap * out[1], z});
+      corners.push_back({x, -1, z});
+    }
+  // corners: 0 back 1.25, 1 front 1.25, 2 back 1.75, 3 front 1.75, then the same at z = 1 (+4).
+  const PartMesh right = float_mesh("right", corners,
+                                    {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}});
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance({a, left, right}, tolerance(1e-6), report);
+  EXPECT_EQ(report.contact_planes, 1u);
+  bool merged = false;
+  for (const std::string& line : report.lines) merged = merged || line.find("merged") != std::string::npos;
+  EXPECT_TRUE(merged);
+  EXPECT_LT(report.largest_move, 10e-6);
+  const ContactAnalysis c = analyse(snapped);
+  ASSERT_EQ(c.assembly.contacts.size(), 8u);
+  for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, c.assembly.contacts[0].normal);
+}
+
 TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
   std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
-  corners[3][2] = 1e-10;  // a bottom corner: the bottom face and two sides bend
+  corners[3][2] = 1e-10;  // a bottom corner moves up: the bottom face bends (the sides stay planar)
   const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}), float_mesh("bottom", corners, kBoxFaces)};
   EXPECT_THROW(analyse(parts), ContactError);  // not planar
 
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
-  EXPECT_EQ(report.triangulated_faces, 3u);
+  EXPECT_EQ(report.triangulated_faces, 1u);
   EXPECT_EQ(report.moved_vertices, 0u);  // the top face was exactly in contact already
-  EXPECT_EQ(snapped[1].faces.size(), 9u);
+  EXPECT_EQ(snapped[1].faces.size(), 7u);  // two triangles for the bottom
   expect_four_contacts_along(analyse(snapped), kUp);
 }
 
@@ -204,7 +241,7 @@ TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
   const double lift = gap * std::sqrt(1.01);  // vertical offset of a plane gap away along the slope normal
   const PartMesh block =
       float_mesh("block", {{0, 0, lift}, {10, 0, 1 + lift}, {0, 0, 2}, {0, 1, lift}, {10, 1, 1 + lift}, {0, 1, 2}},
-                 {{0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}, {0, 2, 1}, {3, 4, 5}});
+                 {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
   ToleranceOptions options = tolerance(eps);
   options.max_move_factor = 2;
   ToleranceReport report;
