@@ -2,6 +2,7 @@ add_library(interlock_blocking
   src/pair_cones.cpp
   src/blocking_graph.cpp
   src/partition.cpp
+  src/locked_bodies.cpp
   src/verify.cpp)
 add_library(interlock::blocking ALIAS interlock_blocking)
 target_include_directories(interlock_blocking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

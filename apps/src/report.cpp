@@ -25,7 +25,7 @@ nlohmann::json part_names(const Assembly& assembly, const std::vector<std::size_
 }
 
 nlohmann::json stats_json(const PartitionStats& s) {
-  return {{"bodies", s.bodies},       {"pairs", s.pairs},
+  return {{"bodies", s.bodies},       {"locked", s.locked},       {"pairs", s.pairs},
           {"constraints", s.constraints}, {"charts", s.charts},
           {"candidates", s.candidates}, {"lps", s.lps},
           {"pivots", s.pivots},       {"covering_sets", s.covering_sets},
@@ -57,12 +57,16 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
 std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
   std::ostringstream out;
   if (!result.separable) {
-    out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n"
-        << "  evidence: " << result.stats.covering_sets << " blocking graphs tested, all strongly connected";
-    if (result.stats.pruned)
-      out << "; " << result.stats.pruned
-          << " parts of the search excluded because their most permissive blocking graph is strongly connected";
-    out << "\n";
+    out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
+    if (!result.shortcut.empty()) {
+      out << "  evidence: " << result.shortcut << "\n";
+    } else {
+      out << "  evidence: " << result.stats.covering_sets << " blocking graphs tested, all strongly connected";
+      if (result.stats.pruned)
+        out << "; " << result.stats.pruned
+            << " parts of the search excluded because their most permissive blocking graph is strongly connected";
+      out << "\n";
+    }
   }
   for (const Separation& s : result.separations) {
     out << "SEPARABLE: {";
@@ -70,9 +74,11 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
     out << "} moves with twist " << join_exact(s.twist) << " while the rest stays\n";
     out << "  " << describe_twist(space, s.twist) << "\n";
   }
-  if (!result.shortcut.empty()) out << "  (" << result.shortcut << ")\n";
+  if (result.separable && !result.shortcut.empty()) out << "  (" << result.shortcut << ")\n";
   const PartitionStats& st = result.stats;
-  out << "stats: bodies " << st.bodies << ", ordered pairs " << st.pairs << ", constraints " << st.constraints
+  out << "stats: bodies " << st.bodies;
+  if (st.locked) out << " (" << st.locked << " more glued: locked to others)";
+  out << ", ordered pairs " << st.pairs << ", constraints " << st.constraints
       << ", charts " << st.charts << ", candidates " << st.candidates << ", LPs " << st.lps
       << ", covering sets " << st.covering_sets << ", " << st.seconds << " s\n";
   return out.str();

@@ -8,6 +8,7 @@
 
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/blocking_graph.h"
+#include "interlock/blocking/locked_bodies.h"
 #include "interlock/blocking/pair_cones.h"
 #include "interlock/blocking/verify.h"
 #include "interlock/lp/certificate.h"
@@ -55,13 +56,14 @@ class Engine {
     if (bodies_.members.size() < 2)
       throw std::invalid_argument("fewer than two bodies: there is nothing to separate");
     cones_ = pair_cones(assembly, space_, bodies_);
-    result_.stats.bodies = bodies_.members.size();
     result_.stats.pairs = 2 * cones_.size();
     for (const PairCone& cone : cones_) result_.stats.constraints += cone.distinct_rows;
+    if (options.method == PartitionMethod::mcc) glue_locked_bodies();
+    result_.stats.bodies = bodies_.members.size();
   }
 
   PartitionResult run() {
-    if (!disconnected_shortcut() && !translation_shortcut()) {
+    if (!locked_shortcut() && !disconnected_shortcut() && !translation_shortcut()) {
       if (options_.method == PartitionMethod::mcc) {
         run_mcc();
       } else {
@@ -75,6 +77,25 @@ class Engine {
 
  private:
   std::size_t body_count() const { return bodies_.members.size(); }
+
+  // Bodies that cannot move relative to each other move as one: glue them
+  // (exact, locked_bodies.h). The subsets baseline stays without this, so
+  // the cross-checks test it.
+  void glue_locked_bodies() {
+    const LockedBodies locked = locked_bodies(cones_, body_count(), space_);
+    result_.stats.lps += locked.lps;
+    if (locked.groups.size() == body_count()) return;
+    std::vector<std::vector<std::size_t>> groups = options_.groups;
+    for (const std::vector<std::size_t>& group : locked.groups) {
+      if (group.size() < 2) continue;
+      std::vector<std::size_t> parts;
+      for (const std::size_t b : group) parts.insert(parts.end(), bodies_.members[b].begin(), bodies_.members[b].end());
+      groups.push_back(std::move(parts));
+    }
+    result_.stats.locked = body_count() - locked.groups.size();
+    bodies_ = glue(assembly_.parts.size(), groups);
+    cones_ = pair_cones(assembly_, space_, bodies_);
+  }
 
   // A contact graph that is not connected separates with any twist.
   bool disconnected_shortcut() {
@@ -91,6 +112,13 @@ class Engine {
         if (component[b] == c) subset.push_back(b);
       if (!report(subset, twist)) break;
     }
+    return true;
+  }
+
+  // Every body locked to the others (locked_bodies.h): interlocked.
+  bool locked_shortcut() {
+    if (body_count() > 1) return false;
+    result_.shortcut = "every body is locked to its neighbours: no relative motion at all";
     return true;
   }
 

@@ -41,6 +41,24 @@ std::string point_text(const Double3& p) {
 }
 std::string part_text(const PartMesh& mesh) { return "part \"" + mesh.name + "\" (" + mesh.source + ")"; }
 
+// A double box around the points, grown by eps: the broad phase of a tolerance test.
+template <typename Indices>
+OuterBox grown_box(const std::vector<Vec3>& points, const Indices& indices, double eps) {
+  OuterBox box = outer_box(points[*indices.begin()], points[*indices.begin()]);
+  for (const std::size_t v : indices) {
+    const OuterBox corner = outer_box(points[v], points[v]);
+    for (int k = 0; k < 3; ++k) {
+      box.lo[k] = std::min(box.lo[k], corner.lo[k]);
+      box.hi[k] = std::max(box.hi[k], corner.hi[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] -= eps;
+    box.hi[k] += eps;
+  }
+  return box;
+}
+
 Vec3 newell_normal(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop) {
   Vec3 normal{Rational(0), Rational(0), Rational(0)};
   for (std::size_t i = 0; i < loop.size(); ++i)
@@ -79,7 +97,8 @@ struct PreparedPart {
 void close_t_junctions(PreparedPart& part, double eps) {
   std::set<std::pair<std::size_t, std::size_t>> directed;
   for (const PreparedFace& face : part.faces)
-    for (std::size_t i = 0; i < face.loop.size(); ++i) directed.insert({face.loop[i], face.loop[(i + 1) % face.loop.size()]});
+    for (std::size_t i = 0; i < face.loop.size(); ++i)
+      directed.insert({face.loop[i], face.loop[(i + 1) % face.loop.size()]});
   std::vector<std::pair<std::size_t, std::size_t>> open_edges;  // (face, position of the edge's start)
   std::vector<OuterBox> edge_boxes;
   std::vector<bool> on_open_edge(part.points.size(), false);
@@ -90,17 +109,7 @@ void close_t_junctions(PreparedPart& part, double eps) {
       if (directed.count({b, a})) continue;
       on_open_edge[a] = on_open_edge[b] = true;
       open_edges.push_back({f, i});
-      Vec3 lo = part.points[a], hi = part.points[a];
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], part.points[b][k]);
-        hi[k] = std::max(hi[k], part.points[b][k]);
-      }
-      OuterBox box = outer_box(lo, hi);
-      for (int k = 0; k < 3; ++k) {
-        box.lo[k] -= eps;
-        box.hi[k] += eps;
-      }
-      edge_boxes.push_back(box);
+      edge_boxes.push_back(grown_box(part.points, std::array<std::size_t, 2>{a, b}, eps));
     }
   }
   if (open_edges.empty()) return;
@@ -161,7 +170,8 @@ PreparedPart prepare(const PartMesh& mesh, double eps) {
     face.input_index = f;
     for (const std::size_t v : mesh.faces[f]) {
       if (v >= merged.size())
-        throw std::invalid_argument(part_text(mesh) + ": face " + std::to_string(f + 1) + ": vertex index out of range");
+        throw std::invalid_argument(part_text(mesh) + ": face " + std::to_string(f + 1) +
+                                    ": vertex index out of range");
       if (face.loop.empty() || face.loop.back() != merged[v]) face.loop.push_back(merged[v]);
     }
     while (face.loop.size() > 1 && face.loop.front() == face.loop.back()) face.loop.pop_back();
@@ -186,7 +196,7 @@ PreparedPart prepare(const PartMesh& mesh, double eps) {
 struct Triangle {
   std::size_t part = 0, face = 0;  // face: index into PreparedPart::faces
   std::array<std::size_t, 3> vertices{};
-  Double3 normal{};  // unit, outward
+  Double3 normal{};   // unit, outward
   double offset = 0;  // normal . x on the triangle's plane
   double area = 0;
   Double3 centroid{};
@@ -355,9 +365,8 @@ ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::ve
   }
   const Triangle& first = triangles[members.front()];
   const std::vector<Vec3>& first_points = parts[first.part].points;
-  const Vec3 first_normal =
-      primitive(cross(first_points[first.vertices[1]] - first_points[first.vertices[0]],
-                      first_points[first.vertices[2]] - first_points[first.vertices[0]]));
+  const Vec3 first_normal = primitive(cross(first_points[first.vertices[1]] - first_points[first.vertices[0]],
+                                            first_points[first.vertices[2]] - first_points[first.vertices[0]]));
   if (!is_zero(first_normal)) {
     const Rational first_offset = dot(first_normal, first_points[first.vertices[0]]);
     bool all_on = true;
@@ -396,8 +405,8 @@ ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::ve
     const double length = norm(rounded);
     if (length > 0 && (norm((1 / length) * rounded - mean_normal) * extent <= eps / 64 || scale >= 0x1p52)) break;
   }
-  plane.normal = primitive({Rational::from_double(rounded[0]), Rational::from_double(rounded[1]),
-                            Rational::from_double(rounded[2])});
+  plane.normal = primitive(
+      {Rational::from_double(rounded[0]), Rational::from_double(rounded[1]), Rational::from_double(rounded[2])});
   // The offset on the coarsest dyadic grid that moves the plane by at most eps/128.
   const Double3 normal = approx(plane.normal);
   int exponent = 0;
@@ -413,14 +422,17 @@ std::string plane_text(const ContactPlane& plane) {
   for (int k = 0; k < 3; ++k) {
     if (plane.normal[k].is_zero()) continue;
     const bool negative = plane.normal[k].sign() < 0;
-    if (!text.empty()) text += negative ? " - " : " + ";
-    else if (negative) text += "-";
+    if (!text.empty())
+      text += negative ? " - " : " + ";
+    else if (negative)
+      text += "-";
     const Rational magnitude = plane.normal[k].abs();
     if (magnitude != Rational(1)) text += magnitude.to_string() + " ";
     text += names[k];
   }
   const Rational& offset = plane.offset;
-  return text + " = " + (offset.is_integer() ? offset.to_string() : number(offset.to_double()) + " (" + offset.to_string() + ")");
+  return text + " = " +
+         (offset.is_integer() ? offset.to_string() : number(offset.to_double()) + " (" + offset.to_string() + ")");
 }
 
 // Step 5 for one vertex: the nearest point of the intersection of the
@@ -507,13 +519,15 @@ VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vec
       if (already) continue;
       const std::optional<Vec3> moved = project_onto(points[v], on);
       if (!moved) {
-        moves.failures.emplace_back(p, v, "lies on " + std::to_string(on.size()) + " contact planes without a common point");
+        moves.failures.emplace_back(p, v,
+                                    "lies on " + std::to_string(on.size()) + " contact planes without a common point");
         continue;
       }
       const double distance = norm(approx(*moved - points[v]));
       if (distance > max_move) {
-        moves.failures.emplace_back(p, v, "would move by " + number(distance) + " onto the common point of its " +
-                                              std::to_string(on.size()) + " contact planes");
+        moves.failures.emplace_back(p, v,
+                                    "would move by " + number(distance) + " onto the common point of its " +
+                                        std::to_string(on.size()) + " contact planes");
         continue;
       }
       points[v] = *moved;
@@ -547,8 +561,8 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     const PreparedPart& part = parts.back();
     report.t_junction_vertices += part.inserted_vertices;
     if (part.inserted_vertices > 0)
-      repairs.push_back(part_text(mesh) + ": closed T-junctions by inserting " + std::to_string(part.inserted_vertices) +
-                        " vertex(es) into face edges");
+      repairs.push_back(part_text(mesh) + ": closed T-junctions by inserting " +
+                        std::to_string(part.inserted_vertices) + " vertex(es) into face edges");
     if (part.dropped_faces > 0)
       repairs.push_back(part_text(mesh) + ": dropped " + std::to_string(part.dropped_faces) + " face(s) of zero area");
   }
@@ -557,21 +571,7 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
   const std::vector<Triangle> triangles = collect_triangles(parts);
   const ToleranceTests tests(parts, eps, options.max_angle);
   std::vector<OuterBox> boxes;
-  for (const Triangle& t : triangles) {
-    OuterBox box = outer_box(parts[t.part].points[t.vertices[0]], parts[t.part].points[t.vertices[0]]);
-    for (const std::size_t v : t.vertices) {
-      const OuterBox corner = outer_box(parts[t.part].points[v], parts[t.part].points[v]);
-      for (int k = 0; k < 3; ++k) {
-        box.lo[k] = std::min(box.lo[k], corner.lo[k]);
-        box.hi[k] = std::max(box.hi[k], corner.hi[k]);
-      }
-    }
-    for (int k = 0; k < 3; ++k) {
-      box.lo[k] -= eps;
-      box.hi[k] += eps;
-    }
-    boxes.push_back(box);
-  }
+  for (const Triangle& t : triangles) boxes.push_back(grown_box(parts[t.part].points, t.vertices, eps));
   UnionFind joined(triangles.size());
   std::vector<bool> touches(triangles.size(), false);
   std::map<FacePair, FacePairGap> face_pairs;
@@ -623,7 +623,8 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
         for (const std::size_t s : around[p][v]) {
           const std::size_t ct = clusters.of_triangle[t], cs = clusters.of_triangle[s];
           if (ct == ContactClusters::kNone || cs == ContactClusters::kNone || ct == cs) continue;
-          if (dot(triangles[t].normal, triangles[s].normal) < cos_max_angle || joined.find(t) == joined.find(s)) continue;
+          if (dot(triangles[t].normal, triangles[s].normal) < cos_max_angle || joined.find(t) == joined.find(s))
+            continue;
           joined.join(t, s);
           merged = true;
           repairs.push_back(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
@@ -632,9 +633,9 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
         }
     if (!merged) {
       const auto& [p, v, why] = moves.failures.front();
-      throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
-                                  point_text(parts[p].approx_points[v]) + " " + why + " (tolerance " + number(eps) +
-                                  ", at most " + number(max_move) + " allowed)");
+      throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) +
+                                  " " + point_text(parts[p].approx_points[v]) + " " + why + " (tolerance " +
+                                  number(eps) + ", at most " + number(max_move) + " allowed)");
     }
   }
   report.contact_planes = planes.size();
@@ -674,8 +675,8 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     report.largest_gap = std::max(report.largest_gap, largest_gap);
     report.largest_overlap = std::max(report.largest_overlap, largest_overlap);
     std::string line = "parts \"" + input[key.part_a].name + "\" / \"" + input[key.part_b].name + "\": faces " +
-                       std::to_string(key.face_a + 1) + " and " + std::to_string(key.face_b + 1) + " snapped to plane " +
-                       std::to_string(gap.plane + 1);
+                       std::to_string(key.face_a + 1) + " and " + std::to_string(key.face_b + 1) +
+                       " snapped to plane " + std::to_string(gap.plane + 1);
     if (largest_gap > 0) line += ", gap " + number(largest_gap);
     if (largest_overlap > 0) line += ", overlap " + number(largest_overlap);
     if (largest_gap == 0 && largest_overlap == 0) line += ", already touching";
@@ -684,21 +685,22 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
   report.snapped_face_pairs = face_pairs.size();
   for (std::size_t id = 0; id < planes.size(); ++id) {
     std::string names;
-    for (const std::size_t p : planes[id].parts) names += std::string(names.empty() ? "" : ", ") + "\"" + input[p].name + "\"";
-    report.lines.push_back("plane " + std::to_string(id + 1) + ": " + plane_text(planes[id]) + " (parts " + names + "; " +
+    for (const std::size_t p : planes[id].parts)
+      names += std::string(names.empty() ? "" : ", ") + "\"" + input[p].name + "\"";
+    report.lines.push_back("plane " + std::to_string(id + 1) + ": " + plane_text(planes[id]) + " (parts " + names +
+                           "; " +
                            (planes[id].given ? "the faces were exactly coplanar already"
                                              : std::to_string(moves.moved_onto[id]) + " vertex(es) moved onto it") +
                            ")");
   }
   report.lines.insert(report.lines.end(), repairs.begin(), repairs.end());
-  report.lines.insert(report.lines.begin(),
-                      "tolerance " + number(eps) + ", angle " + number(options.max_angle) + " rad: " +
-                          std::to_string(report.contact_planes) + " contact plane(s), " +
-                          std::to_string(report.snapped_face_pairs) + " face pair(s) snapped, " +
-                          std::to_string(report.moved_vertices) + " vertex(es) moved (largest move " +
-                          number(report.largest_move) + "), largest gap " + number(report.largest_gap) +
-                          ", largest overlap " + number(report.largest_overlap) + ", " +
-                          std::to_string(report.triangulated_faces) + " face(s) triangulated");
+  report.lines.insert(
+      report.lines.begin(),
+      "tolerance " + number(eps) + ", angle " + number(options.max_angle) + " rad: " +
+          std::to_string(report.contact_planes) + " contact plane(s), " + std::to_string(report.snapped_face_pairs) +
+          " face pair(s) snapped, " + std::to_string(report.moved_vertices) + " vertex(es) moved (largest move " +
+          number(report.largest_move) + "), largest gap " + number(report.largest_gap) + ", largest overlap " +
+          number(report.largest_overlap) + ", " + std::to_string(report.triangulated_faces) + " face(s) triangulated");
   return output;
 }
 

@@ -17,7 +17,7 @@ int turn(const Point2& a, const Point2& b, const Point2& c) {
 }  // namespace
 
 std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_face(const std::vector<Vec3>& points,
-                                                                       const std::vector<std::size_t>& loop) {
+                                                                        const std::vector<std::size_t>& loop) {
   Vec3 newell{Rational(0), Rational(0), Rational(0)};
   for (std::size_t i = 0; i < loop.size(); ++i)
     newell = newell + cross(points[loop[i]], points[loop[(i + 1) % loop.size()]]);

@@ -19,6 +19,6 @@ namespace interlock {
 // the projection is not a simple polygon (no ear can be cut) or the loop has
 // zero Newell normal.
 std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_face(const std::vector<Vec3>& points,
-                                                                       const std::vector<std::size_t>& loop);
+                                                                        const std::vector<std::size_t>& loop);
 
 }  // namespace interlock

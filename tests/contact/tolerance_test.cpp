@@ -55,7 +55,7 @@ void expect_four_contacts_along(const ContactAnalysis& c, const Vector& normal) 
 
 const Vector kUp{Rational(0), Rational(0), Rational(1)};
 
-TEST(TolerancePlanes, GapOfOneNanometreSnapsToOnePlane) {
+TEST(TolerancePlanes, GapWithinTheToleranceSnapsToOnePlane) {
   const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1.000000001}, {1, 1, 2}),
                                        float_box("bottom", {0, 0, 0}, {1, 1, 1})};
   EXPECT_TRUE(analyse(parts).assembly.contacts.empty());  // exactly, a gap
@@ -75,10 +75,11 @@ TEST(TolerancePlanes, GapOfOneNanometreSnapsToOnePlane) {
   EXPECT_EQ(report.distance, Rational::from_double(1e-6));
   // The common plane is z = 1 exactly: the nearest coarse dyadic offset.
   for (const PartMesh& part : snapped)
-    for (const Vector& p : part.vertices) EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
+    for (const Vector& p : part.vertices)
+      EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
 }
 
-TEST(TolerancePlanes, PenetrationOfOneNanometreSnapsToOnePlane) {
+TEST(TolerancePlanes, PenetrationWithinTheToleranceSnapsToOnePlane) {
   const std::vector<PartMesh> parts = {float_box("top", {0, 0, 0.999999999}, {1, 1, 2}),
                                        float_box("bottom", {0, 0, 0}, {1, 1, 1})};
   EXPECT_THROW(analyse(parts), ContactError);  // exactly, the parts overlap
@@ -97,7 +98,8 @@ TEST(TolerancePlanes, PenetrationOfOneNanometreSnapsToOnePlane) {
 }
 
 TEST(TolerancePlanes, DeepPenetrationStaysAnError) {
-  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 0.999}, {1, 1, 2}), float_box("bottom", {0, 0, 0}, {1, 1, 1})};
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 0.999}, {1, 1, 2}),
+                                       float_box("bottom", {0, 0, 0}, {1, 1, 1})};
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
   EXPECT_EQ(report.contact_planes, 0u);
@@ -149,14 +151,16 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   // The front of "a" is two quads, y = 0 for x in [0, 1] and then turning
   // by 2e-6 rad (2 eps over its length, too much to join them as one
   // surface). "left" touches the first exactly, "right" faces the second
-  // 1e-8 away. The two contact planes are almost parallel, so they meet far
+  // 5e-7 away. The two contact planes are almost parallel, so they meet far
   // from the vertices they share: they are merged into one.
   const double bend = 2e-6, gap = 5e-7;
-  const PartMesh a = float_mesh("a",
-                                {{0, 0, 0}, {1, 0, 0}, {2, -bend, 0}, {2, 1, 0}, {0, 1, 0},
-                                 {0, 0, 1}, {1, 0, 1}, {2, -bend, 1}, {2, 1, 1}, {0, 1, 1}},
-                                {{0, 4, 3, 2, 1}, {5, 6, 7, 8, 9}, {0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 8, 7},
-                                 {3, 4, 9, 8}, {4, 0, 5, 9}});
+  std::vector<Point> a_points;  // the bottom outline, then the top one
+  for (const double z : {0.0, 1.0})
+    for (const Point& p : std::vector<Point>{{0, 0, z}, {1, 0, z}, {2, -bend, z}, {2, 1, z}, {0, 1, z}})
+      a_points.push_back(p);
+  const PartMesh a = float_mesh(
+      "a", a_points,
+      {{0, 4, 3, 2, 1}, {5, 6, 7, 8, 9}, {0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 8, 7}, {3, 4, 9, 8}, {4, 0, 5, 9}});
   const PartMesh left = float_box("left", {0.25, -1, 0}, {0.75, 0, 1});
   // The back of "right" lies on the second quad's plane moved out by `gap`.
   const double length = std::sqrt(1 + bend * bend);
@@ -168,8 +172,8 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
       corners.push_back({x, -1, z});
     }
   // corners: 0 back 1.25, 1 front 1.25, 2 back 1.75, 3 front 1.75, then the same at z = 1 (+4).
-  const PartMesh right = float_mesh("right", corners,
-                                    {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}});
+  const PartMesh right = float_mesh(
+      "right", corners, {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}});
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance({a, left, right}, tolerance(1e-6), report);
   EXPECT_EQ(report.contact_planes, 1u);
@@ -185,13 +189,14 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
 TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
   std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
   corners[3][2] = 1e-10;  // a bottom corner moves up: the bottom face bends (the sides stay planar)
-  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}), float_mesh("bottom", corners, kBoxFaces)};
+  const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}),
+                                       float_mesh("bottom", corners, kBoxFaces)};
   EXPECT_THROW(analyse(parts), ContactError);  // not planar
 
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
   EXPECT_EQ(report.triangulated_faces, 1u);
-  EXPECT_EQ(report.moved_vertices, 0u);  // the top face was exactly in contact already
+  EXPECT_EQ(report.moved_vertices, 0u);    // the top face was exactly in contact already
   EXPECT_EQ(snapped[1].faces.size(), 7u);  // two triangles for the bottom
   expect_four_contacts_along(analyse(snapped), kUp);
 }
@@ -199,11 +204,11 @@ TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
 TEST(ToleranceFaces, TJunctionOffItsEdgeIsClosed) {
   // The top face is split at x = 1 by a vertex 1e-12 off the front edge;
   // the front face does not have that vertex: exactly, the surface has a slit.
-  const std::vector<Point> points = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}, {0, 0, 1},
+  const std::vector<Point> points = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0},     {0, 0, 1},
                                      {2, 0, 1}, {2, 1, 1}, {0, 1, 1}, {1, 1e-12, 1}, {1, 1, 1}};
-  const PartMesh bottom = float_mesh("bottom", points,
-                                     {{0, 3, 2, 1}, {4, 8, 9, 7}, {8, 5, 6, 9}, {0, 1, 5, 4}, {3, 7, 6, 2},
-                                      {0, 4, 7, 3}, {1, 2, 6, 5}});
+  const PartMesh bottom =
+      float_mesh("bottom", points,
+                 {{0, 3, 2, 1}, {4, 8, 9, 7}, {8, 5, 6, 9}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 4, 7, 3}, {1, 2, 6, 5}});
   const PartMesh top = float_box("top", {0, 0, 1}, {2, 1, 2});
   EXPECT_THROW(analyse({top, bottom}), ContactError);
 
@@ -215,10 +220,9 @@ TEST(ToleranceFaces, TJunctionOffItsEdgeIsClosed) {
 }
 
 TEST(ToleranceFaces, ExactInputIsLeftAsItIs) {
-  const std::vector<PartMesh> parts = {test::box_mesh("top", {Rational(0), Rational(0), Rational(1)},
-                                                      {Rational(1), Rational(1), Rational(2)}),
-                                       test::box_mesh("bottom", {Rational(0), Rational(0), Rational(0)},
-                                                      {Rational(1), Rational(1), Rational(1)})};
+  const std::vector<PartMesh> parts = {
+      test::box_mesh("top", {Rational(0), Rational(0), Rational(1)}, {Rational(1), Rational(1), Rational(2)}),
+      test::box_mesh("bottom", {Rational(0), Rational(0), Rational(0)}, {Rational(1), Rational(1), Rational(1)})};
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
   EXPECT_EQ(report.contact_planes, 1u);

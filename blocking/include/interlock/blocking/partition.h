@@ -19,7 +19,8 @@ enum class PartitionMethod {
 };
 
 struct PartitionStats {
-  std::size_t bodies = 0;
+  std::size_t bodies = 0;         // after gluing (groups, and bodies locked to each other)
+  std::size_t locked = 0;         // bodies glued to others because no relative motion is possible
   std::size_t pairs = 0;          // ordered pairs in contact (the paper's K)
   std::size_t constraints = 0;    // distinct contact rows over all pairs (the paper's N)
   std::size_t charts = 0;         // charts of the direction sphere searched

@@ -9,50 +9,65 @@
 // resulting exact meshes to the exact analysis; every decision after that is
 // exact again. Nothing here runs unless asked for.
 //
-// Method (deterministic; every step is reported in ToleranceReport):
+// Method (deterministic; what it did is listed in ToleranceReport):
 //  1. Per part, vertices with equal coordinates are merged, repeated
 //     consecutive vertices and faces of zero area dropped (as the exact
-//     analysis does). T-junctions whose vertex lies within EPS of an edge
-//     that no neighbouring face matches are closed by inserting the vertex
-//     into that edge, so that it moves with the face.
+//     analysis does). A T-junction whose vertex lies within EPS of an edge
+//     that no neighbouring face matches is closed by inserting the vertex
+//     into that edge, so that the faces on both sides share it and it moves
+//     with both.
 //  2. Every face is triangulated (exact ear clipping in its projection along
 //     the axis its normal is largest on): triangles stay planar wherever
 //     their vertices go, and the surface stays closed.
-//  3. Two triangles of DIFFERENT parts touch when (floating point, the
-//     tolerance decision itself):
-//       - their outward normals are opposite within `max_angle` (the angle
+//  3. Two triangles of DIFFERENT parts touch when, in floating point (this
+//     is the tolerance decision itself):
+//       - their outward normals are opposite within max_angle: the angle
 //         between one normal and the reverse of the other is at most
-//         max_angle),
-//       - every vertex of each lies within EPS of the other's plane, and
+//         max_angle (faces tilted against each other by more never snap,
+//         however close they are);
 //       - their projections onto the first one's plane overlap with
-//         positive area.
-//     Faces tilted against each other by more than max_angle never snap,
-//     however close they are.
-//  4. Clusters (union-find): touching triangles, and triangles of the same
-//     part that share a vertex, have the same orientation within max_angle
-//     and lie within EPS of each other's plane. Each cluster containing a
-//     touching pair gets one exact plane: if all its vertices already lie
-//     exactly on one plane, that plane (nothing moves); otherwise the
-//     area-weighted mean plane, rounded to the simplest integer normal and
-//     dyadic offset that are within EPS/64 of it over the cluster (so that
+//         positive area; and
+//       - over that overlap, the second one's plane lies within EPS of the
+//         first one's, on either side (a gap or an overlap of at most EPS).
+//  4. Clusters (union-find) of touching triangles and of triangles of the
+//     same part that share a vertex, face the same way within max_angle and
+//     each lie within EPS of the other's plane. Each cluster that contains a
+//     touching pair gets one exact plane: if all its vertices lie exactly on
+//     one plane already, that plane (nothing moves); otherwise the
+//     area-weighted mean plane, rounded to the coarsest integer normal that
+//     tilts it by at most EPS/64 over the cluster and an offset on the
+//     coarsest dyadic grid that shifts it by at most EPS/128 (so that
 //     coordinates stay small: a nearly axis-parallel plane becomes exactly
-//     axis-parallel).
+//     axis-parallel, z = 1.000000001 becomes z = 1).
 //  5. Every vertex on triangles of k clusters moves to the nearest point of
-//     the intersection of their planes (exact orthogonal projection).
-//  6. Each original face is output as it was if its vertices are still
-//     exactly coplanar, otherwise as its triangles (counted in
-//     triangulated_faces). Faces that were not planar exactly (float noise)
-//     thus become triangles even if nothing moved.
+//     the intersection of their planes (exact orthogonal projection). If at
+//     some vertex these planes have no common point, or it is farther than
+//     max_move_factor * EPS, and two of its clusters there face the same way
+//     within max_angle (one surface bent by more than EPS, e.g. a face split
+//     in two by rounded vertices), those two clusters are merged and steps 4
+//     and 5 repeat; otherwise it is an error.
+//  6. Each face is output as it was (with the vertices of step 1) if its
+//     vertices are still exactly coplanar, otherwise as its triangles
+//     (counted in triangulated_faces). Faces that were not exactly planar
+//     (float noise) thus become triangles even where nothing moved.
+//
+// Choosing EPS: above the largest gap or overlap between faces meant to
+// touch (the data's noise; the report's largest_gap and largest_overlap say
+// what was found), and well below the smallest feature and the thinnest
+// intended clearance. Too small an EPS leaves overlaps that the exact
+// analysis rejects, or faces bent beyond it that step 5 cannot reconcile.
 //
 // Guarantees. The output meshes have the parts, names and sources of the
-// input, exact rational coordinates, planar faces, and are closed and
-// consistently oriented whenever the input was (up to T-junctions closed in
-// step 1). Every snapped pair of faces lies on one exact plane. No vertex
-// moves by more than max_move_factor * EPS (otherwise std::invalid_argument).
-// Faces farther apart than EPS are left as they are: an overlap deeper than
-// EPS therefore stays an interpenetration, which the exact analysis reports
-// naming both parts. Not guaranteed: triangles much smaller than EPS may fold
-// over when their vertices move.
+// input, exact rational coordinates and exactly planar faces; they are
+// closed and consistently oriented if the input was, up to the T-junctions
+// closed in step 1. Every pair of faces found touching lies on one exact
+// plane. No vertex moves farther than max_move_factor * EPS. Exactly
+// coplanar touching faces stay as they are, so exact input gives the same
+// contacts as exact mode. Faces farther apart than EPS are left as they are:
+// an overlap deeper than EPS stays an interpenetration, which the exact
+// analysis reports naming both parts. Not guaranteed: moves (at most
+// max_move_factor * EPS) may create or remove contacts elsewhere at that
+// scale, and triangles much smaller than EPS may fold over.
 #pragma once
 
 #include <cstddef>
@@ -78,11 +93,13 @@ struct ToleranceReport {
   std::size_t moved_vertices = 0;       // distinct vertices (after merging equal ones) that moved
   std::size_t t_junction_vertices = 0;  // vertices inserted into face edges (step 1)
   std::size_t triangulated_faces = 0;   // input faces output as triangles (non-planar, or bent by moves)
-  double largest_gap = 0;      // largest positive distance between two faces that were snapped together
-  double largest_overlap = 0;  // largest penetration depth that was snapped away
-  double largest_move = 0;     // largest vertex displacement
-  // A human-readable account, one line each: one per snapped face pair
-  // (faces numbered from 1 in input order), one per plane, and the repairs.
+  double largest_gap = 0;               // largest positive distance between two faces that were snapped together
+  double largest_overlap = 0;           // largest penetration depth that was snapped away
+  double largest_move = 0;              // largest vertex displacement
+  // A human-readable account, one line each: a summary, one line per
+  // snapped face pair (faces numbered from 1 in input order, with its gap or
+  // overlap), one per plane (its equation, parts, vertices moved), then the
+  // repairs (T-junctions closed, faces dropped, clusters merged).
   std::vector<std::string> lines;
 };
 
@@ -91,9 +108,10 @@ struct ToleranceReport {
 // std::invalid_argument (what() one line, naming the part and vertex or
 // face) when the snapping cannot be done consistently: a vertex on contact
 // planes that have no common point (parallel, or four or more not through one
-// point), a vertex that would move by more than max_move_factor * EPS, a face
-// whose projection cannot be triangulated, or invalid options (distance <= 0,
-// max_angle outside (0, pi/2), max_move_factor < 1).
+// point) or whose common point is farther than max_move_factor * EPS, when
+// step 5 finds no clusters to merge there; a face whose projection cannot be
+// triangulated; invalid options (distance <= 0, max_angle outside
+// (0, pi/2), max_move_factor < 1).
 std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& parts, const ToleranceOptions& options,
                                         ToleranceReport& report);
 
