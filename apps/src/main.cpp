@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "interlock/apps/assembly_input.h"
 #include "interlock/apps/input_files.h"
 #include "interlock/apps/report.h"
+#include "interlock/contact/tolerance.h"
 #include "interlock/apps/solve.h"
 #include "interlock/kernel/parse_number.h"
 
@@ -113,7 +115,24 @@ struct Arguments {
   bool summary = false;
   std::string bound = "outer";
   std::string fixed;
+  std::string tolerance;
+  double angle = 0.01;
 };
+
+// --tolerance EPS (exact, positive) and --angle, or nothing.
+std::optional<ToleranceOptions> tolerance_options(const Arguments& args) {
+  if (args.tolerance.empty()) return std::nullopt;
+  ToleranceOptions options;
+  try {
+    options.distance = parse_number(args.tolerance);
+  } catch (const NumberSyntaxError& e) {
+    throw InputError(std::string("--tolerance: ") + e.what());
+  }
+  if (options.distance.sign() <= 0) throw InputError("--tolerance: must be positive");
+  if (!(args.angle > 0 && args.angle < 0.5)) throw InputError("--angle: must be in (0, 0.5) radians");
+  options.max_angle = args.angle;
+  return options;
+}
 
 // The engine's options from the command line; `assembly` names the parts.
 PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
@@ -210,8 +229,10 @@ int run_cells(const Arguments& args) {
 
 int run_contacts(const Arguments& args) {
   Progress progress(args.quiet);
-  const AssemblyInput input =
-      open_assembly(args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); });
+  const std::optional<ToleranceOptions> tolerance = tolerance_options(args);
+  const AssemblyInput input = open_assembly(
+      args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); },
+      tolerance ? &*tolerance : nullptr);
   const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
   const ContactAnalysis contacts = input.analyse(bound);
   progress.clear();
@@ -226,8 +247,10 @@ int run_contacts(const Arguments& args) {
 
 int run_solve(const Arguments& args) {
   Progress progress(args.quiet);
-  const AssemblyInput input =
-      open_assembly(args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); });
+  const std::optional<ToleranceOptions> tolerance = tolerance_options(args);
+  const AssemblyInput input = open_assembly(
+      args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); },
+      tolerance ? &*tolerance : nullptr);
   PartitionOptions options = partition_options(args, input);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
@@ -279,6 +302,8 @@ int run(int argc, char** argv) {
   contacts_cmd->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
   contacts_cmd->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
   contacts_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  contacts_cmd->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
+  contacts_cmd->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
   solve_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
@@ -289,6 +314,8 @@ int run(int argc, char** argv) {
   solve_cmd->add_flag("--json", args.json, "JSON output");
   solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  solve_cmd->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
+  solve_cmd->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
 
   try {
     app.parse(argc, argv);

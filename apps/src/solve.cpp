@@ -46,7 +46,9 @@ nlohmann::json analysis_member(const ContactAnalysis& contacts) {
   nlohmann::json unions = nlohmann::json::array();
   for (const UnionContactNote& note : contacts.union_notes)
     unions.push_back({{"from_segment", note.from_segment}, {"description", note.description}});
-  return {{"counts", counts}, {"pairs", pairs}, {"union_contacts", unions}, {"notes", contacts.notes}};
+  nlohmann::json out = {{"counts", counts}, {"pairs", pairs}, {"union_contacts", unions}, {"notes", contacts.notes}};
+  if (!contacts.tolerance.empty()) out["tolerance"] = contacts.tolerance;
+  return out;
 }
 
 }  // namespace
@@ -110,6 +112,7 @@ std::string analysis_text(const ContactAnalysis& contacts) {
   out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
   for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
+  for (const std::string& line : contacts.tolerance) out << "snapped: " << line << "\n";
   for (const PairSummary& s : contacts.pairs) {
     out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << s.contacts << " point contacts on "
         << s.planes << " planes, " << s.union_contacts << " union contacts";
@@ -135,6 +138,8 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
       << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
+  if (!result.contacts.tolerance.empty())
+    out << "snapped: " << result.contacts.tolerance.front() << " (details: interlock contacts --summary)\n";
   if (result.answer == Answer::undecided) {
     out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the segment contacts, "
            "separable with the outer bound; the first-order answer depends on these "
@@ -165,6 +170,7 @@ std::string solve_json(const SolveResult& result, MotionKind motion) {
   for (const PairSummary& s : result.contacts.pairs) pairs.push_back(pair_json(result.contacts, s));
   contacts["pairs"] = pairs;
   contacts["notes"] = result.contacts.notes;
+  if (!result.contacts.tolerance.empty()) contacts["tolerance"] = result.contacts.tolerance;
   out["contacts"] = contacts;
   out["seconds"] = {{"contacts", result.contact_seconds}, {"partition", result.partition_seconds}};
   return out.dump(2) + "\n";

@@ -106,3 +106,30 @@ TEST(CliMeshes, OpenMeshIsAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliMeshes, ToleranceModeReportsWhatItSnapped) {
+  const std::string dir = std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/topolite/Ania_200127_betweenbars";
+  CliRun r = run_cli("solve " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;  // exact mode: the float noise overlaps
+  EXPECT_NE(r.out.find("overlap"), std::string::npos) << r.out;
+  r = run_cli("solve " + dir + " --tolerance 1e-5 --fixed piece0,piece1,piece2,piece3 --motion rigid --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["result"], "separable");
+  EXPECT_EQ(j["subset"], nlohmann::json::array({"piece4_tri"}));
+  ASSERT_TRUE(j["contacts"].contains("tolerance"));
+  EXPECT_NE(j["contacts"]["tolerance"][0].get<std::string>().find("largest gap"), std::string::npos);
+  r = run_cli("contacts " + dir + " --tolerance 1e-5 --summary");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("snapped: parts"), std::string::npos) << r.out;
+  for (const char* bad : {"--tolerance -1", "--tolerance 0", "--tolerance x", "--tolerance 1e-5 --angle 2"}) {
+    r = run_cli("solve " + dir + " " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+  }
+  r = run_cli("solve " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_K9.puz --tolerance 1e-5");
+  EXPECT_EQ(r.status, 2) << r.out;
+}
+
+}  // namespace

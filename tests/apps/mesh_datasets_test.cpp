@@ -9,6 +9,7 @@
 #include "interlock/apps/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
+#include "interlock/contact/tolerance.h"
 #include "interlock/contact/voxel_contacts.h"
 
 namespace interlock {
@@ -110,6 +111,54 @@ TEST(MeshDataSets, FloatMeshesAreRefusedInExactMode) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not planar"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+ToleranceOptions tolerance(long numerator, long denominator) {
+  ToleranceOptions options;
+  options.distance = Rational(numerator, denominator);
+  return options;
+}
+
+TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
+  // SOURCES.md: with every part fixed except piece4_tri it is not
+  // interlocking (TopoLite's 6-DOF model): piece4_tri moves.
+  const std::string dir = data("topolite/Ania_200127_betweenbars");
+  EXPECT_THROW(open_assembly(dir).analyse(ContactBound::outer), InputError);  // exact: overlapping floats
+  const ToleranceOptions options = tolerance(1, 100000);
+  const AssemblyInput input = open_assembly(dir, {}, &options);
+  const ContactAnalysis contacts = input.analyse(ContactBound::outer);
+  ASSERT_FALSE(contacts.tolerance.empty());
+  EXPECT_NE(contacts.tolerance.front().find("largest overlap"), std::string::npos);
+  PartitionOptions p;
+  p.stationary = {index_of(input, "piece0"), index_of(input, "piece1"), index_of(input, "piece2"),
+                  index_of(input, "piece3")};
+  p.groups = {p.stationary};
+  p.motion = MotionKind::rigid;
+  const SolveResult rigid = solve([&](ContactBound) { return contacts; }, p);
+  ASSERT_EQ(rigid.answer, Answer::separable);
+  EXPECT_EQ(rigid.partition.separations.front().subset, std::vector<std::size_t>{index_of(input, "piece4_tri")});
+  // It has to turn: no translation frees it.
+  p.motion = MotionKind::translation;
+  EXPECT_EQ(solve([&](ContactBound) { return contacts; }, p).answer, Answer::interlocked);
+}
+
+TEST(MeshDataSets, MultihandInToleranceModeIsInterlocked) {
+  // No stated answer (SOURCES.md); recorded: with EPS = 1e-4 (its
+  // coordinates are rounded to about 5e-5) no proper subset moves, by
+  // translation or rigid motion.
+  const ToleranceOptions options = tolerance(1, 10000);
+  const AssemblyInput input = open_assembly(data("topolite/Ania_200417_multihand"), {}, &options);
+  for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+    PartitionOptions p;
+    p.motion = motion;
+    EXPECT_EQ(solve(input.analyse, p).answer, Answer::interlocked);
   }
 }
 

@@ -22,7 +22,13 @@ struct AssemblyInput {
   std::function<ContactAnalysis(ContactBound)> analyse;
 };
 
-// `progress(done, total)` is called during the analysis of meshes.
-AssemblyInput open_assembly(const std::string& path, std::function<void(std::size_t, std::size_t)> progress = {});
+struct ToleranceOptions;
+
+// `progress(done, total)` is called during the analysis of meshes. With
+// `tolerance`, meshes are first snapped (contact/tolerance.h) and the
+// analysis reports what that did; planar polygons and voxel puzzles are
+// exact by construction and refuse it (InputError).
+AssemblyInput open_assembly(const std::string& path, std::function<void(std::size_t, std::size_t)> progress = {},
+                            const ToleranceOptions* tolerance = nullptr);
 
 }  // namespace interlock

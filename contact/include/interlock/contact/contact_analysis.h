@@ -43,6 +43,9 @@ struct ContactAnalysis {
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
   std::vector<std::string> notes;                           // repairs and assumptions, one line each
+  // Tolerance mode only: what snapping did (a summary line first, then one
+  // line per snapped face pair and per contact plane, then repairs).
+  std::vector<std::string> tolerance;
 };
 
 // contacts, union_contacts and planes of every pair with constraints (the
