@@ -2,6 +2,7 @@
 # tests (fuzzing of the readers included) can link them; main.cpp is the CLI.
 add_library(interlock_app
   src/exact_json.cpp
+  src/json_document.cpp
   src/input_files.cpp
   src/puz_reader.cpp
   src/mesh_readers.cpp

@@ -19,80 +19,7 @@ namespace interlock {
 
 using json = nlohmann::json;
 
-AssemblyDocument::AssemblyDocument(ExactJson doc, const std::string& source)
-    : doc_(std::move(doc)), source_(source), where_(printable(source, 1000)) {}
-
-void AssemblyDocument::fail(const std::string& pointer, const std::string& problem) const {
-  throw InputError(where_ + ": " + display_pointer(pointer) + ": " + problem);
-}
-
-bool AssemblyDocument::is_text(const json& value) const { return value.is_string() && !doc_.is_number_literal(value); }
-
-std::string AssemblyDocument::describe(const json& value) const {
-  switch (value.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return value.get<bool>() ? "true" : "false";
-    case json::value_t::string:
-      return doc_.is_number_literal(value) ? "the number " + printable(value.get_ref<const std::string&>(), 40)
-                                           : "the string " + in_quotes(value.get_ref<const std::string&>(), 40);
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    default:  // ExactJson keeps numbers as strings; nothing else is left
-      return "a number";
-  }
-}
-
-void AssemblyDocument::check_keys(const json& object, const std::string& pointer,
-                                  std::initializer_list<const char*> allowed, const std::string& what) const {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    if (std::any_of(allowed.begin(), allowed.end(), [&](const char* key) { return it.key() == key; })) continue;
-    std::string list;
-    for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
-    fail(json_pointer_child(pointer, it.key()),
-         "unknown key " + in_quotes(it.key()) + " in " + what + " (allowed keys: " + list + ")");
-  }
-}
-
-const json& AssemblyDocument::require_object(const json& value, const std::string& pointer,
-                                             const std::string& what) const {
-  if (!value.is_object()) fail(pointer, "expected " + what + ", got " + describe(value));
-  return value;
-}
-
-const json& AssemblyDocument::require_array(const json& value, const std::string& pointer,
-                                            const std::string& what) const {
-  if (!value.is_array()) fail(pointer, "expected " + what + ", got " + describe(value));
-  return value;
-}
-
-const json& AssemblyDocument::require_key(const json& object, const std::string& pointer, const char* key,
-                                          const std::string& what) const {
-  const auto it = object.find(key);
-  if (it == object.end()) fail(pointer, std::string("missing key \"") + key + "\" (" + what + ")");
-  return *it;
-}
-
-const std::string& AssemblyDocument::require_text(const json& value, const std::string& pointer,
-                                                  const std::string& what) const {
-  if (!is_text(value)) fail(pointer, "expected " + what + " (a string), got " + describe(value));
-  return value.get_ref<const std::string&>();
-}
-
-Rational AssemblyDocument::number(const json& value, const std::string& pointer) const {
-  if (!value.is_string())
-    fail(pointer, "expected a number (a JSON number or a string such as \"1/3\"), got " + describe(value));
-  try {
-    return parse_number(value.get_ref<const std::string&>());
-  } catch (const NumberSyntaxError& e) {
-    fail(pointer, printable(e.what(), 200));
-  }
-}
-
-std::string read_part_name(const AssemblyDocument& doc, const json& part, const std::string& pointer,
+std::string read_part_name(const JsonDocument& doc, const json& part, const std::string& pointer,
                            PartPointers& parts) {
   const std::string name_pointer = json_pointer_child(pointer, "name");
   const std::string& name =
@@ -103,7 +30,7 @@ std::string read_part_name(const AssemblyDocument& doc, const json& part, const 
   return name;
 }
 
-void read_groups_and_fixed(const AssemblyDocument& doc, const PartPointers& parts, MeshAssembly& out) {
+void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, MeshAssembly& out) {
   const auto part_name = [&](const json& value, const std::string& pointer) -> const std::string& {
     const std::string& name = doc.require_text(value, pointer, "a part name");
     if (parts.count(name) == 0) doc.fail(pointer, "unknown part " + in_quotes(name) + " (not a part in /parts)");
@@ -221,7 +148,7 @@ std::string format_hint(const std::string& format) {
 
 MeshAssembly parse_assembly_json(const std::string& text, const std::string& source,
                                  const std::string& base_directory) {
-  const AssemblyDocument doc(parse_exact_json(text, source), source);
+  const JsonDocument doc(parse_exact_json(text, source), source);
   const json& root = doc.root();
   if (!root.is_object()) doc.fail("", "expected an assembly (a JSON object), got " + doc.describe(root));
   if (const auto it = root.find("format"); it != root.end()) {

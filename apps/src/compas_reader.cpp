@@ -23,7 +23,7 @@ struct Located {
   std::string pointer;
 };
 
-Located object_member(const AssemblyDocument& doc, const Located& parent, const char* key, const std::string& what) {
+Located object_member(const JsonDocument& doc, const Located& parent, const char* key, const std::string& what) {
   std::string pointer = json_pointer_child(parent.pointer, key);
   const json& value = doc.require_key(parent.value, parent.pointer, key, what);
   return {doc.require_object(value, pointer, "an object (" + what + ")"), std::move(pointer)};
@@ -81,7 +81,7 @@ void drop_unused_vertices(PartMesh& mesh) {
   mesh.vertices = std::move(kept);
 }
 
-PartMesh read_block_mesh(const AssemblyDocument& doc, const Located& mesh) {
+PartMesh read_block_mesh(const JsonDocument& doc, const Located& mesh) {
   PartMesh out;
   const Located vertices = object_member(doc, mesh, "vertex", "the block's vertices {KEY: {\"x\", \"y\", \"z\"}}");
   const std::optional<Located> defaults = optional_object(mesh, {"default_vertex_attributes", "dva"});
@@ -127,7 +127,7 @@ PartMesh read_block_mesh(const AssemblyDocument& doc, const Located& mesh) {
   return out;
 }
 
-bool is_support(const AssemblyDocument& doc, const Located& node, bool by_default) {
+bool is_support(const JsonDocument& doc, const Located& node, bool by_default) {
   const auto it = node.value.find("is_support");
   if (it == node.value.end()) return by_default;
   if (!it->is_boolean())
@@ -136,7 +136,7 @@ bool is_support(const AssemblyDocument& doc, const Located& node, bool by_defaul
 }
 
 // The graph's data: the root in compas 1, nested under data/graph/data in compas 2.
-Located graph_data(const AssemblyDocument& doc) {
+Located graph_data(const JsonDocument& doc) {
   const Located root{doc.root(), ""};
   if (!root.value.contains("dtype")) return root;
   const Located data = object_member(doc, root, "data", "the assembly's data");
@@ -145,7 +145,7 @@ Located graph_data(const AssemblyDocument& doc) {
 
 }  // namespace
 
-MeshAssembly read_compas(const AssemblyDocument& doc) {
+MeshAssembly read_compas(const JsonDocument& doc) {
   const Located graph = graph_data(doc);
   bool support_by_default = false;
   if (const std::optional<Located> defaults = optional_object(graph, {"default_node_attributes", "dna"})) {

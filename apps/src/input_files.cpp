@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "exact_json.h"
+#include "json_document.h"
 #include "interlock/kernel/parse_number.h"
 
 namespace interlock {
@@ -20,133 +20,11 @@ constexpr const char* kPolytopesFormat = "interlock-polytopes/1";
 // Far beyond what the solvers handle; it keeps the conversion to size_t safe.
 constexpr long kMaxDimension = 10000;
 
-// Validation helpers over one parsed document: every failure is
-// "SOURCE: POINTER: PROBLEM".
-class Reader {
- public:
-  Reader(const ExactJson& doc, const std::string& source) : doc_(doc), where_(printable(source, 1000)) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
-    throw InputError(where_ + ": " + display_pointer(pointer) + ": " + problem);
-  }
-
-  // A JSON string that was written as a string (not a number literal).
-  bool is_text(const json& value) const { return value.is_string() && !doc_.is_number_literal(value); }
-
-  std::string describe(const json& value) const {
-    switch (value.type()) {
-      case json::value_t::null:
-        return "null";
-      case json::value_t::boolean:
-        return value.get<bool>() ? "true" : "false";
-      case json::value_t::string:
-        return (doc_.is_number_literal(value) ? "the number " + printable(value.get_ref<const std::string&>(), 40)
-                                              : "the string " + in_quotes(value.get_ref<const std::string&>(), 40));
-      case json::value_t::array:
-        return "an array";
-      case json::value_t::object:
-        return "an object";
-      default:
-        return "a number";
-    }
-  }
-
-  void check_format(const json& root, const char* expected, const char* other, const char* other_use) const {
-    if (!root.is_object())
-      fail("", std::string("expected a JSON object with \"format\": \"") + expected + "\", got " + describe(root));
-    const auto it = root.find("format");
-    if (it == root.end()) fail("", std::string("missing key \"format\"; expected \"format\": \"") + expected + "\"");
-    if (!is_text(*it)) fail("/format", std::string("expected the string \"") + expected + "\", got " + describe(*it));
-    const std::string& format = it->get_ref<const std::string&>();
-    if (format == expected) return;
-    std::string problem = "unsupported format " + in_quotes(format) + "; this reader accepts only \"" + expected + "\"";
-    if (format == other) problem += std::string(" (") + other + " files are " + other_use + ")";
-    fail("/format", problem);
-  }
-
-  // The optional free-text "description" at the top level.
-  void check_description(const json& root) const {
-    if (const auto it = root.find("description"); it != root.end()) require_text(*it, "/description", "a description");
-  }
-
-  void check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> allowed,
-                  const std::string& what) const {
-    for (auto it = object.begin(); it != object.end(); ++it) {
-      bool known = false;
-      for (const char* key : allowed) known = known || it.key() == key;
-      if (known) continue;
-      std::string list;
-      for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
-      fail(json_pointer_child(pointer, it.key()),
-           "unknown key " + in_quotes(it.key()) + " in " + what + " (allowed keys: " + list + ")");
-    }
-  }
-
-  const json& require_object(const json& value, const std::string& pointer, const std::string& what) const {
-    if (!value.is_object()) fail(pointer, "expected " + what + ", got " + describe(value));
-    return value;
-  }
-
-  const json& require_array(const json& value, const std::string& pointer, const std::string& what) const {
-    if (!value.is_array()) fail(pointer, "expected " + what + ", got " + describe(value));
-    return value;
-  }
-
-  const json& require_key(const json& object, const std::string& pointer, const char* key,
-                          const std::string& what) const {
-    const auto it = object.find(key);
-    if (it == object.end()) fail(pointer, std::string("missing key \"") + key + "\" (" + what + ")");
-    return *it;
-  }
-
-  const std::string& require_text(const json& value, const std::string& pointer, const std::string& what) const {
-    if (!is_text(value)) fail(pointer, "expected " + what + " (a string), got " + describe(value));
-    return value.get_ref<const std::string&>();
-  }
-
-  // A number written as a JSON number literal or as a string.
-  Rational number(const json& value, const std::string& pointer) const {
-    if (!value.is_string())
-      fail(pointer, "expected a number (a JSON number or a string such as \"1/3\"), got " + describe(value));
-    const std::string& text = value.get_ref<const std::string&>();
-    try {
-      return parse_number(text);
-    } catch (const NumberSyntaxError& e) {
-      // parse_number says: malformed number "TEXT": WHY. Keep it one short line.
-      const std::string what = e.what();
-      const std::string prefix = "malformed number \"" + text + "\": ";
-      if (text.size() > 60 && what.compare(0, prefix.size(), prefix) == 0)
-        fail(pointer, "malformed number " + in_quotes(text, 60) + " (" + std::to_string(text.size()) +
-                          " characters): " + what.substr(prefix.size()));
-      fail(pointer, printable(what, 400));
-    }
-  }
-
-  Vector numbers(const json& array, const std::string& pointer) const {
-    Vector out;
-    out.reserve(array.size());
-    for (std::size_t i = 0; i < array.size(); ++i) out.push_back(number(array[i], json_pointer_child(pointer, i)));
-    return out;
-  }
-
-  // A nonnegative integer given as a number literal (or its value).
-  Rational integer_literal(const json& value, const std::string& pointer, const std::string& what) const {
-    const Rational x = number(value, pointer);
-    if (!x.is_integer() || x.sign() < 0)
-      fail(pointer, what + " must be a nonnegative integer, got " + printable(value.get_ref<const std::string&>(), 60));
-    return x;
-  }
-
- private:
-  const ExactJson& doc_;
-  std::string where_;
-};
-
 std::size_t to_size(const Rational& small_nonnegative_integer) {
   return static_cast<std::size_t>(std::stoull(small_nonnegative_integer.to_string()));
 }
 
-std::size_t part_reference(const Reader& reader, const json& value, const std::string& pointer,
+std::size_t part_reference(const JsonDocument& reader, const json& value, const std::string& pointer,
                            const std::vector<std::string>& parts,
                            const std::unordered_map<std::string, std::size_t>& by_name) {
   if (reader.is_text(value)) {
@@ -167,7 +45,7 @@ std::size_t part_reference(const Reader& reader, const json& value, const std::s
               "expected a part name (string) or a 0-based part index (integer), got " + reader.describe(value));
 }
 
-Halfspace read_halfspace(const Reader& reader, const json& value, const std::string& pointer, std::size_t dimension) {
+Halfspace read_halfspace(const JsonDocument& reader, const json& value, const std::string& pointer, std::size_t dimension) {
   reader.require_object(value, pointer, "a halfspace {\"a\": [...], \"b\": ...}");
   reader.check_keys(value, pointer, {"a", "b"}, "a halfspace");
   const std::string a_pointer = json_pointer_child(pointer, "a");
@@ -182,7 +60,7 @@ Halfspace read_halfspace(const Reader& reader, const json& value, const std::str
   return h;
 }
 
-std::vector<Halfspace> read_halfspaces(const Reader& reader, const json& value, const std::string& pointer,
+std::vector<Halfspace> read_halfspaces(const JsonDocument& reader, const json& value, const std::string& pointer,
                                        std::size_t dimension) {
   std::vector<Halfspace> out;
   out.reserve(value.size());
@@ -195,7 +73,7 @@ std::vector<Halfspace> read_halfspaces(const Reader& reader, const json& value, 
 // one ambient dimension (2-D or 3-D, fixed by the first one read).
 class ContactReader {
  public:
-  ContactReader(const Reader& reader, const std::vector<std::string>& parts,
+  ContactReader(const JsonDocument& reader, const std::vector<std::string>& parts,
                 const std::unordered_map<std::string, std::size_t>& by_name, int& ambient)
       : reader_(reader), parts_(parts), by_name_(by_name), ambient_(ambient) {}
 
@@ -237,7 +115,7 @@ class ContactReader {
   }
 
  private:
-  const Reader& reader_;
+  const JsonDocument& reader_;
   const std::vector<std::string>& parts_;
   const std::unordered_map<std::string, std::size_t>& by_name_;
   int& ambient_;
@@ -247,15 +125,14 @@ class ContactReader {
 }  // namespace
 
 Assembly parse_contacts(const std::string& text, const std::string& source) {
-  const ExactJson doc = parse_exact_json(text, source);
-  const Reader reader(doc, source);
-  const json& root = doc.root;
-  reader.check_format(root, kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
+  const JsonDocument reader(parse_exact_json(text, source), source);
+  const json& root = reader.root();
+  reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
   // "analysis" is what `interlock contacts` reports about how the contacts
   // were found: information for people, not read.
   reader.check_keys(root, "", {"format", "description", "parts", "contacts", "union_contacts", "analysis"},
                     "an interlock-contacts/1 file");
-  reader.check_description(root);
+  reader.check_description();
 
   Assembly out;
   const json& parts = reader.require_array(reader.require_key(root, "", "parts", "the list of part names"), "/parts",
@@ -327,13 +204,12 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
 Assembly read_contacts_file(const std::string& path) { return parse_contacts(read_text_file(path), path); }
 
 PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {
-  const ExactJson doc = parse_exact_json(text, source);
-  const Reader reader(doc, source);
-  const json& root = doc.root;
-  reader.check_format(root, kPolytopesFormat, kContactsFormat, "input to `interlock partition` and `interlock verify`");
+  const JsonDocument reader(parse_exact_json(text, source), source);
+  const json& root = reader.root();
+  reader.check_format(kPolytopesFormat, kContactsFormat, "input to `interlock partition` and `interlock verify`");
   reader.check_keys(root, "", {"format", "description", "dimension", "domain", "polytopes"},
                     "an interlock-polytopes/1 file");
-  reader.check_description(root);
+  reader.check_description();
 
   PolytopesFile out;
   const json& dimension_value = reader.require_key(root, "", "dimension", "the dimension of the space");

@@ -27,7 +27,7 @@ Rational determinant(const Matrix& r) {
          r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
 }
 
-Affine read_transform(const AssemblyDocument& doc, const json& value, const std::string& pointer) {
+Affine read_transform(const JsonDocument& doc, const json& value, const std::string& pointer) {
   const char* const shape = "a transform: 3 rows [r0, r1, r2, t], or 4 rows ending with [0, 0, 0, 1]";
   doc.require_array(value, pointer, shape);
   if (value.size() != 3 && value.size() != 4)
@@ -71,7 +71,7 @@ std::vector<std::string> names_of(const std::vector<PartMesh>& meshes) {
 }
 
 // The one part the entry takes from its file ("object" selects it by name).
-PartMesh read_entry_mesh(const AssemblyDocument& doc, const json& part, const std::string& pointer,
+PartMesh read_entry_mesh(const JsonDocument& doc, const json& part, const std::string& pointer,
                          const std::string& base_directory) {
   const std::string file_pointer = json_pointer_child(pointer, "file");
   const std::string& file =
@@ -107,7 +107,7 @@ PartMesh read_entry_mesh(const AssemblyDocument& doc, const json& part, const st
 
 }  // namespace
 
-MeshAssembly read_manifest(const AssemblyDocument& doc, const std::string& base_directory) {
+MeshAssembly read_manifest(const JsonDocument& doc, const std::string& base_directory) {
   const json& root = doc.root();
   doc.check_keys(root, "", {"format", "description", "parts", "groups", "fixed"}, "an interlock-assembly/1 file");
   if (const auto it = root.find("description"); it != root.end())

@@ -58,7 +58,7 @@ std::string meeting(const Vector& a, const Vector& b, const Vector& c, const Vec
   return "";
 }
 
-std::vector<Corner> read_corners(const AssemblyDocument& doc, const json& polygon, const std::string& pointer) {
+std::vector<Corner> read_corners(const JsonDocument& doc, const json& polygon, const std::string& pointer) {
   std::vector<Corner> corners;
   for (std::size_t k = 0; k < polygon.size(); ++k) {
     const std::string point_pointer = json_pointer_child(pointer, k);
@@ -73,7 +73,7 @@ std::vector<Corner> read_corners(const AssemblyDocument& doc, const json& polygo
 
 // Fails unless the closed polygon through `corners` (no two consecutive
 // equal) is simple. Edge i runs from corners[i] to the next corner.
-void check_simple(const AssemblyDocument& doc, const std::vector<Corner>& corners, const std::string& pointer) {
+void check_simple(const JsonDocument& doc, const std::vector<Corner>& corners, const std::string& pointer) {
   const std::size_t m = corners.size();
   const auto at = [&](std::size_t i) -> const Vector& { return corners[i % m].point; };
   const auto edge = [&](std::size_t i) { return std::to_string(corners[i % m].index); };
@@ -94,7 +94,7 @@ void check_simple(const AssemblyDocument& doc, const std::vector<Corner>& corner
     }
 }
 
-PolygonPart read_polygon(const AssemblyDocument& doc, const json& part, const std::string& pointer, std::string name,
+PolygonPart read_polygon(const JsonDocument& doc, const json& part, const std::string& pointer, std::string name,
                          std::vector<std::string>& notes) {
   const std::string polygon_pointer = json_pointer_child(pointer, "polygon");
   const json& polygon = doc.require_array(doc.require_key(part, pointer, "polygon", "the part's boundary"),
@@ -135,7 +135,7 @@ PolygonPart read_polygon(const AssemblyDocument& doc, const json& part, const st
 
 }  // namespace
 
-MeshAssembly read_polygons(const AssemblyDocument& doc) {
+MeshAssembly read_polygons(const JsonDocument& doc) {
   const json& root = doc.root();
   doc.check_keys(root, "", {"format", "description", "parts", "groups", "fixed"}, "an interlock-polygons/1 file");
   if (const auto it = root.find("description"); it != root.end())

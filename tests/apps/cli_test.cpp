@@ -1,6 +1,5 @@
 // End-to-end: the interlock binary on files, its output and exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -8,26 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli.h"
+
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun run_cli(const std::string& arguments, bool corrupt_lp_answers = false) {
-  const std::string command = std::string(corrupt_lp_answers ? "INTERLOCK_TEST_CORRUPT_LP_ANSWERS=1 " : "") +
-                              INTERLOCK_CLI + " " + arguments + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
-}
+using interlock::testing::CliRun;
+using interlock::testing::run_cli;
 
 std::string example(const std::string& name) {
   return std::string(INTERLOCK_SOURCE_DIR) + "/examples/contacts/" + name;

@@ -7,6 +7,7 @@
 #include "interlock/apps/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
+#include "support/decisions.h"
 #include "interlock/contact/voxel_contacts.h"
 
 namespace interlock {
@@ -17,16 +18,6 @@ std::string data(const std::string& name) { return std::string(INTERLOCK_TEST_DA
 const char* const kPuzzles[] = {"desia/Cube_4x4x4_K9.puz", "desia/Cube_Hollow_4x4x4_K7", "desia/cube_5x5x5_K16.puz",
                                 "desia/cartoon_dog.puz", "desia/bunny_15x14x11_K80.puz"};
 
-// Can part p alone move away from all the others (glued together)?
-bool single_part_moves(const Assembly& assembly, std::size_t p, MotionKind motion) {
-  PartitionOptions options;
-  options.motion = motion;
-  std::vector<std::size_t> rest;
-  for (std::size_t q = 0; q < assembly.parts.size(); ++q)
-    if (q != p) rest.push_back(q);
-  options.groups = {rest};
-  return partition(assembly, options).separable;
-}
 
 TEST(VoxelDataSets, TheKeyPartTranslatesOutAndNoOtherSinglePartMoves) {
   for (const char* name : kPuzzles) {
@@ -35,7 +26,7 @@ TEST(VoxelDataSets, TheKeyPartTranslatesOutAndNoOtherSinglePartMoves) {
     const Assembly assembly = voxel_contacts(grid, ContactBound::outer).assembly;
     std::vector<std::string> movable;
     for (std::size_t p = 0; p < assembly.parts.size(); ++p)
-      if (single_part_moves(assembly, p, MotionKind::translation)) movable.push_back(assembly.parts[p]);
+      if (testing::single_part_moves(assembly, p, MotionKind::translation)) movable.push_back(assembly.parts[p]);
     EXPECT_EQ(movable, std::vector<std::string>{"1"});
     RecordProperty(name, "movable single parts under translation: " +
                              std::accumulate(movable.begin(), movable.end(), std::string(),

@@ -9,6 +9,7 @@
 #include "interlock/apps/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
+#include "support/decisions.h"
 #include "interlock/contact/tolerance.h"
 #include "interlock/contact/voxel_contacts.h"
 
@@ -23,16 +24,6 @@ std::size_t index_of(const AssemblyInput& input, const std::string& name) {
   return static_cast<std::size_t>(it - input.parts.begin());
 }
 
-// Can part p alone move away from all the others (glued together)?
-bool single_part_moves(const Assembly& assembly, std::size_t p, MotionKind motion) {
-  PartitionOptions options;
-  options.motion = motion;
-  std::vector<std::size_t> rest;
-  for (std::size_t q = 0; q < assembly.parts.size(); ++q)
-    if (q != p) rest.push_back(q);
-  options.groups = {rest};
-  return partition(assembly, options).separable;
-}
 
 TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
   const AssemblyInput input = open_assembly(data("topolite/cube4x4x4_K9"));
@@ -45,7 +36,7 @@ TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
   EXPECT_EQ(mesh.pairs.size(), voxel.pairs.size());
   std::vector<std::string> movable;
   for (std::size_t p = 0; p < mesh.assembly.parts.size(); ++p)
-    if (single_part_moves(mesh.assembly, p, MotionKind::translation)) movable.push_back(mesh.assembly.parts[p]);
+    if (testing::single_part_moves(mesh.assembly, p, MotionKind::translation)) movable.push_back(mesh.assembly.parts[p]);
   EXPECT_EQ(movable, std::vector<std::string>{"cube4x4x4_K9_part_1"});
 }
 
@@ -97,7 +88,7 @@ TEST(MeshDataSets, CompasBlocksLiftOff) {
     std::size_t lifted = 0;
     for (std::size_t p = 0; p < contacts.assembly.parts.size(); ++p) {
       if (supports_something[p]) continue;
-      EXPECT_TRUE(single_part_moves(contacts.assembly, p, MotionKind::translation)) << contacts.assembly.parts[p];
+      EXPECT_TRUE(testing::single_part_moves(contacts.assembly, p, MotionKind::translation)) << contacts.assembly.parts[p];
       ++lifted;
     }
     EXPECT_GT(lifted, 0u);

@@ -16,6 +16,7 @@
 #include "interlock/blocking/partition.h"
 #include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/contact/voxel_contacts.h"
+#include "support/voxel_crosscheck.h"
 #include "support/meshes.h"
 
 namespace interlock {
@@ -40,22 +41,10 @@ void cut(std::mt19937& rng, const Box& box, int depth, std::vector<Box>& out) {
   cut(rng, high, depth - 1, out);
 }
 
-std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> rows_of(const Assembly& assembly) {
-  std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> rows;
-  for (const Contact& c : assembly.contacts) {
-    Vector n = c.normal;
-    make_primitive(n);
-    std::vector<std::string> text;
-    for (const Rational& x : c.point) text.push_back(x.to_string());
-    for (const Rational& x : n) text.push_back(x.to_string());
-    rows.insert({c.moving, c.fixed, text});
-  }
-  return rows;
-}
 
 TEST(BoxPackings, AgreeWithTheVoxelAnalysis) {
   std::mt19937 rng(7);
-  std::size_t decisions = 0, interlocked = 0, unions = 0;
+  testing::CrosscheckTally tally;
   for (int trial = 0; trial < 50; ++trial) {
     const Box whole{0, 0, 0, 2 + static_cast<long>(rng() % 4), 2 + static_cast<long>(rng() % 3), 1 + static_cast<long>(rng() % 3)};
     std::vector<Box> pieces;
@@ -79,36 +68,23 @@ TEST(BoxPackings, AgreeWithTheVoxelAnalysis) {
       meshes.push_back(test::box_mesh(grid.ids.back(), {Rational(b[0]), Rational(b[1]), Rational(b[2])},
                                       {Rational(b[3]), Rational(b[4]), Rational(b[5])}));
     }
-    for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-      PolyhedralContactOptions options;
-      options.bound = bound;
-      const ContactAnalysis mesh = polyhedral_contacts(meshes, options);
-      const Assembly voxel = voxel_assembly(grid, bound);
-      ASSERT_EQ(rows_of(mesh.assembly), rows_of(voxel)) << "trial " << trial;
-      unions += mesh.assembly.union_contacts.size();
-      for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
-        if (motion == MotionKind::translation && bound == ContactBound::inner) continue;
-        PartitionOptions p;
-        p.motion = motion;
-        // Guillotine packings always come apart; glued groups of boxes
-        // (non-convex bodies) make interlocked cases too.
-        if (trial % 2 == 1) {
-          // Two bodies, each a random union of boxes.
-          std::vector<std::size_t> first, second;
-          for (std::size_t b = 0; b < boxes.size(); ++b) ((rng() & 1) ? first : second).push_back(b);
-          if (!first.empty() && !second.empty()) p.groups = {first, second};
-        }
-        const bool separable = partition(mesh.assembly, p).separable;
-        ASSERT_EQ(separable, partition(voxel, p).separable) << "trial " << trial;
-        interlocked += !separable;
-        ++decisions;
-      }
-    }
+    // Guillotine packings always come apart; on odd trials two bodies, each
+    // a random union of boxes (non-convex), make interlocked cases too.
+    const auto groups = [&]() -> std::vector<std::vector<std::size_t>> {
+      if (trial % 2 == 0) return {};
+      std::vector<std::size_t> first, second;
+      for (std::size_t b = 0; b < boxes.size(); ++b) ((rng() & 1) ? first : second).push_back(b);
+      if (first.empty() || second.empty()) return {};
+      return {first, second};
+    };
+    testing::expect_mesh_matches_voxel(meshes, grid, groups, "trial " + std::to_string(trial), tally);
+    if (::testing::Test::HasFatalFailure()) return;
   }
-  EXPECT_GT(decisions, 100u);
-  EXPECT_GT(unions, 10u);      // degenerate contacts occurred
-  EXPECT_GT(interlocked, 0u);  // both answers occur
-  std::printf("%zu decisions, %zu interlocked, %zu union contacts\n", decisions, interlocked, unions);
+  EXPECT_GT(tally.decisions, 100u);
+  EXPECT_GT(tally.unions, 10u);      // degenerate contacts occurred
+  EXPECT_GT(tally.interlocked, 0u);  // both answers occur
+  std::printf("%zu decisions, %zu interlocked, %zu union contacts\n", tally.decisions, tally.interlocked,
+              tally.unions);
 }
 
 }  // namespace

@@ -17,25 +17,12 @@
 #include "interlock/blocking/partition.h"
 #include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/contact/voxel_contacts.h"
+#include "support/voxel_crosscheck.h"
 #include "support/meshes.h"
 
 namespace interlock {
 namespace {
 
-using Row = std::tuple<std::size_t, std::size_t, std::vector<std::string>>;
-
-std::set<Row> rows_of(const Assembly& assembly) {
-  std::set<Row> rows;
-  for (const Contact& c : assembly.contacts) {
-    Vector n = c.normal;
-    make_primitive(n);
-    std::vector<std::string> text;
-    for (const Rational& x : c.point) text.push_back(x.to_string());
-    for (const Rational& x : n) text.push_back(x.to_string());
-    rows.insert({c.moving, c.fixed, text});
-  }
-  return rows;
-}
 
 VoxelGrid random_grid(std::mt19937& rng, std::size_t parts) {
   VoxelGrid grid;
@@ -56,7 +43,7 @@ std::vector<PartMesh> meshes_of(const VoxelGrid& grid) {
 
 TEST(MeshVsVoxel, RandomPuzzlesAgree) {
   std::mt19937 rng(20261213);
-  std::size_t compared = 0, interlocked = 0, unions = 0;
+  testing::CrosscheckTally tally;
   for (int trial = 0; trial < 60; ++trial) {
     const VoxelGrid grid = random_grid(rng, 2 + trial % 3);
     // Every part must exist for both analyses to name the same parts.
@@ -64,29 +51,15 @@ TEST(MeshVsVoxel, RandomPuzzlesAgree) {
     for (std::size_t c : grid.cells) present[c] = true;
     if (std::count(present.begin() + 1, present.end(), true) != static_cast<long>(grid.ids.size())) continue;
     const std::vector<PartMesh> parts = meshes_of(grid);
-    for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-      PolyhedralContactOptions options;
-      options.bound = bound;
-      const ContactAnalysis mesh = polyhedral_contacts(parts, options);
-      const Assembly voxel = voxel_assembly(grid, bound);
-      ASSERT_EQ(rows_of(mesh.assembly), rows_of(voxel)) << "trial " << trial;
-      unions += mesh.assembly.union_contacts.size();
-      for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
-        if (motion == MotionKind::translation && bound == ContactBound::inner) continue;
-        PartitionOptions p;
-        p.motion = motion;
-        const bool mesh_separable = partition(mesh.assembly, p).separable;
-        const bool voxel_separable = partition(voxel, p).separable;
-        ASSERT_EQ(mesh_separable, voxel_separable) << "trial " << trial << " motion " << int(motion);
-        interlocked += !mesh_separable;
-        ++compared;
-      }
-    }
+    testing::expect_mesh_matches_voxel(
+        parts, grid, [] { return std::vector<std::vector<std::size_t>>{}; }, "trial " + std::to_string(trial), tally);
+    if (::testing::Test::HasFatalFailure()) return;
   }
-  EXPECT_GT(compared, 75u);
-  EXPECT_GT(interlocked, 5u);  // both answers occur
-  EXPECT_GT(unions, 20u);  // the degenerate contacts were exercised
-  std::printf("compared %zu decisions, %zu interlocked, %zu union contacts\n", compared, interlocked, unions);
+  EXPECT_GT(tally.decisions, 75u);
+  EXPECT_GT(tally.interlocked, 5u);  // both answers occur
+  EXPECT_GT(tally.unions, 20u);      // the degenerate contacts were exercised
+  std::printf("compared %zu decisions, %zu interlocked, %zu union contacts\n", tally.decisions, tally.interlocked,
+              tally.unions);
 }
 
 }  // namespace
