@@ -33,7 +33,8 @@ TEST(CliMeshes, ExamplesGiveTheirKnownAnswers) {
   for (const Case& c : {Case{"meshes/stack/assembly.json", "separable", "separable"},
                         Case{"meshes/dovetail/assembly.json", "separable", "separable"},
                         Case{"meshes/peg_in_hole/peg_in_hole.obj", "separable", "separable"},
-                        Case{"polygons/pinwheel.json", "interlocked", "separable"}}) {
+                        Case{"polygons/pinwheel.json", "interlocked", "separable"},
+                        Case{"voxels/burr3.puz", "interlocked", "interlocked"}}) {
     SCOPED_TRACE(c.file);
     EXPECT_EQ(solve_json(example(c.file), "translation")["result"], c.translation);
     EXPECT_EQ(solve_json(example(c.file), "rigid")["result"], c.rigid);
