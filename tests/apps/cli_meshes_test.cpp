@@ -34,6 +34,7 @@ TEST(CliMeshes, ExamplesGiveTheirKnownAnswers) {
                         Case{"meshes/dovetail/assembly.json", "separable", "separable"},
                         Case{"meshes/peg_in_hole/peg_in_hole.obj", "separable", "separable"},
                         Case{"polygons/pinwheel.json", "interlocked", "separable"},
+                        Case{"meshes/pinwheel/assembly.json", "interlocked", "separable"},
                         Case{"voxels/burr3.puz", "interlocked", "interlocked"}}) {
     SCOPED_TRACE(c.file);
     EXPECT_EQ(solve_json(example(c.file), "translation")["result"], c.translation);
@@ -48,6 +49,9 @@ TEST(CliMeshes, ExamplesGiveTheirKnownAnswers) {
   const nlohmann::json pinwheel = solve_json(example("polygons/pinwheel.json"), "rigid");
   EXPECT_EQ(pinwheel["subset"], nlohmann::json::array({"A"}));
   EXPECT_EQ(pinwheel["twist"], nlohmann::json::array({"0", "0", "1"}));
+  const nlohmann::json solid = solve_json(example("meshes/pinwheel/assembly.json"), "rigid");
+  EXPECT_EQ(solid["subset"], nlohmann::json::array({"block"}));
+  EXPECT_EQ(solid["twist"], nlohmann::json::array({"0", "0", "0", "0", "0", "1"}));
 }
 
 TEST(CliMeshes, ContactsFileFeedsPartition) {
