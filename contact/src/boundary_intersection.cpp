@@ -88,12 +88,14 @@ void edges_against_faces(const Solid& edges_of, const Solid& faces_of, Pieces& o
     const Vec3& a = edges_of.vertices[edges_of.edges[e][0]];
     const Vec3& b = edges_of.vertices[edges_of.edges[e][1]];
     const SolidFace& f = faces_of.faces[fi];
-    const Rational da = dot(f.normal, a) - f.offset, db = dot(f.normal, b) - f.offset;
-    if (da.sign() * db.sign() > 0) continue;
-    if (da.is_zero() && db.is_zero()) {
+    const int side_a = plane_side(f, edges_of, edges_of.edges[e][0]);
+    const int side_b = plane_side(f, edges_of, edges_of.edges[e][1]);
+    if (side_a * side_b > 0) continue;
+    if (side_a == 0 && side_b == 0) {
       clip_coplanar(faces_of, f, a, b, out);
       continue;
     }
+    const Rational da = dot(f.normal, a) - f.offset, db = dot(f.normal, b) - f.offset;
     const Vec3 p = a + (da / (da - db)) * (b - a);
     if (face_contains(faces_of, f, p)) out.points.insert(p);
   }

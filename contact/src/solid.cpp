@@ -2,8 +2,11 @@
 
 #include "plane_view.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace interlock {
 namespace {
@@ -31,10 +34,16 @@ std::string face_name(const Solid& solid, std::size_t f) {
 // Along every line the directed edges must cancel: a closed, consistently
 // oriented surface crosses each edge once in each direction, however its
 // edges are split (T-junctions).
-void check_closed(const Solid& solid) {
+// Returns the real edges: face edges (as vertex pairs) along which the
+// surface bends somewhere. An edge whose every piece lies only on faces of
+// one plane and orientation (a triangulation's diagonal, a split of a flat
+// face) is inside the solid's flat boundary: its points have a halfspace as
+// local cone, so contacts on it are found through the real edges around.
+std::vector<std::array<std::size_t, 2>> check_closed(const Solid& solid) {
   struct Directed {
     Rational from, to;  // positions along the line
     std::size_t face;
+    std::array<std::size_t, 2> vertices;  // smaller index first
   };
   std::map<std::pair<Vec3, Vec3>, std::vector<Directed>, bool (*)(const std::pair<Vec3, Vec3>&, const std::pair<Vec3, Vec3>&)>
       lines([](const std::pair<Vec3, Vec3>& a, const std::pair<Vec3, Vec3>& b) {
@@ -56,9 +65,11 @@ void check_closed(const Solid& solid) {
       // The line's point closest to the origin identifies it.
       const Rational t = dot(a, dir) / dot(dir, dir);
       const Vec3 foot = a - t * dir;
-      lines[{dir, foot}].push_back({dot(a, dir), dot(b, dir), f});
+      const std::size_t u = loop[i], w = loop[(i + 1) % loop.size()];
+      lines[{dir, foot}].push_back({dot(a, dir), dot(b, dir), f, {std::min(u, w), std::max(u, w)}});
     }
   }
+  std::set<std::array<std::size_t, 2>> real;
   for (const auto& [line, edges] : lines) {
     std::map<Rational, int, bool (*)(const Rational&, const Rational&)> change(
         [](const Rational& a, const Rational& b) { return a < b; });
@@ -80,7 +91,21 @@ void check_closed(const Solid& solid) {
                         " along " + to_text(line.first) + " is not matched by an opposite edge of a neighbouring face");
       }
     }
+    // Between consecutive positions, the faces whose edges cover the piece.
+    std::vector<Rational> cuts;
+    for (const auto& [position, delta] : change) cuts.push_back(position);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      std::vector<const Directed*> covering;
+      for (const Directed& e : edges)
+        if (std::min(e.from, e.to) <= cuts[k] && cuts[k + 1] <= std::max(e.from, e.to)) covering.push_back(&e);
+      const bool flat = std::all_of(covering.begin(), covering.end(), [&](const Directed* e) {
+        return solid.faces[e->face].normal == solid.faces[covering.front()->face].normal;
+      });
+      if (!flat)
+        for (const Directed* e : covering) real.insert(e->vertices);
+    }
   }
+  return {real.begin(), real.end()};
 }
 
 }  // namespace
@@ -129,7 +154,7 @@ Solid make_solid(const PartMesh& mesh) {
   if (solid.faces.empty()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
   if (degenerate > 0)
     solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(degenerate) + " face(s) of zero area");
-  check_closed(solid);
+  solid.edges = check_closed(solid);
 
   Rational volume6;
   for (const SolidFace& face : solid.faces)
@@ -146,7 +171,6 @@ Solid make_solid(const PartMesh& mesh) {
     solid.notes.push_back("part \"" + mesh.name + "\": faces were oriented inward; flipped all of them");
   }
 
-  std::map<std::array<std::size_t, 2>, bool> edges;
   for (SolidFace& face : solid.faces) {
     face.box_lo = face.box_hi = solid.vertices[face.loop[0]];
     for (std::size_t i = 0; i < face.loop.size(); ++i) {
@@ -155,11 +179,13 @@ Solid make_solid(const PartMesh& mesh) {
         if (p[k] < face.box_lo[k]) face.box_lo[k] = p[k];
         if (p[k] > face.box_hi[k]) face.box_hi[k] = p[k];
       }
-      const std::size_t a = face.loop[i], b = face.loop[(i + 1) % face.loop.size()];
-      edges[{std::min(a, b), std::max(a, b)}] = true;
     }
   }
-  for (const auto& [edge, unused] : edges) solid.edges.push_back(edge);
+  for (const Vec3& p : solid.vertices) solid.approx_vertices.push_back({p[0].to_double(), p[1].to_double(), p[2].to_double()});
+  for (SolidFace& face : solid.faces) {
+    for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
+    face.approx_offset = face.offset.to_double();
+  }
   solid.box_lo = solid.faces[0].box_lo;
   solid.box_hi = solid.faces[0].box_hi;
   for (const SolidFace& face : solid.faces)
@@ -218,6 +244,31 @@ std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, 
     if (turn_sign(q, a, b) * (side_b - side_a) > 0) inside = !inside;
   }
   return inside;
+}
+
+int plane_side(const SolidFace& f, const Solid& solid, std::size_t v) {
+  const std::array<double, 3>& x = solid.approx_vertices[v];
+  // Each double is within 2^-52 relative of its exact value (to_double is
+  // faithful); three products and three sums add a few units more, so
+  // 2^-46 times the magnitude sum bounds the error. Values that may have
+  // lost their relative accuracy (zero or tiny but not exactly zero, huge)
+  // go to the exact evaluation.
+  double value = -f.approx_offset, magnitude = std::fabs(f.approx_offset);
+  bool safe = std::fabs(f.approx_offset) < 0x1p500;
+  for (int k = 0; k < 3; ++k) {
+    value += f.approx_normal[k] * x[k];
+    magnitude += std::fabs(f.approx_normal[k] * x[k]);
+    safe = safe && std::fabs(x[k]) < 0x1p500 && std::fabs(f.approx_normal[k]) < 0x1p500 &&
+           (x[k] == 0 ? solid.vertices[v][k].is_zero() : std::fabs(x[k]) > 0x1p-500) &&
+           (f.approx_normal[k] == 0 ? f.normal[k].is_zero() : std::fabs(f.approx_normal[k]) > 0x1p-500);
+  }
+  safe = safe && (f.approx_offset == 0 ? f.offset.is_zero() : std::fabs(f.approx_offset) > 0x1p-500);
+  if (safe) {
+    const double bound = 0x1p-46 * magnitude;
+    if (value > bound) return 1;
+    if (value < -bound) return -1;
+  }
+  return (dot(f.normal, solid.vertices[v]) - f.offset).sign();
 }
 
 Location locate(const Solid& solid, const Vec3& q) {

@@ -25,14 +25,18 @@ struct SolidFace {
   Rational offset;                // normal . x == offset on the face
   int drop_axis = 2;              // the 2-D view drops this coordinate (largest |normal|)
   Vec3 box_lo, box_hi;
+  std::array<double, 3> approx_normal{};  // nearest doubles, for plane_side's filter
+  double approx_offset = 0;
 };
 
 struct Solid {
   std::string name;
   std::string source;
   std::vector<Vec3> vertices;
+  std::vector<std::array<double, 3>> approx_vertices;  // nearest doubles of `vertices`
   std::vector<SolidFace> faces;
-  std::vector<std::array<std::size_t, 2>> edges;  // distinct undirected face edges
+  // The real edges (distinct, undirected): where the surface bends; see check_closed.
+  std::vector<std::array<std::size_t, 2>> edges;
   Vec3 box_lo, box_hi;
   std::vector<std::string> notes;  // repairs made, one line each
 };
@@ -52,6 +56,11 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p);
 // lies in f's relative interior for all small e > 0; nullopt when p + e x
 // runs along f's boundary (x is along an edge of f through p).
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x);
+
+// Sign of normal . v - offset for vertex v of `solid` and a face f (of any
+// solid): a double evaluation decides when its error bound
+// allows, else the exact one.
+int plane_side(const SolidFace& f, const Solid& solid, std::size_t v);
 
 enum class Location { inside, outside, boundary };
 // Exact point location by ray parity (rays that graze edges are replaced).

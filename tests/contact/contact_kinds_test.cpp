@@ -115,6 +115,33 @@ TEST(ContactKinds, TwoSeparateRegionsOnOnePlaneShareOneHull) {
   EXPECT_EQ(c.pairs.size(), 2u);
 }
 
+// Each quad of the box split into two triangles (as in STL exports): the
+// diagonals are not edges of the solid and add no contacts.
+PartMesh triangulated(PartMesh m) {
+  std::vector<std::vector<std::size_t>> triangles;
+  for (const auto& f : m.faces) {
+    triangles.push_back({f[0], f[1], f[2]});
+    triangles.push_back({f[0], f[2], f[3]});
+  }
+  m.faces = triangles;
+  return m;
+}
+
+TEST(ContactKinds, TriangulatedFacesGiveTheSameContacts) {
+  const ContactAnalysis c = analyse({triangulated(box_mesh("top", at(1, 1, 0), at(3, 3, 1))), triangulated(kTable)});
+  EXPECT_EQ(rows(c), (std::set<std::pair<Vector, Vector>>{{v3(1, 1, 0), v3(0, 0, 1)},
+                                                          {v3(3, 1, 0), v3(0, 0, 1)},
+                                                          {v3(3, 3, 0), v3(0, 0, 1)},
+                                                          {v3(1, 3, 0), v3(0, 0, 1)}}));
+  EXPECT_TRUE(c.assembly.union_contacts.empty());
+  // Shifted so that the diagonals of the two parts cross: still the corners of the overlap.
+  const ContactAnalysis shifted = analyse({triangulated(box_mesh("top", at(3, 3, 0), at(5, 5, 1))), triangulated(kTable)});
+  EXPECT_EQ(rows(shifted), (std::set<std::pair<Vector, Vector>>{{v3(3, 3, 0), v3(0, 0, 1)},
+                                                                {v3(4, 3, 0), v3(0, 0, 1)},
+                                                                {v3(4, 4, 0), v3(0, 0, 1)},
+                                                                {v3(3, 4, 0), v3(0, 0, 1)}}));
+}
+
 PolygonPart polygon(const std::string& name, const std::vector<std::array<long, 2>>& points) {
   PolygonPart p;
   p.name = name;
