@@ -227,12 +227,18 @@ int run_cells(const Arguments& args) {
   return kExitAnswer;
 }
 
-int run_contacts(const Arguments& args) {
-  Progress progress(args.quiet);
+// The command line's assembly, with --tolerance, reporting the contact
+// analysis' progress.
+AssemblyInput open_assembly(const Arguments& args, Progress& progress) {
   const std::optional<ToleranceOptions> tolerance = tolerance_options(args);
-  const AssemblyInput input = open_assembly(
+  return open_assembly(
       args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); },
       tolerance ? &*tolerance : nullptr);
+}
+
+int run_contacts(const Arguments& args) {
+  Progress progress(args.quiet);
+  const AssemblyInput input = open_assembly(args, progress);
   const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
   const ContactAnalysis contacts = input.analyse(bound);
   progress.clear();
@@ -247,10 +253,7 @@ int run_contacts(const Arguments& args) {
 
 int run_solve(const Arguments& args) {
   Progress progress(args.quiet);
-  const std::optional<ToleranceOptions> tolerance = tolerance_options(args);
-  const AssemblyInput input = open_assembly(
-      args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); },
-      tolerance ? &*tolerance : nullptr);
+  const AssemblyInput input = open_assembly(args, progress);
   PartitionOptions options = partition_options(args, input);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "interlock/apps/mesh_readers.h"
+#include "support/input_errors.h"
 
 namespace interlock {
 namespace {
@@ -25,18 +26,7 @@ const std::string kData = std::string(INTERLOCK_SOURCE_DIR) + "/tests/apps/data/
 
 std::string data_path(const std::string& name) { return kData + "/" + name; }
 
-// Runs `load` and returns the InputError message ("" and a failure if none).
-std::string error_of(const std::function<void()>& load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-    return message;
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using testing::error_of;
 
 std::string json_error(const std::string& text) {
   return error_of([&] { parse_assembly_json(text, kSource, kData); });

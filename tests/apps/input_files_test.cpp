@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../../apps/src/exact_json.h"
+#include "support/input_errors.h"
 
 namespace interlock {
 namespace {
@@ -18,19 +19,7 @@ std::string data_path(const std::string& name) {
   return here.substr(0, here.find_last_of('/')) + "/data/" + name;
 }
 
-// Runs `read` and returns the InputError message ("" and a failure if none).
-template <typename Read>
-std::string error_of(Read&& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-    return message;
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using testing::error_of;
 
 std::string contacts_error(const std::string& text) {
   return error_of([&] { parse_contacts(text, kSource); });
