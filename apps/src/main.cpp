@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "interlock/apps/assembly_input.h"
+#include "interlock/apps/dot_output.h"
 #include "interlock/apps/input_files.h"
 #include "interlock/apps/report.h"
 #include "interlock/contact/tolerance.h"
@@ -117,7 +119,46 @@ struct Arguments {
   std::string fixed;
   std::string tolerance;
   double angle = 0.01;
+  std::string dot;
+  std::string dot_twist;
 };
+
+Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
+  Vector twist;
+  const std::vector<std::string> tokens = split_commas(text);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    try {
+      twist.push_back(parse_number(tokens[i]));
+    } catch (const NumberSyntaxError& e) {
+      throw InputError(option + ": component " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  if (twist.size() != static_cast<std::size_t>(space.dimension()))
+    throw InputError(option + ": " + std::to_string(twist.size()) + " components given, " +
+                     std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
+                     std::to_string(space.ambient) + "-D");
+  return twist;
+}
+
+// --dot FILE: the blocking graph at --dot-twist, or at the separating twist.
+void write_dot(const Arguments& args, const Assembly& assembly, const PartitionOptions& options,
+               const PartitionResult& result) {
+  if (args.dot.empty()) return;
+  const MotionSpace space{assembly.ambient, options.motion};
+  Vector twist;
+  std::vector<std::size_t> moving;
+  if (!args.dot_twist.empty()) {
+    twist = parse_twist(args.dot_twist, "--dot-twist", space);
+  } else if (result.separable) {
+    twist = result.separations.front().twist;
+    moving = result.separations.front().subset;
+  } else {
+    throw InputError("--dot: no proper subset moves, so there is no separating twist; choose one with --dot-twist");
+  }
+  std::ofstream file(args.dot);
+  file << blocking_graph_dot(assembly, space, options.groups, twist, moving);
+  if (!file) throw InputError("--dot: cannot write " + args.dot);
+}
 
 // --tolerance EPS (exact, positive) and --angle, or nothing.
 std::optional<ToleranceOptions> tolerance_options(const Arguments& args) {
@@ -182,6 +223,7 @@ int run_partition(const Arguments& args) {
     throw InputError(args.file + ": " + e.what());
   }
   const MotionSpace space{assembly.ambient, options.motion};
+  write_dot(args, assembly, options, result);
   std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
   return kExitAnswer;
 }
@@ -192,19 +234,7 @@ int run_verify(const Arguments& args) {
   const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
   if (subset.empty()) throw InputError("--subset: the subset is empty");
   if (subset.size() == assembly.parts.size()) throw InputError("--subset: the subset contains every part");
-  Vector twist;
-  const std::vector<std::string> tokens = split_commas(args.twist);
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    try {
-      twist.push_back(parse_number(tokens[i]));
-    } catch (const NumberSyntaxError& e) {
-      throw InputError("--twist: component " + std::to_string(i) + ": " + e.what());
-    }
-  }
-  if (twist.size() != static_cast<std::size_t>(space.dimension()))
-    throw InputError("--twist: " + std::to_string(twist.size()) + " components given, " +
-                     std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
-                     std::to_string(space.ambient) + "-D");
+  const Vector twist = parse_twist(args.twist, "--twist", space);
   const VerifyResult result = verify_separation(assembly, space, subset, twist);
   std::cout << (args.json ? verify_json(result) : verify_text(result));
   return kExitAnswer;
@@ -263,6 +293,7 @@ int run_solve(const Arguments& args) {
     throw InputError(args.file + ": " + e.what());
   }
   progress.clear();
+  if (result.answer != Answer::undecided) write_dot(args, result.contacts.assembly, options, result.partition);
   std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
   return kExitAnswer;
 }
@@ -285,6 +316,8 @@ int run(int argc, char** argv) {
   partition_cmd->add_flag("--json", args.json, "JSON output");
   partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
   partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  partition_cmd->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
+  partition_cmd->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
 
   CLI::App* verify_cmd = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
   verify_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
@@ -317,6 +350,8 @@ int run(int argc, char** argv) {
   solve_cmd->add_flag("--json", args.json, "JSON output");
   solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  solve_cmd->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
+  solve_cmd->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
   solve_cmd->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
   solve_cmd->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
 

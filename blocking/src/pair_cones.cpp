@@ -146,4 +146,19 @@ std::vector<std::size_t> contact_components(std::size_t body_count, const std::v
   return component;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> blocking_arcs(const std::vector<PairCone>& cones, const Vector& twist) {
+  const auto allows = [](const PairCone& cone, const Vector& x) {
+    return std::any_of(cone.pieces.begin(), cone.pieces.end(), [&](const Matrix& piece) {
+      return std::all_of(piece.begin(), piece.end(), [&](const Vector& g) { return dot(g, x).sign() >= 0; });
+    });
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> arcs;
+  for (const PairCone& cone : cones) {
+    if (!allows(cone, twist)) arcs.emplace_back(cone.first, cone.second);
+    if (!allows(cone, -twist)) arcs.emplace_back(cone.second, cone.first);
+  }
+  std::sort(arcs.begin(), arcs.end());
+  return arcs;
+}
+
 }  // namespace interlock

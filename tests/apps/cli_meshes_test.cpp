@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -121,6 +122,36 @@ TEST(CliMeshes, ToleranceModeReportsWhatItSnapped) {
   }
   r = run_cli("solve " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_K9.puz --tolerance 1e-5");
   EXPECT_EQ(r.status, 2) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(CliMeshes, DotWritesTheBlockingGraph) {
+  const std::string dot = ::testing::TempDir() + "pinwheel.dot";
+  CliRun r = run_cli("solve " + example("polygons/pinwheel.json") + " --motion rigid --dot " + dot);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::string text = read_file(dot);
+  EXPECT_NE(text.find("digraph blocking_graph"), std::string::npos) << text;
+  EXPECT_NE(text.find("b0 [label=\"A\", style=\"rounded,filled\""), std::string::npos) << text;  // the mover
+  EXPECT_NE(text.find("b1 -> b0;"), std::string::npos) << text;  // the frame moving so would hit A
+  EXPECT_EQ(text.find("b0 -> b1;"), std::string::npos) << text;  // A turning does not hit the frame
+  // Interlocked: a twist must be chosen; at a translation +x both bodies block each other.
+  r = run_cli("solve " + example("polygons/pinwheel.json") + " --dot " + dot);
+  EXPECT_EQ(r.status, 2) << r.out;
+  r = run_cli("solve " + example("polygons/pinwheel.json") + " --dot " + dot + " --dot-twist 1,0");
+  ASSERT_EQ(r.status, 0) << r.out;
+  text = read_file(dot);
+  EXPECT_NE(text.find("b0 -> b1;"), std::string::npos) << text;
+  EXPECT_NE(text.find("b1 -> b0;"), std::string::npos) << text;
+  r = run_cli("solve " + example("polygons/pinwheel.json") + " --dot " + dot + " --dot-twist 1,0,0");
+  EXPECT_EQ(r.status, 2) << r.out;  // 3 components for planar translation
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "interlock/blocking/assembly.h"
@@ -42,6 +43,11 @@ struct PairCone {
 std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies);
 
 inline constexpr std::size_t kMaxPiecesPerPair = 4096;
+
+// The directional blocking graph at a twist X (body i moving with X while
+// body j stays): arc i -> j when no piece of C_ij contains X (for j moving,
+// when none contains -X). Sorted.
+std::vector<std::pair<std::size_t, std::size_t>> blocking_arcs(const std::vector<PairCone>& cones, const Vector& twist);
 
 // Connected components of the contact graph of bodies (component id per body).
 std::vector<std::size_t> contact_components(std::size_t body_count, const std::vector<PairCone>& cones);
