@@ -79,3 +79,22 @@ TEST(LockedBodies, LocksThroughAGluedGroup) {
 
 }  // namespace
 }  // namespace interlock
+
+namespace interlock {
+namespace {
+
+TEST(BlockingArcs, OneArcPerBlockedDirection) {
+  // A block on a table: lifting it (+z) is free, pushing it down is blocked;
+  // the table moved up collides with the block.
+  Assembly a;
+  a.parts = {"block", "table"};
+  a.contacts.push_back({0, 1, v3(0, 0, 0), v3(0, 0, 1)});
+  const MotionSpace space{3, MotionKind::translation};
+  const std::vector<PairCone> cones = pair_cones(a, space, glue(2, {}));
+  EXPECT_EQ(blocking_arcs(cones, v3(0, 0, 1)), (std::vector<std::pair<std::size_t, std::size_t>>{{1, 0}}));
+  EXPECT_EQ(blocking_arcs(cones, v3(0, 0, -1)), (std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}}));
+  EXPECT_TRUE(blocking_arcs(cones, v3(1, 0, 0)).empty());  // sliding: neither collides
+}
+
+}  // namespace
+}  // namespace interlock
