@@ -63,6 +63,27 @@ TEST(ContactKinds, ParallelEdgesTouchingAlongALineAreAUnion) {
   for (const UnionContact& u : c.assembly.union_contacts) EXPECT_EQ(u.alternatives.size(), 2u);
 }
 
+TEST(ContactKinds, PyramidsApexToApexAreAFourWayUnion) {
+  // Square pyramids touching only at their apexes (4 face planes at each):
+  // the upper one may move anywhere but strictly into the lower one's cone
+  // reflected, i.e. the allowed set is the union of 4 halfspaces.
+  const PartMesh upper = mesh_of("upper", {{0, 0, 0}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},
+                                 {{0, 2, 1}, {0, 3, 2}, {0, 4, 3}, {0, 1, 4}, {1, 2, 3, 4}});
+  const PartMesh lower = mesh_of("lower", {{0, 0, 0}, {-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
+                                 {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {1, 4, 3, 2}});
+  const ContactAnalysis c = analyse({upper, lower});
+  EXPECT_TRUE(c.assembly.contacts.empty());
+  ASSERT_EQ(c.assembly.union_contacts.size(), 1u);
+  const UnionContact& u = c.assembly.union_contacts[0];
+  ASSERT_EQ(u.alternatives.size(), 4u);
+  for (const std::vector<PointPlane>& alternative : u.alternatives) {
+    ASSERT_EQ(alternative.size(), 1u);
+    EXPECT_EQ(alternative[0].point, v3(0, 0, 0));
+    // Each allowed halfspace n . u >= 0 contains straight up and excludes straight down.
+    EXPECT_GT(dot(alternative[0].normal, v3(0, 0, 1)).sign(), 0);
+  }
+}
+
 TEST(ContactKinds, CollinearAndRepeatedFaceVerticesChangeNothing) {
   PartMesh top = box_mesh("top", at(1, 1, 0), at(3, 3, 1));
   // The bottom face (z = 0, vertices 0 2 3 1) gets a collinear midpoint and a repeated vertex.
