@@ -12,4 +12,5 @@ add_library(interlock_contact
   src/tolerance.cpp)
 add_library(interlock::contact ALIAS interlock_contact)
 target_include_directories(interlock_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_contact PUBLIC interlock::blocking PRIVATE CGAL::CGAL)
+find_package(Threads REQUIRED)
+target_link_libraries(interlock_contact PUBLIC interlock::blocking PRIVATE CGAL::CGAL Threads::Threads)

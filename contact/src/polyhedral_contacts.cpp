@@ -1,8 +1,12 @@
 #include "interlock/contact/polyhedral_contacts.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include "boundary_intersection.h"
 #include "broad_phase.h"
@@ -286,6 +290,35 @@ std::vector<Solid> make_solids(const std::vector<PartMesh>& parts, std::vector<s
   return solids;
 }
 
+// The analysis of one pair of parts whose boxes overlap.
+struct PairOutput {
+  ContactAnalysis rows;  // only the pair's contacts, unions, notes and summary
+  bool touching = false;
+  std::size_t points = 0, segments = 0;
+  std::exception_ptr error;
+};
+
+PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::size_t j, ContactBound bound) {
+  PairOutput out;
+  const BoundaryIntersection set = boundary_intersection(solids[i], solids[j]);
+  if (set.points.empty()) {
+    // Boundaries apart: the parts are disjoint unless one holds the other.
+    for (const auto& [inner, outer] : {std::pair{i, j}, std::pair{j, i}})
+      if (locate(solids[outer], solids[inner].vertices[0]) == Location::inside)
+        throw ContactError("parts \"" + solids[inner].name + "\" and \"" + solids[outer].name + "\" overlap: \"" +
+                           solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
+                           to_text(solids[inner].vertices[0]) + " is inside)");
+    return out;
+  }
+  out.touching = true;
+  out.points = set.points.size();
+  out.segments = set.segments.size();
+  PairAnalysis pair(solids[i], solids[j], i, j, bound);
+  pair.analyse(set);
+  pair.emit(out.rows);
+  return out;
+}
+
 }  // namespace
 
 ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const PolyhedralContactOptions& options) {
@@ -296,26 +329,44 @@ ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const Po
   std::vector<OuterBox> boxes;
   for (const Solid& s : solids) boxes.push_back(outer_box(s.box_lo, s.box_hi));
   const std::vector<std::pair<std::size_t, std::size_t>> candidates = overlapping_pairs(boxes);
-  std::size_t touching = 0, points = 0, segments = 0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const auto [i, j] = candidates[k];
-    const BoundaryIntersection set = boundary_intersection(solids[i], solids[j]);
-    if (set.points.empty()) {
-      // Boundaries apart: the parts are disjoint unless one holds the other.
-      for (const auto& [inner, outer] : {std::pair{i, j}, std::pair{j, i}})
-        if (locate(solids[outer], solids[inner].vertices[0]) == Location::inside)
-          throw ContactError("parts \"" + solids[inner].name + "\" and \"" + solids[outer].name + "\" overlap: \"" +
-                             solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
-                             to_text(solids[inner].vertices[0]) + " is inside)");
-    } else {
-      ++touching;
-      points += set.points.size();
-      segments += set.segments.size();
-      PairAnalysis pair(solids[i], solids[j], i, j, options.bound);
-      pair.analyse(set);
-      pair.emit(out);
+
+  // Pairs are independent: analyse them on every core, then merge in pair
+  // order, so that the output (and the first error) does not depend on the
+  // threads.
+  std::vector<PairOutput> results(candidates.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  const auto work = [&] {
+    for (std::size_t k; (k = next++) < candidates.size();) {
+      try {
+        results[k] = analyse_pair(solids, candidates[k].first, candidates[k].second, options.bound);
+      } catch (...) {
+        results[k].error = std::current_exception();
+      }
+      const std::size_t finished = ++done;
+      if (options.progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(finished, candidates.size());
+      }
     }
-    if (options.progress) options.progress(k + 1, candidates.size());
+  };
+  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), 8);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads && t < candidates.size(); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+
+  std::size_t touching = 0, points = 0, segments = 0;
+  for (PairOutput& r : results) {
+    if (r.error) std::rethrow_exception(r.error);
+    touching += r.touching;
+    points += r.points;
+    segments += r.segments;
+    Assembly& a = r.rows.assembly;
+    out.assembly.contacts.insert(out.assembly.contacts.end(), a.contacts.begin(), a.contacts.end());
+    out.assembly.union_contacts.insert(out.assembly.union_contacts.end(), a.union_contacts.begin(), a.union_contacts.end());
+    out.union_notes.insert(out.union_notes.end(), r.rows.union_notes.begin(), r.rows.union_notes.end());
+    out.pairs.insert(out.pairs.end(), r.rows.pairs.begin(), r.rows.pairs.end());
   }
   out.counts = {{"parts", parts.size()},
                 {"box_overlapping_pairs", candidates.size()},
