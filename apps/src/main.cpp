@@ -298,6 +298,17 @@ int run_solve(const Arguments& args) {
   return kExitAnswer;
 }
 
+// Options shared by several commands.
+void add_dot_options(CLI::App* command, Arguments& args) {
+  command->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
+  command->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
+}
+
+void add_tolerance_options(CLI::App* command, Arguments& args) {
+  command->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
+  command->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"interlock: exact infinitesimal partitioning of assemblies (maximally covered cells)"};
   app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
@@ -316,8 +327,7 @@ int run(int argc, char** argv) {
   partition_cmd->add_flag("--json", args.json, "JSON output");
   partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
   partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
-  partition_cmd->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
-  partition_cmd->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
+  add_dot_options(partition_cmd, args);
 
   CLI::App* verify_cmd = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
   verify_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
@@ -338,8 +348,7 @@ int run(int argc, char** argv) {
   contacts_cmd->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
   contacts_cmd->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
   contacts_cmd->add_flag("--quiet", args.quiet, "No progress display");
-  contacts_cmd->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
-  contacts_cmd->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
+  add_tolerance_options(contacts_cmd, args);
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
   solve_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
@@ -350,10 +359,8 @@ int run(int argc, char** argv) {
   solve_cmd->add_flag("--json", args.json, "JSON output");
   solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
-  solve_cmd->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
-  solve_cmd->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
-  solve_cmd->add_option("--tolerance", args.tolerance, "Snap faces of meshes within EPS to common planes (float meshes)");
-  solve_cmd->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
+  add_dot_options(solve_cmd, args);
+  add_tolerance_options(solve_cmd, args);
 
   try {
     app.parse(argc, argv);
