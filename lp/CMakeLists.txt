@@ -12,4 +12,4 @@ add_library(interlock_lp
   src/cgal_lp.cpp)
 add_library(interlock::lp ALIAS interlock_lp)
 target_include_directories(interlock_lp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_lp PUBLIC interlock::kernel PRIVATE CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(interlock_lp PUBLIC interlock::kernel PRIVATE interlock::kernel_gmp CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})

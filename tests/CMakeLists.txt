@@ -8,10 +8,10 @@ function(interlock_module_test module)
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
 endfunction()
 
-interlock_module_test(kernel interlock::kernel)
+interlock_module_test(kernel interlock::kernel interlock::kernel_gmp)
 # The lp tests also compare covered-cells searches with and without the float LP.
 interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
-interlock_module_test(arrangement interlock::arrangement CGAL::CGAL)
+interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
 interlock_module_test(contact interlock::contact)
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)

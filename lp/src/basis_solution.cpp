@@ -24,7 +24,7 @@ std::optional<std::vector<std::vector<Wide>>> integer_augmented(const std::vecto
     double squares = 1;  // the identity entry
     for (std::size_t j = 0; j <= d; ++j) {
       std::int64_t v;
-      if (!to_int64(j < d ? row.a[j] : row.b, v)) return std::nullopt;
+      if (!(j < d ? row.a[j] : row.b).to_int64(v)) return std::nullopt;
       m[i][j] = v;
       squares += static_cast<double>(v) * static_cast<double>(v);
     }

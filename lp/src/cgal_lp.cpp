@@ -45,6 +45,8 @@
 
 #include "interlock/lp/cgal_lp.h"
 
+#include "interlock/kernel/rational_gmp.h"
+
 #include <gmp.h>
 #include <gmpxx.h>
 
@@ -68,23 +70,13 @@ std::atomic<std::size_t> g_lp_count{0};
 
 [[noreturn]] void fail(const std::string& what) { throw std::logic_error("cgal_minimize: " + what); }
 
-mpq_srcptr mpq_of(const Rational& r) { return static_cast<mpq_srcptr>(r.raw()); }
-mpq_ptr mpq_of(Rational& r) { return static_cast<mpq_ptr>(r.raw()); }
-bool is_integer_entry(const Rational& r) { return mpz_cmp_ui(mpq_denref(mpq_of(r)), 1) == 0; }
-
-Rational to_rational(const mpq_class& q) {
-  Rational r;
-  mpq_set(mpq_of(r), q.get_mpq_t());
-  return r;
-}
+Rational to_rational(const mpq_class& q) { return rational_from_mpq(q.get_mpq_t()); }
 
 // num / den in lowest terms; den > 0.
 Rational to_rational(const mpz_class& num, const mpz_class& den) {
-  Rational r;
-  mpz_set(mpq_numref(mpq_of(r)), num.get_mpz_t());
-  mpz_set(mpq_denref(mpq_of(r)), den.get_mpz_t());
-  mpq_canonicalize(mpq_of(r));
-  return r;
+  mpq_class q(num, den);
+  q.canonicalize();
+  return rational_from_mpq(q.get_mpq_t());
 }
 
 // ---------------------------------------------------------------------------
@@ -100,14 +92,16 @@ struct ScaledVector {
 ScaledVector scale_to_integers(const Rational* values, std::size_t count) {
   mpz_class den_lcm(1);
   for (std::size_t j = 0; j < count; ++j) {
-    mpq_srcptr q = mpq_of(values[j]);
+    const MpqView view(values[j]);
+    mpq_srcptr q = view.get();
     if (mpz_cmp_ui(mpq_denref(q), 1) != 0) mpz_lcm(den_lcm.get_mpz_t(), den_lcm.get_mpz_t(), mpq_denref(q));
   }
   ScaledVector out;
   out.entries.resize(count);
   mpz_class num_gcd(0), factor;
   for (std::size_t j = 0; j < count; ++j) {
-    mpq_srcptr q = mpq_of(values[j]);
+    const MpqView view(values[j]);
+    mpq_srcptr q = view.get();
     mpz_divexact(factor.get_mpz_t(), den_lcm.get_mpz_t(), mpq_denref(q));
     mpz_mul(out.entries[j].get_mpz_t(), mpq_numref(q), factor.get_mpz_t());
     mpz_gcd(num_gcd.get_mpz_t(), num_gcd.get_mpz_t(), out.entries[j].get_mpz_t());
@@ -178,24 +172,24 @@ struct IntegerPoint {
 // Sign of a . num - b * den (or of a . num for a direction).
 int row_sign(const Halfspace& h, const IntegerPoint& p, bool direction) {
   const std::size_t d = p.num.size();
-  bool integer_row = is_integer_entry(h.b);
-  for (std::size_t j = 0; j < d && integer_row; ++j) integer_row = is_integer_entry(h.a[j]);
+  bool integer_row = h.b.is_integer();
+  for (std::size_t j = 0; j < d && integer_row; ++j) integer_row = h.a[j].is_integer();
   if (integer_row) {
     mpz_class acc(0);
     for (std::size_t j = 0; j < d; ++j)
-      mpz_addmul(acc.get_mpz_t(), mpq_numref(mpq_of(h.a[j])), p.num[j].get_mpz_t());
-    if (!direction) mpz_submul(acc.get_mpz_t(), mpq_numref(mpq_of(h.b)), p.den.get_mpz_t());
+      mpz_addmul(acc.get_mpz_t(), mpq_numref(MpqView(h.a[j]).get()), p.num[j].get_mpz_t());
+    if (!direction) mpz_submul(acc.get_mpz_t(), mpq_numref(MpqView(h.b).get()), p.den.get_mpz_t());
     return sgn(acc);
   }
   mpq_class acc(0), term;
   for (std::size_t j = 0; j < d; ++j) {
     mpq_set_z(term.get_mpq_t(), p.num[j].get_mpz_t());
-    mpq_mul(term.get_mpq_t(), term.get_mpq_t(), mpq_of(h.a[j]));
+    mpq_mul(term.get_mpq_t(), term.get_mpq_t(), MpqView(h.a[j]).get());
     acc += term;
   }
   if (!direction) {
     mpq_set_z(term.get_mpq_t(), p.den.get_mpz_t());
-    mpq_mul(term.get_mpq_t(), term.get_mpq_t(), mpq_of(h.b));
+    mpq_mul(term.get_mpq_t(), term.get_mpq_t(), MpqView(h.b).get());
     acc -= term;
   }
   return sgn(acc);

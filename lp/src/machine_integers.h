@@ -10,9 +10,6 @@ namespace interlock {
 
 using Wide = __int128;
 
-// r as an int64 if it is an integer that fits.
-bool to_int64(const Rational& r, std::int64_t& out);
-
 // Number of bits of |v| (0 for 0).
 int bit_length(std::int64_t v);
 

@@ -1,10 +1,9 @@
 #include "interlock/lp/row_filter.h"
 
-#include <gmp.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "interlock/kernel/rational_gmp.h"
 #include "machine_integers.h"
 
 namespace interlock {
@@ -28,19 +27,18 @@ double convert(const Rational& r, bool& usable) {
 
 constexpr int kIntegerBits = 62;
 
-const mpq_t& as_mpq(const Rational& r) { return *static_cast<const mpq_t*>(r.raw()); }
-
 // x = N / D with D the lcm of the denominators, if all fit in kIntegerBits.
 void set_integer_form(const Vector& x, ApproxPoint& p) {
   mpz_t lcm, n;
   mpz_init_set_ui(lcm, 1);
   mpz_init(n);
   bool fits = true;
-  for (const Rational& r : x) mpz_lcm(lcm, lcm, mpq_denref(as_mpq(r)));
+  for (const Rational& r : x) mpz_lcm(lcm, lcm, mpq_denref(MpqView(r).get()));
   fits = mpz_sizeinbase(lcm, 2) <= kIntegerBits;
   for (std::size_t j = 0; j < x.size() && fits; ++j) {
-    mpz_divexact(n, lcm, mpq_denref(as_mpq(x[j])));
-    mpz_mul(n, n, mpq_numref(as_mpq(x[j])));
+    const MpqView entry(x[j]);
+    mpz_divexact(n, lcm, mpq_denref(entry.get()));
+    mpz_mul(n, n, mpq_numref(entry.get()));
     fits = mpz_sizeinbase(n, 2) <= kIntegerBits;
     if (fits) p.numerators.push_back(mpz_get_si(n));
   }
@@ -62,7 +60,7 @@ RowFilter::IntegerRow RowFilter::integer_row(const Halfspace& h) {
   bool fits = true;
   const auto take = [&fits, &row](const Rational& r) {
     std::int64_t v = 0;
-    fits = fits && to_int64(r, v) && bit_length(v) <= kIntegerBits;
+    fits = fits && r.to_int64(v) && bit_length(v) <= kIntegerBits;
     row.bits = std::max(row.bits, bit_length(v));
     return v;
   };

@@ -37,6 +37,7 @@
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/kernel/rational_gmp.h"
 #include "interlock/lp/halfspace.h"
 
 namespace interlock {
@@ -54,13 +55,9 @@ using Cover = std::vector<std::size_t>;
 // ---------------------------------------------------------------------------
 // Exact numbers on both sides, converted through GMP without rounding.
 
-NT to_nt(const Rational& r) { return NT(static_cast<mpq_srcptr>(r.raw())); }
+NT to_nt(const Rational& r) { return NT(MpqView(r).get()); }
 
-Rational to_rational(const NT& q) {
-  Rational r;
-  mpq_set(static_cast<mpq_ptr>(r.raw()), q.mpq());
-  return r;
-}
+Rational to_rational(const NT& q) { return rational_from_mpq(q.mpq()); }
 
 NT q(long n, long d = 1) { return NT(n, static_cast<unsigned long>(d)); }
 
