@@ -50,11 +50,19 @@ CertificateCheck check_lexmin(const std::vector<Halfspace>& table, const std::ve
 // KKT for the objective term e_{order[t]} at basis B: A_B^T y^(t) = -e_{order[t]},
 // so y^(t) is minus row order[t] of A_B^{-1}.
 CertificateCheck check_lex_multipliers(const Matrix& basis_inverse, const std::vector<std::size_t>& basis) {
-  const std::size_t d = basis_inverse.size();
+  std::vector<std::vector<int>> signs(basis_inverse.size());
+  for (std::size_t i = 0; i < basis_inverse.size(); ++i)
+    for (const Rational& entry : basis_inverse[i]) signs[i].push_back(entry.sign());
+  return check_lex_multiplier_signs(signs, basis);
+}
+
+CertificateCheck check_lex_multiplier_signs(const std::vector<std::vector<int>>& inverse_signs,
+                                            const std::vector<std::size_t>& basis) {
+  const std::size_t d = inverse_signs.size();
   const std::vector<std::size_t> order = lex_priority(d);
   for (std::size_t k = 0; k < d; ++k) {
     int s = 0;
-    for (std::size_t t = 0; t < d && s == 0; ++t) s = -basis_inverse[order[t]][k].sign();
+    for (std::size_t t = 0; t < d && s == 0; ++t) s = -inverse_signs[order[t]][k];
     if (s <= 0) return fail("basis row " + std::to_string(basis[k]) + " has a lexicographically nonpositive multiplier");
   }
   return CertificateCheck{true, {}};

@@ -27,18 +27,19 @@ CertifiedClaim certify_claim(const RowFilter& filter, const std::vector<RowRange
   CertifiedClaim certified;
   for (std::size_t index : claim.basis)
     if (!in_ranges(active, index)) return certified;
-  std::optional<BasisSolution> basis = solve_basis(table, claim.basis);
+  // Only a Farkas combination needs the inverse's values; the rest, its signs.
+  const bool farkas = claim.kind == FloatLexClaim::Kind::infeasible && in_ranges(active, claim.entering);
+  std::optional<BasisSolution> basis = solve_basis(table, claim.basis, farkas);
   if (!basis) return certified;
-  const Matrix& basis_inverse = basis->inverse;
-  if (claim.kind == FloatLexClaim::Kind::infeasible && in_ranges(active, claim.entering)) {
+  if (farkas) {
     LexminResult infeasible;
-    infeasible.farkas = farkas_combination(table, claim, basis_inverse);
+    infeasible.farkas = farkas_combination(table, claim, basis->inverse);
     if (check_farkas(table, infeasible.farkas)) {
       certified.answer = std::move(infeasible);
       return certified;
     }
   }
-  certified.warm_start = check_lex_multipliers(basis_inverse, claim.basis).valid;
+  certified.warm_start = check_lex_multiplier_signs(basis->inverse_signs, claim.basis).valid;
   if (claim.kind != FloatLexClaim::Kind::optimal || !certified.warm_start) return certified;
   Vector& point = basis->vertex;
   const ApproxPoint approx = approximate(point);

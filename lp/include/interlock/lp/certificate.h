@@ -30,6 +30,9 @@ CertificateCheck check_lexmin(const std::vector<Halfspace>& table, const std::ve
 // (-A_B^{-1}[order[t]][k])_t with order = lex_priority(d), are all
 // lexicographically positive.
 CertificateCheck check_lex_multipliers(const Matrix& basis_inverse, const std::vector<std::size_t>& basis);
+// The same from the signs of A_B^{-1}'s entries, which is all it needs.
+CertificateCheck check_lex_multiplier_signs(const std::vector<std::vector<int>>& inverse_signs,
+                                            const std::vector<std::size_t>& basis);
 
 // Farkas certificate alone: proves { x : rows } empty.
 CertificateCheck check_farkas(const std::vector<Halfspace>& table, const RowCombination& farkas);
