@@ -83,9 +83,13 @@ bool add_small(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t d, s
     m = 1;
     return true;
   }
-  const UWide t_magnitude = t < 0 ? UWide(-t) : UWide(t);
-  const std::uint64_t g2 = gcd64(static_cast<std::uint64_t>(t_magnitude % g), g);
-  const Wide num = t / Wide(g2), den = Wide(bg) * (d / static_cast<std::int64_t>(g2));
+  // 128-bit division is slow; t mostly fits in 64 bits.
+  const bool narrow = fits_small(t);
+  const std::uint64_t t_mod_g = narrow ? magnitude(static_cast<std::int64_t>(t)) % g
+                                       : static_cast<std::uint64_t>((t < 0 ? UWide(-t) : UWide(t)) % g);
+  const std::int64_t g2 = static_cast<std::int64_t>(gcd64(t_mod_g, g));
+  const Wide num = narrow ? Wide(static_cast<std::int64_t>(t) / g2) : t / g2;
+  const Wide den = Wide(bg) * (d / g2);
   if (!fits_small(num) || den > kSmallMax) return false;
   n = static_cast<std::int64_t>(num);
   m = static_cast<std::int64_t>(den);
@@ -99,12 +103,14 @@ bool multiply_small(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t
     m = 1;
     return true;
   }
-  const std::int64_t g1 = static_cast<std::int64_t>(gcd64(magnitude(a), static_cast<std::uint64_t>(d)));
-  const std::int64_t g2 = static_cast<std::int64_t>(gcd64(magnitude(c), static_cast<std::uint64_t>(b)));
-  const Wide num = Wide(a / g1) * (c / g2), den = Wide(b / g2) * (d / g1);
-  if (!fits_small(num) || den > kSmallMax) return false;
-  n = static_cast<std::int64_t>(num);
-  m = static_cast<std::int64_t>(den);
+  const std::int64_t g1 = d == 1 ? 1 : static_cast<std::int64_t>(gcd64(magnitude(a), static_cast<std::uint64_t>(d)));
+  const std::int64_t g2 = b == 1 ? 1 : static_cast<std::int64_t>(gcd64(magnitude(c), static_cast<std::uint64_t>(b)));
+  std::int64_t num, den;
+  if (__builtin_mul_overflow(a / g1, c / g2, &num) || num == std::numeric_limits<std::int64_t>::min() ||
+      __builtin_mul_overflow(b / g2, d / g1, &den))
+    return false;
+  n = num;
+  m = den;
   return true;
 }
 
