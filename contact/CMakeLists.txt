@@ -7,6 +7,7 @@ add_library(interlock_contact
   src/broad_phase.cpp
   src/boundary_intersection.cpp
   src/contact_kinds.cpp
+  src/contact_areas.cpp
   src/polyhedral_contacts.cpp
   src/planar_contacts.cpp
   src/triangulate.cpp

@@ -89,7 +89,7 @@ std::string kinds_text(const ContactKinds& k) {
   const auto add = [&](std::size_t count, const char* name) {
     if (count) out += std::string(out.back() == ':' ? " " : ", ") + std::to_string(count) + " " + name;
   };
-  add(k.face_face_polygons, "face-face polygon");
+  add(k.face_face_polygons, k.face_face_polygons == 1 ? "face-face polygon" : "face-face polygons");
   if (k.face_face_polygons) out += " (" + std::to_string(k.face_face_vertices) + " vertices)";
   add(k.edge_face, "edge-face");
   add(k.vertex_face, "vertex-face");

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <utility>
+
+#include "contact_areas.h"
 
 namespace interlock {
 namespace {
@@ -27,9 +30,10 @@ Feature feature_at(const Solid& solid, const std::vector<std::size_t>& faces) {
 }
 
 // Coplanar faces of a and b with opposite normals both continue on one side
-// of the segment through m along d: the segment bounds an area of contact.
-bool area_beside(const Solid& a, const Solid& b, const Vec3& m, const Vec3& d, const std::vector<std::size_t>& faces_a,
-                 const std::vector<std::size_t>& faces_b) {
+// of the segment through m along d: the segment bounds an area of contact,
+// and a's face there names its plane.
+std::optional<std::size_t> area_beside(const Solid& a, const Solid& b, const Vec3& m, const Vec3& d,
+                                       const std::vector<std::size_t>& faces_a, const std::vector<std::size_t>& faces_b) {
   for (std::size_t f : faces_a)
     for (std::size_t g : faces_b) {
       const SolidFace& face_a = a.faces[f];
@@ -38,10 +42,18 @@ bool area_beside(const Solid& a, const Solid& b, const Vec3& m, const Vec3& d, c
       const Vec3 across = cross(face_a.normal, d);
       for (const Vec3& x : {across, -across})
         if (face_interior_along(a, face_a, m, x).value_or(false) && face_interior_along(b, face_b, m, x).value_or(false))
-          return true;
+          return f;
     }
-  return false;
+  return std::nullopt;
 }
+
+struct PlaneLess {
+  bool operator()(const std::pair<Vec3, Rational>& x, const std::pair<Vec3, Rational>& y) const {
+    if (lex_less(x.first, y.first)) return true;
+    if (lex_less(y.first, x.first)) return false;
+    return x.second < y.second;
+  }
+};
 
 struct DisjointSets {
   std::vector<std::size_t> parent;
@@ -105,7 +117,7 @@ ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryInterse
   };
   std::vector<Segment> segments;
   std::vector<std::vector<std::size_t>> incident(point_count);  // segments at each point
-  DisjointSets regions(point_count);
+  std::set<std::pair<Vec3, Rational>, PlaneLess> area_planes;
   for (std::size_t k = 0; k < set.segments.size(); ++k) {
     const std::array<Vec3, 2>& s = set.segments[k];
     if (!is_point(s[0]) || !is_point(s[1])) {
@@ -115,19 +127,47 @@ ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryInterse
     const std::size_t q = point_count + k;
     Segment segment{{point_index(s[0]), point_index(s[1])}, s[1] - s[0]};
     const Vec3 middle = Rational(1, 2) * (s[0] + s[1]);
-    segment.area = area_beside(a, b, middle, segment.direction, faces_a[q], faces_b[q]);
+    if (const std::optional<std::size_t> f = area_beside(a, b, middle, segment.direction, faces_a[q], faces_b[q])) {
+      segment.area = true;
+      area_planes.insert({a.faces[*f].normal, a.faces[*f].offset});
+    }
     segment.kind = segment_kind(feature_at(a, faces_a[q]), feature_at(b, faces_b[q]));
-    regions.unite(segment.ends[0], segment.ends[1]);
     for (std::size_t end : segment.ends) incident[end].push_back(segments.size());
     segments.push_back(segment);
   }
 
-  std::set<std::size_t> roots, area_roots;
+  // Regions: the points, joined by the segments and by the convex pieces of
+  // the areas, which also join an area's outer boundary to its holes'.
+  DisjointSets regions(point_count);
+  for (const Segment& segment : segments) regions.unite(segment.ends[0], segment.ends[1]);
+  std::set<std::size_t> area_roots;
+  for (const auto& [normal, offset] : area_planes) {
+    const std::vector<AreaPiece> pieces = contact_area_pieces(a, b, normal, offset);
+    std::vector<std::size_t> in_plane;
+    for (std::size_t p = 0; p < point_count; ++p)
+      if (dot(normal, set.points[p]) == offset) in_plane.push_back(p);
+    // Each piece as the first of the points it contains (the area's
+    // boundary is among the points, so every piece contains some).
+    std::vector<std::optional<std::size_t>> representative(pieces.size());
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      for (std::size_t p : in_plane)
+        if (piece_contains(pieces[i], set.points[p])) {
+          if (representative[i]) regions.unite(*representative[i], p);
+          representative[i] = p;
+        }
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      for (std::size_t j = i + 1; j < pieces.size(); ++j)
+        if (representative[i] && representative[j] && regions.find(*representative[i]) != regions.find(*representative[j]) &&
+            pieces_meet(pieces[i], pieces[j]))
+          regions.unite(*representative[i], *representative[j]);
+    for (const std::optional<std::size_t>& r : representative)
+      if (r) area_roots.insert(*r);
+  }
+  std::set<std::size_t> roots, polygon_roots;
   for (std::size_t p = 0; p < point_count; ++p) roots.insert(regions.find(p));
-  for (const Segment& s : segments)
-    if (s.area) area_roots.insert(regions.find(s.ends[0]));
+  for (std::size_t r : area_roots) polygon_roots.insert(regions.find(r));
   out.regions = roots.size();
-  out.face_face_polygons = area_roots.size();
+  out.face_face_polygons = polygon_roots.size();
 
   // A polygon's corners: where its boundary (the segments beside the area)
   // turns. Runs: other segments of one kind meeting in a straight line are

@@ -135,5 +135,57 @@ TEST(ContactKindCounts, OnePairWithAFaceContactAndAnEdgeContactApart) {
   EXPECT_EQ(counts(kinds_of({cube, hook})), counts(expected));
 }
 
+
+// A square ring, [0,6]^2 minus (2,4)^2, from z = 0 to 1. Its flat faces are
+// trapezoids (a face cannot have a hole); the bottom is split once more
+// along the square [1,5]^2, so that no bottom face touches both the outer
+// and the inner boundary.
+PartMesh square_ring(const std::string& name) {
+  std::vector<std::array<long, 3>> points;
+  for (const auto& [k, z] : std::vector<std::pair<long, long>>{{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}})
+    for (const auto& [x, y] : std::vector<std::pair<long, long>>{{k, k}, {6 - k, k}, {6 - k, 6 - k}, {k, 6 - k}})
+      points.push_back({x, y, z});
+  const std::size_t outer = 0, middle = 4, hole = 8, outer_top = 12, hole_top = 16;
+  std::vector<std::vector<std::size_t>> faces;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t j = (i + 1) % 4;
+    faces.push_back({outer_top + i, outer_top + j, hole_top + j, hole_top + i});
+    faces.push_back({middle + i, middle + j, outer + j, outer + i});
+    faces.push_back({hole + i, hole + j, middle + j, middle + i});
+    faces.push_back({outer + i, outer + j, outer_top + j, outer_top + i});
+    faces.push_back({hole + j, hole + i, hole_top + i, hole_top + j});
+  }
+  return mesh_of(name, points, faces);
+}
+
+TEST(ContactKindCounts, AnAreaWithAHoleIsOneRegion) {
+  // The ring's bottom on a larger table: one annulus, its outer and inner
+  // boundary 4 corners each.
+  ContactKinds expected;
+  expected.regions = 1;
+  expected.face_face_polygons = 1;
+  expected.face_face_vertices = 8;
+  EXPECT_EQ(counts(kinds_of({square_ring("ring"), box_mesh("table", at(-1, -1, -1), at(7, 7, 0))})), counts(expected));
+  // Flush with the table's rim: the same.
+  EXPECT_EQ(counts(kinds_of({square_ring("ring"), box_mesh("table", at(0, 0, -1), at(6, 6, 0))})), counts(expected));
+  // A plate just under the hole: it meets the ring only along the hole's
+  // four bottom edges, with no area.
+  ContactKinds rim;
+  rim.regions = 1;
+  rim.collinear_edge_edge = 4;
+  EXPECT_EQ(counts(kinds_of({square_ring("ring"), box_mesh("plate", at(2, 2, -1), at(4, 4, 0))})), counts(rim));
+}
+
+TEST(ContactKindCounts, ANonConvexFaceOnAWallIsOnePolygon) {
+  // An L-shaped prism standing on its L end against a wall: the face is
+  // triangulated into convex parts, which join into one region.
+  const PartMesh l_prism = prism_along_x("l", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, 0, 2);
+  ContactKinds expected;
+  expected.regions = 1;
+  expected.face_face_polygons = 1;
+  expected.face_face_vertices = 6;
+  EXPECT_EQ(counts(kinds_of({l_prism, box_mesh("wall", at(-1, -1, -1), at(0, 5, 5))})), counts(expected));
+}
+
 }  // namespace
 }  // namespace interlock
