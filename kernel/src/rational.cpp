@@ -157,20 +157,30 @@ void assign_mpq(Rational& target, const void* mpq) {
   if (big(target.big_) != q) mpq_set(big(target.big_), q);
 }
 
-namespace {
-
-// out = op(a, b) through GMP; out may be a or b.
 template <class Operation>
-void through_gmp(Rational& out, const Rational& a, const Rational& b, Operation operation) {
+void Rational::through_gmp(Rational& out, const Rational& a, const Rational& b, Operation operation) {
   mpq_ptr result = result_scratch();
   {
     const MpqView x(a), y(b);
     operation(result, x.get(), y.get());
   }
-  assign_mpq(out, result);
+  out.take_mpq(result);
 }
 
-}  // namespace
+void Rational::take_mpq(void* scratch) {
+  std::int64_t n, m;
+  if (small_form_of(big(scratch), n, m)) {
+    if (big_ != nullptr) free_big();
+    num_ = n;
+    den_ = m;
+    return;
+  }
+  if (big_ == nullptr) {
+    big_ = new __mpq_struct;
+    mpq_init(big(big_));
+  }
+  mpq_swap(big(big_), big(scratch));  // no copy of the limbs
+}
 
 Rational::Rational(long numerator, long denominator) {
   if (denominator == 0) throw std::domain_error("rational with zero denominator");
@@ -307,7 +317,7 @@ void Rational::add_product(const Rational& a, const Rational& b) {
     const MpqView self(*this);
     mpq_add(result, self.get(), product);
   }
-  assign_mpq(*this, result);
+  take_mpq(result);
 }
 
 void Rational::sub_product(const Rational& a, const Rational& b) {
@@ -326,7 +336,7 @@ void Rational::sub_product(const Rational& a, const Rational& b) {
     const MpqView self(*this);
     mpq_sub(result, self.get(), product);
   }
-  assign_mpq(*this, result);
+  take_mpq(result);
 }
 
 bool Rational::is_integer() const {

@@ -126,6 +126,11 @@ class Rational {
   static constexpr long kLongMin = -0x7fffffffffffffffL - 1;
 
   void set_big_integer(long value);
+  // *this = *scratch (a canonical mpq_t), leaving scratch with some other value.
+  void take_mpq(void* scratch);
+  // out = operation(a, b) on mpq_t's; out may be a or b (defined and used in rational.cpp).
+  template <class Operation>
+  static void through_gmp(Rational& out, const Rational& a, const Rational& b, Operation operation);
   void copy_big(const Rational& other);
   void assign_slow(const Rational& other);
   void free_big();
