@@ -10,4 +10,5 @@ add_library(interlock_blocking
   src/verify.cpp)
 add_library(interlock::blocking ALIAS interlock_blocking)
 target_include_directories(interlock_blocking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_blocking PUBLIC interlock::arrangement PRIVATE Boost::boost)
+find_package(Threads REQUIRED)
+target_link_libraries(interlock_blocking PUBLIC interlock::arrangement PRIVATE Boost::boost Threads::Threads)

@@ -124,6 +124,7 @@ struct Arguments {
   std::string dot_twist;
   std::string svg;
   int svg_chart = -1;  // -1: the chart of the separating twist, else 0
+  std::size_t threads = 0;  // 0: as the machine allows
 };
 
 Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
@@ -217,6 +218,7 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
   options.motion = parse_motion(args.motion);
   options.method = *parse_partition_method(args.method);  // CLI11 checked the name
   options.all = args.all;
+  options.threads = args.threads;
   options.check_certificates = args.check;
   options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
@@ -358,6 +360,10 @@ void add_method_option(CLI::App* command, Arguments& args) {
                    "auto (default: mcc and sides in turn with growing LP budgets), mcc (maximally covered cells), "
                    "sides (branch and bound over the side of each body) or subsets (baseline, <= 20 bodies)")
       ->check(CLI::IsMember({"auto", "mcc", "sides", "subsets"}));
+  command->add_option("--threads", args.threads,
+                      "auto: 2 runs sides and mcc side by side, 1 in turn (default: 2 on a machine with two cores); "
+                      "the answer is the same")
+      ->check(CLI::Range(1, 2));
 }
 
 void add_tolerance_options(CLI::App* command, Arguments& args) {

@@ -183,7 +183,7 @@ class CoverSearch {
 
   LexminResult solve(LpState& state, const std::vector<RowRange>& active) {
     const std::size_t before = state.pivots();
-    if (options_.lp_budget && work(stats_) >= *options_.lp_budget) throw LpBudgetExhausted(stats_);
+    if ((options_.lp_budget && work(stats_) >= *options_.lp_budget) || cancelled()) throw LpBudgetExhausted(stats_);
     const auto start = std::chrono::steady_clock::now();
     LexminResult result;
     if constexpr (std::is_same_v<LpState, FilteredLexSimplex>) {
@@ -214,8 +214,10 @@ class CoverSearch {
   }
 
   void check_budget() const {
-    if (options_.lp_budget && work(stats_) > *options_.lp_budget) throw LpBudgetExhausted(stats_);
+    if ((options_.lp_budget && work(stats_) > *options_.lp_budget) || cancelled()) throw LpBudgetExhausted(stats_);
   }
+
+  bool cancelled() const { return options_.cancelled && options_.cancelled->load(std::memory_order_relaxed); }
 
   // Reports the covering set of the state's point if it is new; false = stop.
   bool record(const LpState& state) {

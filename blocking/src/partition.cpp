@@ -1,10 +1,13 @@
 #include "interlock/blocking/partition.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/blocking_graph.h"
@@ -54,10 +57,12 @@ class Engine {
   }
 
   // Decides with `method` (not automatic) within `budget`; throws
-  // LpBudgetExhausted when that runs out.
-  PartitionResult run(PartitionMethod method, std::optional<std::size_t> budget) {
+  // LpBudgetExhausted when that runs out or *cancelled is set.
+  PartitionResult run(PartitionMethod method, std::optional<std::size_t> budget,
+                      const std::atomic<bool>* cancelled = nullptr) {
     options_.method = method;
     options_.lp_budget = budget;
+    options_.cancelled = cancelled;
     result_ = prepared_;
     result_.method = method;
     seen_.clear();
@@ -80,9 +85,6 @@ class Engine {
     result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     return result_;
   }
-
- private:
-  std::size_t body_count() const { return bodies_.members.size(); }
 
   // Bodies that cannot move relative to each other move as one: glue them
   // (exact, locked_bodies.h). The subsets baseline stays without this, so
@@ -121,6 +123,28 @@ class Engine {
     return true;
   }
 
+  void without_progress() { options_.progress = nullptr; }
+
+  // The translation decision of the rigid shortcut, made once and kept for
+  // later runs (auto calls it before copying the engine).
+  void decide_translation() {
+    if (translation_ || !has_translation_shortcut()) return;
+    PartitionOptions translation = options_;
+    translation.motion = MotionKind::translation;
+    if (prepared_.method == PartitionMethod::automatic) {
+      translation.method = PartitionMethod::automatic;
+      translation.lp_budget.reset();
+    }
+    translation_ = partition(assembly_, translation);
+  }
+
+ private:
+  std::size_t body_count() const { return bodies_.members.size(); }
+
+  bool has_translation_shortcut() const {
+    return options_.motion == MotionKind::rigid && !options_.all && prepared_.method != PartitionMethod::subsets;
+  }
+
   // Every body locked to the others (locked_bodies.h): interlocked.
   bool locked_shortcut() {
     if (body_count() > 1) return false;
@@ -133,17 +157,8 @@ class Engine {
   // separates. Not with --all (which wants every subset the rigid search
   // finds) and not for the subsets baseline (kept independent).
   bool translation_shortcut() {
-    if (options_.motion != MotionKind::rigid || options_.all || options_.method == PartitionMethod::subsets)
-      return false;
-    if (!translation_) {  // kept for later runs (auto)
-      PartitionOptions translation = options_;
-      translation.motion = MotionKind::translation;
-      if (prepared_.method == PartitionMethod::automatic) {
-        translation.method = PartitionMethod::automatic;
-        translation.lp_budget.reset();
-      }
-      translation_ = partition(assembly_, translation);
-    }
+    if (!has_translation_shortcut()) return false;
+    decide_translation();
     const PartitionResult& r = *translation_;
     result_.stats.charts += r.stats.charts;
     result_.stats.candidates += r.stats.candidates;
@@ -187,6 +202,7 @@ class Engine {
       // The budget counts the work of earlier charts (and of the translation shortcut) too.
       if (options_.lp_budget)
         cell_options.lp_budget = *options_.lp_budget - std::min(*options_.lp_budget, work(result_.stats));
+      cell_options.cancelled = options_.cancelled;
       cell_options.corrupt_answers_for_testing = options_.corrupt_answers_for_testing;
       const CoveredCellsStats stats = stream_covering_sets(
           chart.cells,
@@ -247,7 +263,7 @@ class Engine {
           make_primitive(primitive);
           return report(moving, primitive);
         },
-        result_.stats, options_.lp_budget, options_.progress);
+        result_.stats, options_.lp_budget, options_.cancelled, options_.progress);
   }
 
   void run_subsets() {
@@ -342,28 +358,100 @@ class Engine {
 // than 7 times the work of the faster method (docs/method.md §6b), and
 // budgets are counts, so the answer and the reported separation are the same
 // on every machine. sides goes first: its work per LP is the smaller.
-PartitionResult automatic_partition(Engine& engine) {
-  PartitionStats abandoned;
-  for (std::size_t budget = kFirstAutoBudget;; budget *= 4) {
-    for (PartitionMethod method : {PartitionMethod::sides, PartitionMethod::mcc}) {
-      try {
-        PartitionResult result = engine.run(method, budget);
-        result.stats.abandoned_attempts += abandoned.abandoned_attempts;
-        result.stats.abandoned_work += abandoned.abandoned_work;
-        return result;
-      } catch (const LpBudgetExhausted&) {
-        ++abandoned.abandoned_attempts;
-        abandoned.abandoned_work += budget;
+//
+// On two threads a round runs both at once, on copies of the engine, and
+// keeps what the sequential order would: sides' answer if it decided (mcc is
+// then cancelled), else mcc's. So the result does not depend on the threads.
+class AutomaticPartition {
+ public:
+  AutomaticPartition(Engine& engine, std::size_t first_budget, std::size_t threads)
+      : sides_(engine), first_budget_(first_budget) {
+    engine.decide_translation();  // once, before the copy
+    if (threads >= 2) {
+      mcc_.emplace(engine);
+      mcc_->without_progress();  // one thread reports progress
+    }
+  }
+
+  PartitionResult run() {
+    for (std::size_t budget = first_budget_;; budget *= 4) {
+      std::optional<PartitionResult> decided = mcc_ ? round_side_by_side(budget) : round_in_turn(budget);
+      if (decided) {
+        decided->stats.abandoned_attempts += abandoned_.abandoned_attempts;
+        decided->stats.abandoned_work += abandoned_.abandoned_work;
+        return std::move(*decided);
       }
     }
   }
+
+ private:
+  // The result of engine.run within the budget, or nullopt if it ran out.
+  static std::optional<PartitionResult> attempt(Engine& engine, PartitionMethod method, std::size_t budget,
+                                                const std::atomic<bool>* cancelled = nullptr) {
+    try {
+      return engine.run(method, budget, cancelled);
+    } catch (const LpBudgetExhausted&) {
+      return std::nullopt;
+    }
+  }
+
+  void abandon(std::size_t budget) {
+    ++abandoned_.abandoned_attempts;
+    abandoned_.abandoned_work += budget;
+  }
+
+  std::optional<PartitionResult> round_in_turn(std::size_t budget) {
+    for (PartitionMethod method : {PartitionMethod::sides, PartitionMethod::mcc}) {
+      if (std::optional<PartitionResult> result = attempt(sides_, method, budget)) return result;
+      abandon(budget);
+    }
+    return std::nullopt;
+  }
+
+  std::optional<PartitionResult> round_side_by_side(std::size_t budget) {
+    std::atomic<bool> cancel_mcc{false};
+    std::optional<PartitionResult> mcc_result;
+    std::exception_ptr mcc_error;
+    std::thread mcc_thread([&] {
+      try {
+        mcc_result = attempt(*mcc_, PartitionMethod::mcc, budget, &cancel_mcc);
+      } catch (...) {
+        mcc_error = std::current_exception();
+      }
+    });
+    std::optional<PartitionResult> sides_result;
+    std::exception_ptr sides_error;
+    try {
+      sides_result = attempt(sides_, PartitionMethod::sides, budget);
+    } catch (...) {
+      sides_error = std::current_exception();
+    }
+    if (sides_result || sides_error) cancel_mcc = true;  // mcc's outcome no longer matters
+    mcc_thread.join();
+    if (sides_error) std::rethrow_exception(sides_error);
+    if (sides_result) return sides_result;
+    abandon(budget);
+    if (mcc_error) std::rethrow_exception(mcc_error);
+    if (!mcc_result) abandon(budget);
+    return mcc_result;
+  }
+
+  Engine& sides_;
+  std::size_t first_budget_;
+  std::optional<Engine> mcc_;  // a copy for the second thread
+  PartitionStats abandoned_;
+};
+
+std::size_t auto_threads(std::size_t requested) {
+  if (requested != 0) return requested;
+  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
 }
 
 }  // namespace
 
 PartitionResult partition(const Assembly& assembly, const PartitionOptions& options) {
   Engine engine(assembly, options);
-  if (options.method == PartitionMethod::automatic) return automatic_partition(engine);
+  if (options.method == PartitionMethod::automatic) return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1), auto_threads(options.threads)).run();
   return engine.run(options.method, options.lp_budget);
 }
 

@@ -29,13 +29,14 @@ class SideSearch {
  public:
   SideSearch(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
              const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
-             const std::function<void(const PartitionStats&)>& progress)
+             const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress)
       : cones_(cones),
         body_count_(body_count),
         dimension_(static_cast<std::size_t>(space.dimension())),
         on_separation_(on_separation),
         stats_(stats),
         lp_budget_(lp_budget),
+        cancelled_(cancelled),
         progress_(progress),
         pairs_of_body_(body_count) {
     for (std::size_t p = 0; p < cones.size(); ++p) {
@@ -68,7 +69,8 @@ class SideSearch {
  private:
   // Counts one LP, or throws if the budget is spent.
   void spend_lp() {
-    if (lp_budget_ && work(stats_) >= *lp_budget_) throw LpBudgetExhausted();
+    if ((lp_budget_ && work(stats_) >= *lp_budget_) || (cancelled_ && cancelled_->load(std::memory_order_relaxed)))
+      throw LpBudgetExhausted();
     ++stats_.lps;
   }
 
@@ -347,6 +349,7 @@ class SideSearch {
   const SeparationSink& on_separation_;
   PartitionStats& stats_;
   std::optional<std::size_t> lp_budget_;
+  const std::atomic<bool>* cancelled_;
   const std::function<void(const PartitionStats&)>& progress_;
   std::vector<std::vector<std::size_t>> pairs_of_body_;
   std::vector<std::vector<Halfspace>> tables_;  // per chart
@@ -368,8 +371,9 @@ class SideSearch {
 
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
                  std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
-                 std::optional<std::size_t> lp_budget, const std::function<void(const PartitionStats&)>& progress) {
-  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, progress).run(root);
+                 std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
+                 const std::function<void(const PartitionStats&)>& progress) {
+  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress).run(root);
 }
 
 }  // namespace interlock

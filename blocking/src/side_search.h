@@ -23,6 +23,7 @@
 // (this ends separable searches early; interlocked ones need the full tree).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -40,9 +41,11 @@ using SeparationSink = std::function<bool(const std::vector<std::size_t>& moving
 // Adds its counts to `stats` (candidates = search nodes, pruned = subtrees
 // whose cut pairs allow no twist, covering_sets = blocking graphs tested).
 // Throws LpBudgetExhausted (covered_cells.h) rather than let stats.lps pass
-// lp_budget (which counts what `stats` held on entry).
+// lp_budget (which counts what `stats` held on entry), or once another
+// thread sets *cancelled.
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
                  std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
-                 std::optional<std::size_t> lp_budget, const std::function<void(const PartitionStats&)>& progress);
+                 std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
+                 const std::function<void(const PartitionStats&)>& progress);
 
 }  // namespace interlock

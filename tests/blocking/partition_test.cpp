@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <set>
+
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/blocking_graph.h"
 #include "interlock/blocking/pair_cones.h"
@@ -193,6 +196,48 @@ TEST(Partition, AutoDecidesLikeMccAndNamesTheMethodThatDecided) {
   }
   EXPECT_EQ(parse_partition_method("auto"), PartitionMethod::automatic);
   EXPECT_EQ(parse_partition_method("fast"), std::nullopt);
+}
+
+TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
+  // A tiny first budget makes both methods run out and win rounds, so that
+  // every path of the side-by-side rounds is taken.
+  std::mt19937 rng(1216);
+  testing::RandomAssemblyOptions gen;
+  gen.ambient = 3;
+  gen.max_parts = 6;
+  gen.max_contacts_per_pair = 5;
+  gen.degenerate = true;
+  std::set<PartitionMethod> deciders;
+  std::size_t abandoned = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Assembly a = testing::random_assembly(rng, gen);
+    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+      PartitionOptions options;
+      options.motion = motion;
+      options.method = PartitionMethod::automatic;
+      options.first_auto_budget = 1 + static_cast<std::size_t>(i % 7);
+      options.threads = 1;
+      const PartitionResult in_turn = partition(a, options);
+      options.threads = 2;
+      const PartitionResult side_by_side = partition(a, options);
+      SCOPED_TRACE("instance " + std::to_string(i) + (motion == MotionKind::rigid ? " rigid" : " translation"));
+      EXPECT_EQ(side_by_side.separable, in_turn.separable);
+      EXPECT_EQ(side_by_side.method, in_turn.method);
+      ASSERT_EQ(side_by_side.separations.size(), in_turn.separations.size());
+      for (std::size_t s = 0; s < in_turn.separations.size(); ++s) {
+        EXPECT_EQ(side_by_side.separations[s].subset, in_turn.separations[s].subset);
+        EXPECT_EQ(side_by_side.separations[s].twist, in_turn.separations[s].twist);
+      }
+      EXPECT_EQ(side_by_side.stats.lps, in_turn.stats.lps);
+      EXPECT_EQ(side_by_side.stats.candidates, in_turn.stats.candidates);
+      EXPECT_EQ(side_by_side.stats.abandoned_attempts, in_turn.stats.abandoned_attempts);
+      EXPECT_EQ(side_by_side.stats.abandoned_work, in_turn.stats.abandoned_work);
+      deciders.insert(in_turn.method);
+      abandoned += in_turn.stats.abandoned_attempts;
+    }
+  }
+  EXPECT_EQ(deciders.size(), 2u);  // both methods decided some
+  EXPECT_GT(abandoned, 0u);
 }
 
 TEST(Partition, SubsetsRefusesLargeAssemblies) {

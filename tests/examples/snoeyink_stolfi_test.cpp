@@ -120,7 +120,7 @@ TEST(SnoeyinkStolfi, AutoDecidesThirtyPartsWithinTheFirstBudget) {
   EXPECT_EQ(r.answer, Answer::interlocked);
   EXPECT_EQ(r.partition.method, PartitionMethod::sides);
   EXPECT_EQ(r.partition.stats.abandoned_attempts, 0u);
-  EXPECT_LE(work(r.partition.stats), kFirstAutoBudget);
+  EXPECT_LE(work(r.partition.stats), PartitionOptions().first_auto_budget);
 }
 
 // The case the paper could not run: d = 5 over 300 pair polytopes. Their

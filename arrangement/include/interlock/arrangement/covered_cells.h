@@ -20,6 +20,7 @@
 // contains the parent's point inherits it with no LP.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -91,6 +92,9 @@ struct CoveredCellsOptions {
   // lp_budget; none: no limit. A count, not a time, so that what finishes is
   // the same on every machine.
   std::optional<std::size_t> lp_budget;
+  // Another thread sets it to stop this search, which then throws
+  // LpBudgetExhausted at its next LP or budget check.
+  const std::atomic<bool>* cancelled = nullptr;
 };
 
 // Thrown when a search would exceed its LP budget; `stats` holds what the

@@ -3,6 +3,7 @@
 // colliding (to first order) with the rest?
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -57,6 +58,15 @@ struct PartitionOptions {
   // mcc and sides: throw LpBudgetExhausted (covered_cells.h) rather than
   // let work(stats) pass this; none: no limit. (auto sets it for its runs.)
   std::optional<std::size_t> lp_budget;
+  // auto: with 2 threads, each round runs sides and mcc side by side and
+  // keeps what one-after-the-other would (sides if it decided, else mcc), so
+  // the answer, the separation and the counts do not depend on it. 0: 2 if
+  // the machine has two cores; 1: one after the other.
+  std::size_t threads = 0;
+  std::size_t first_auto_budget = 2000;  // auto's first budget per method (then 4x, 16x, ...)
+  // mcc and sides: another thread sets it to stop the search (which then
+  // throws LpBudgetExhausted).
+  const std::atomic<bool>* cancelled = nullptr;
   bool corrupt_answers_for_testing = false;      // see CoveredCellsOptions
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
@@ -89,8 +99,6 @@ inline std::size_t work(const PartitionStats& stats) {
 }
 
 inline constexpr std::size_t kMaxSubsetBodies = 20;
-// auto's first budget per method, in LP equivalents (then 4x, 16x, ...).
-inline constexpr std::size_t kFirstAutoBudget = 2000;
 
 const char* to_string(PartitionMethod method);
 
