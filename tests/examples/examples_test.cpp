@@ -195,12 +195,13 @@ TEST(Examples, Burr6) {
 }
 
 // No tile or set of tiles moves in the fixed frame, even with rotation. The
-// default method's rigid run takes minutes here (README): subsets decides it.
+// default method (sides within auto's first budget) and subsets decide the
+// rigid case in under a second; mcc alone takes a minute (README).
 TEST(Examples, TiPlate) {
   EXPECT_EQ(solve("ti_plate", "translation")["result"], "interlocked");
   EXPECT_EQ(method_result("ti_plate", "translation", "subsets"), "interlocked");
+  EXPECT_EQ(solve("ti_plate", "rigid")["result"], "interlocked");
   EXPECT_EQ(method_result("ti_plate", "rigid", "subsets"), "interlocked");
-  // The side search decides it in well under a second (mcc: minutes).
   EXPECT_EQ(method_result("ti_plate", "rigid", "sides"), "interlocked");
 }
 
