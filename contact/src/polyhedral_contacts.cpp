@@ -98,6 +98,35 @@ bool in_hull(const std::vector<Point2>& hull, const Vec3& x, int drop_axis) {
   return true;
 }
 
+// The local cones of every solid at the points queried so far, shared by
+// the pairs on all threads: a vertex of a part often touches several
+// neighbours, and its cone depends only on the part and the point. Entries
+// are never erased, and std::map keeps an element in place while others
+// are inserted, so a returned reference stays valid.
+class LocalConeCache {
+ public:
+  explicit LocalConeCache(std::size_t solids) : shards_(solids) {}
+
+  const LocalCone& at(const Solid& solid, std::size_t index, const Vec3& p, const std::vector<std::size_t>& faces) {
+    Shard& shard = shards_[index];
+    {
+      const std::lock_guard<std::mutex> lock(shard.mutex);
+      const auto it = shard.cones.find(p);
+      if (it != shard.cones.end()) return it->second;
+    }
+    LocalCone cone = local_cone(solid, p, faces);  // outside the lock; throws are not cached
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    return shard.cones.emplace(p, std::move(cone)).first->second;
+  }
+
+ private:
+  struct Shard {
+    std::mutex mutex;
+    std::map<Vec3, LocalCone, Vec3Less> cones;
+  };
+  std::vector<Shard> shards_;  // one per solid
+};
+
 struct PendingUnion {
   std::vector<Alternative3> alternatives;
   UnionContactNote note;
@@ -105,8 +134,8 @@ struct PendingUnion {
 
 class PairAnalysis {
  public:
-  PairAnalysis(const Solid& a, const Solid& b, std::size_t ia, std::size_t ib, ContactBound bound)
-      : a_(a), b_(b), bound_(bound) {
+  PairAnalysis(const Solid& a, const Solid& b, std::size_t ia, std::size_t ib, ContactBound bound, LocalConeCache& cones)
+      : a_(a), b_(b), bound_(bound), cones_(cones) {
     summary_.moving = ia;
     summary_.fixed = ib;
   }
@@ -213,8 +242,8 @@ class PairAnalysis {
   LocalConstraint constraint_at(const Vec3& p, const std::vector<std::size_t>& faces_a,
                                 const std::vector<std::size_t>& faces_b) const {
     try {
-      const LocalCone moving = local_cone(a_, p, faces_a);
-      const LocalCone fixed = local_cone(b_, p, faces_b);
+      const LocalCone& moving = cones_.at(a_, summary_.moving, p, faces_a);
+      const LocalCone& fixed = cones_.at(b_, summary_.fixed, p, faces_b);
       LocalConstraint c = local_constraint(moving, fixed);
       if (c.overlap) throw ContactError(overlap_message(p, *c.overlap));
       return c;
@@ -275,6 +304,7 @@ class PairAnalysis {
   const Solid& a_;
   const Solid& b_;
   ContactBound bound_;
+  LocalConeCache& cones_;
   PairSummary summary_;
   std::map<PlaneKey, std::vector<Vec3>> regular_;
   std::vector<PendingUnion> unions_;
@@ -301,7 +331,8 @@ struct PairOutput {
   std::exception_ptr error;
 };
 
-PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::size_t j, ContactBound bound) {
+PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::size_t j, ContactBound bound,
+                        LocalConeCache& cones) {
   PairOutput out;
   const BoundaryIntersection set = boundary_intersection(solids[i], solids[j]);
   if (set.points.empty()) {
@@ -316,7 +347,7 @@ PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::si
   out.touching = true;
   out.points = set.points.size();
   out.segments = set.segments.size();
-  PairAnalysis pair(solids[i], solids[j], i, j, bound);
+  PairAnalysis pair(solids[i], solids[j], i, j, bound, cones);
   pair.analyse(set);
   pair.emit(out.rows);
   return out;
@@ -337,12 +368,13 @@ ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const Po
   // order, so that the output (and the first error) does not depend on the
   // threads.
   std::vector<PairOutput> results(candidates.size());
+  LocalConeCache cones(solids.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_mutex;
   const auto work = [&] {
     for (std::size_t k; (k = next++) < candidates.size();) {
       try {
-        results[k] = analyse_pair(solids, candidates[k].first, candidates[k].second, options.bound);
+        results[k] = analyse_pair(solids, candidates[k].first, candidates[k].second, options.bound, cones);
       } catch (...) {
         results[k].error = std::current_exception();
       }
