@@ -118,19 +118,97 @@ std::vector<Vec3> facets_of(const std::vector<Vec3>& generators) {
   return out;
 }
 
-// The planes' canonical normal: primitive, first nonzero entry positive.
+// The plane's canonical normal: the face normal (already primitive) with
+// its first nonzero entry made positive.
 Vec3 plane_key(const Vec3& normal) {
-  Vec3 n = primitive(normal);
   for (int k = 0; k < 3; ++k)
-    if (!n[k].is_zero()) return n[k].sign() > 0 ? n : -n;
-  return n;
+    if (!normal[k].is_zero()) return normal[k].sign() > 0 ? normal : -normal;
+  return normal;
+}
+
+void add_unique_primitive(std::vector<Vec3>& list, const Vec3& p) {
+  if (std::none_of(list.begin(), list.end(), [&](const Vec3& w) { return w == p; })) list.push_back(p);
+}
+
+// A cell of the planes' arrangement, with a direction strictly inside it.
+struct Candidate {
+  std::vector<Vec3> inward;
+  Vec3 direction;
+  std::vector<Vec3> generators;  // filled in by the fast path only
+};
+
+// Cells of the arrangement of up to three linearly independent planes: every
+// sign pattern is a nonempty cell, so no emptiness tests are needed. Listed
+// in the order the general splitting produces (plane by plane, + before -).
+// Each cell { s_i m_i . x >= 0 } is simplicial: with duals d_i
+// (m_j . d_i = 0 for j != i, m_i . d_i > 0), sum s_i d_i is inside it and
+// its extreme rays are the s_i d_i (and the planes' common line for two).
+std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes) {
+  std::vector<Vec3> duals;
+  std::optional<Vec3> line;  // two planes: their line, a generator both ways
+  if (planes.size() == 1) {
+    duals = planes;
+  } else if (planes.size() == 2) {
+    line = cross(planes[0], planes[1]);
+    duals = {cross(planes[1], *line), cross(*line, planes[0])};
+  } else {
+    duals = {cross(planes[1], planes[2]), cross(planes[2], planes[0]), cross(planes[0], planes[1])};
+    if (det3(planes[0], planes[1], planes[2]).sign() < 0)
+      for (Vec3& d : duals) d = -d;
+  }
+  std::vector<Vec3> rays;
+  for (const Vec3& d : duals) rays.push_back(primitive(d));
+  const Vec3 line_ray = line ? primitive(*line) : Vec3{};
+  const std::size_t k = planes.size();
+  std::vector<Candidate> cells;
+  for (std::size_t pattern = 0; pattern < (std::size_t{1} << k); ++pattern) {
+    Candidate cell{{}, {Rational(0), Rational(0), Rational(0)}, {}};
+    for (std::size_t i = 0; i < k; ++i) {
+      const bool negative = (pattern >> (k - 1 - i)) & 1;  // the first plane's sign varies slowest
+      cell.inward.push_back(negative ? -planes[i] : planes[i]);
+      cell.direction = negative ? cell.direction - duals[i] : cell.direction + duals[i];
+    }
+    if (k == 1) {
+      cell.generators = generators_of(cell.inward);
+    } else {
+      if (line) cell.generators = {line_ray, -line_ray};
+      for (std::size_t i = k; i-- > 0;) {
+        const bool negative = (pattern >> (k - 1 - i)) & 1;
+        cell.generators.push_back(negative ? -rays[i] : rays[i]);
+      }
+    }
+    cells.push_back(std::move(cell));
+  }
+  return cells;
+}
+
+// Cells of the arrangement of any planes: split plane by plane, dropping
+// empty cells (found by interior_direction).
+std::vector<Candidate> split_cells(const std::vector<Vec3>& planes) {
+  std::vector<Candidate> cells{{{}, {Rational(1), Rational(0), Rational(0)}, {}}};
+  for (const Vec3& m : planes) {
+    std::vector<Candidate> split;
+    for (const Candidate& cell : cells)
+      for (const Vec3& side : {m, -m}) {
+        Candidate next{cell.inward, cell.direction, {}};
+        next.inward.push_back(side);
+        if (dot(side, cell.direction).sign() <= 0) {
+          const std::optional<Vec3> d = interior_direction(next.inward);
+          if (!d) continue;
+          next.direction = *d;
+        }
+        split.push_back(std::move(next));
+      }
+    cells = std::move(split);
+  }
+  return cells;
 }
 
 }  // namespace
 
 LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces) {
   std::vector<Vec3> planes;
-  for (const std::size_t f : faces) add_unique(planes, plane_key(solid.faces[f].normal));
+  for (const std::size_t f : faces) add_unique_primitive(planes, plane_key(solid.faces[f].normal));
   // Faces of one plane and orientation: p is inside their union (on its rim
   // a face of another plane would pass through p: the surface is closed),
   // so the cone is a halfspace; no cells or winding numbers needed.
@@ -143,26 +221,8 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
     cone.halfspace_normal = outward;
     return cone;
   }
-  struct Candidate {
-    std::vector<Vec3> inward;
-    Vec3 direction;
-  };
-  std::vector<Candidate> cells{{{}, {Rational(1), Rational(0), Rational(0)}}};
-  for (const Vec3& m : planes) {
-    std::vector<Candidate> split;
-    for (const Candidate& cell : cells)
-      for (const Vec3& side : {m, -m}) {
-        Candidate next{cell.inward, cell.direction};
-        next.inward.push_back(side);
-        if (dot(side, cell.direction).sign() <= 0) {
-          const std::optional<Vec3> d = interior_direction(next.inward);
-          if (!d) continue;
-          next.direction = *d;
-        }
-        split.push_back(std::move(next));
-      }
-    cells = std::move(split);
-  }
+  const std::vector<Candidate> cells =
+      planes.size() <= 3 && rank_of(planes) == planes.size() ? independent_cells(planes) : split_cells(planes);
 
   // Winding numbers of the cells relative to one another: the signed count
   // of face sectors crossed by the path d + s r (s > 0) from each cell.
@@ -178,7 +238,9 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
         const SolidFace& face = solid.faces[f];
         const Rational from = dot(face.normal, cell.direction), toward = dot(face.normal, r);
         if (toward.is_zero() || from.sign() == toward.sign()) continue;
-        const Vec3 x = cell.direction + (-from / toward) * r;
+        // The crossing d - (from / toward) r, scaled by |toward| (only its
+        // direction matters): no division.
+        const Vec3 x = toward.sign() > 0 ? toward * cell.direction - from * r : from * r - toward * cell.direction;
         const std::optional<bool> in_sector = face_interior_along(solid, face, p, x);
         if (!in_sector) {
           generic = false;
@@ -197,7 +259,9 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
                       " do not bound a solid there (overlapping or inconsistently oriented faces)");
     LocalCone cone;
     for (std::size_t c = 0; c < cells.size(); ++c)
-      if (winding[c] == high) cone.cells.push_back({cells[c].inward, generators_of(cells[c].inward)});
+      if (winding[c] == high)
+        cone.cells.push_back({cells[c].inward, cells[c].generators.empty() ? generators_of(cells[c].inward)
+                                                                            : cells[c].generators});
     if (planes.size() == 1) cone.halfspace_normal = -cone.cells[0].inward[0];
     return cone;
   }
