@@ -16,12 +16,6 @@ struct Pieces {
   std::vector<std::array<Vec3, 2>> segments;
 };
 
-// Parameter of the point p (on the line a + t (b - a)).
-Rational parameter(const Vec3& a, const Vec3& b, const Vec3& p) {
-  const Vec3 d = b - a;
-  return dot(p - a, d) / dot(d, d);
-}
-
 // The boxes of the segments [a, b] and [u, w] meet (comparisons only).
 bool boxes_meet(const Vec3& a, const Vec3& b, const Vec3& u, const Vec3& w) {
   for (int k = 0; k < 3; ++k) {
@@ -35,40 +29,49 @@ bool boxes_meet(const Vec3& a, const Vec3& b, const Vec3& u, const Vec3& w) {
 }
 
 // The edge [a, b] lies in face f's plane: its parts inside the closed face.
+// The cuts are kept as points, ordered along the edge by a coordinate that
+// varies on it: the usual cuts are face vertices on the edge's line, found
+// without any arithmetic.
 void clip_coplanar(const Solid& solid, const SolidFace& f, const Vec3& a, const Vec3& b, Pieces& out) {
   const Vec3 d = b - a;
-  std::vector<Rational> cuts{Rational(0), Rational(1)};
+  int axis = 0;
+  while (d[axis].is_zero()) ++axis;
+  const bool increasing = d[axis].sign() > 0;
+  const auto ahead_of = [&](const Vec3& x, const Vec3& y) { return increasing ? y[axis] < x[axis] : x[axis] < y[axis]; };
+  const auto strictly_inside = [&](const Vec3& x) { return ahead_of(x, a) && ahead_of(b, x); };
+  const Point2 pa = project(a, f.drop_axis), pb = project(b, f.drop_axis);
+  std::vector<Vec3> cuts{a, b};
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Vec3& u = solid.vertices[f.loop[i]];
-    const Vec3& w = solid.vertices[f.loop[(i + 1) % f.loop.size()]];
+    const std::size_t iu = f.loop[i], iw = f.loop[(i + 1) % f.loop.size()];
+    const Vec3& u = solid.vertices[iu];
+    const Vec3& w = solid.vertices[iw];
     if (!boxes_meet(a, b, u, w)) continue;
-    const Point2 pa = project(a, f.drop_axis), pb = project(b, f.drop_axis);
-    const Point2 pu = project(u, f.drop_axis), pw = project(w, f.drop_axis);
+    const Point2 pu = project(u, solid.approx_vertices[iu], f.drop_axis);
+    const Point2 pw = project(w, solid.approx_vertices[iw], f.drop_axis);
     const int side_u = turn_sign(pa, pb, pu), side_w = turn_sign(pa, pb, pw);
     if (side_u == 0 && side_w == 0) {  // collinear: the edge's ends cut [a, b]
-      for (const Vec3* end : {&u, &w}) {
-        const Rational t = parameter(a, b, *end);
-        if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
-      }
+      for (const Vec3* end : {&u, &w})
+        if (strictly_inside(*end)) cuts.push_back(*end);
       continue;
     }
     if (side_u * side_w > 0 || turn_sign(pu, pw, pa) * turn_sign(pu, pw, pb) > 0) continue;
-    // The segments cross (or touch) at one point: a + t d on the face edge.
+    // The segments cross (or touch) at one point: a + (t / length) d on the
+    // face edge, inside [a, b] iff 0 < t < length.
     const Vec3 e = w - u;
     const Vec3 n = cross(d, e);
-    const Rational t = dot(cross(u - a, e), n) / dot(n, n);
-    if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
+    const Rational t = dot(cross(u - a, e), n), length = dot(n, n);
+    if (t.sign() > 0 && t < length) cuts.push_back(a + (t / length) * d);
   }
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::sort(cuts.begin(), cuts.end(), [&](const Vec3& x, const Vec3& y) { return ahead_of(y, x); });
+  cuts.erase(std::unique(cuts.begin(), cuts.end(), [&](const Vec3& x, const Vec3& y) { return x[axis] == y[axis]; }),
+             cuts.end());
   std::vector<bool> piece_inside(cuts.size() - 1);
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
-    piece_inside[k] = face_contains(solid, f, a + ((cuts[k] + cuts[k + 1]) / Rational(2)) * d);
+    piece_inside[k] = face_contains(solid, f, Rational(1, 2) * (cuts[k] + cuts[k + 1]));
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     const bool before = k > 0 && piece_inside[k - 1], after = k + 1 < cuts.size() && piece_inside[k];
-    const Vec3 p = a + cuts[k] * d;
-    if (before || after || face_contains(solid, f, p)) out.points.insert(p);
-    if (after) out.segments.push_back({p, a + cuts[k + 1] * d});
+    if (before || after || face_contains(solid, f, cuts[k])) out.points.insert(cuts[k]);
+    if (after) out.segments.push_back({cuts[k], cuts[k + 1]});
   }
 }
 
@@ -119,18 +122,17 @@ BoundaryIntersection boundary_intersection(const Solid& a, const Solid& b) {
       });
   for (std::array<Vec3, 2> s : pieces.segments) {
     if (lex_less(s[1], s[0])) std::swap(s[0], s[1]);
-    std::vector<Rational> cuts{Rational(0), Rational(1)};
     const Vec3 d = s[1] - s[0];
     // Points inside the segment lie strictly between its ends in
-    // lexicographic order (the order is monotone along a line).
+    // lexicographic order, which is monotone along a line: the ones on its
+    // line come in order along it.
+    const Vec3* from = &s[0];
     for (auto it = pieces.points.upper_bound(s[0]); it != pieces.points.end() && lex_less(*it, s[1]); ++it) {
-      const Vec3& p = *it;
-      if (!is_zero(cross(p - s[0], d))) continue;
-      const Rational t = parameter(s[0], s[1], p);
-      if (t.sign() > 0 && t < Rational(1)) cuts.push_back(t);
+      if (!is_zero(cross(*it - s[0], d))) continue;
+      segments.insert({*from, *it});
+      from = &*it;
     }
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) segments.insert({s[0] + cuts[k] * d, s[0] + cuts[k + 1] * d});
+    segments.insert({*from, s[1]});
   }
   out.segments.assign(segments.begin(), segments.end());
   return out;

@@ -2,6 +2,7 @@
 // orientation signs (internal).
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "exact3.h"
@@ -21,6 +22,12 @@ inline Point2 project(const Vec3& p, int drop_axis) {
   const Rational& u = p[(drop_axis + 1) % 3];
   const Rational& v = p[(drop_axis + 2) % 3];
   return {u, v, u.to_double(), v.to_double()};
+}
+
+// The same for a point whose nearest doubles are known (a solid's vertex).
+inline Point2 project(const Vec3& p, const std::array<double, 3>& approx, int drop_axis) {
+  const int iu = (drop_axis + 1) % 3, iv = (drop_axis + 2) % 3;
+  return {p[iu], p[iv], approx[iu], approx[iv]};
 }
 
 // Sign of (a - o) x (b - o). A double evaluation decides when its error

@@ -18,11 +18,16 @@ bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
   return between(p.u, a.u, b.u) && between(p.v, a.v, b.v) && turn_sign(a, b, p) == 0;
 }
 
+// The 2-D view of f's i-th loop vertex (cyclically).
+Point2 loop_point(const Solid& solid, const SolidFace& f, std::size_t i) {
+  const std::size_t v = f.loop[i % f.loop.size()];
+  return project(solid.vertices[v], solid.approx_vertices[v], f.drop_axis);
+}
+
 bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
   const Point2 q = project(p, f.drop_axis);
   for (std::size_t i = 0; i < f.loop.size(); ++i)
-    if (on_segment(q, project(solid.vertices[f.loop[i]], f.drop_axis),
-                   project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis)))
+    if (on_segment(q, loop_point(solid, f, i), loop_point(solid, f, i + 1)))
       return true;
   return false;
 }
@@ -208,8 +213,7 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
   const Point2 q = project(p, f.drop_axis);
   bool inside = false;
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
-    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
+    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
     if (on_segment(q, a, b)) return true;
     // Half-open rule on v: a vertex on the ray's line is counted once.
     if ((a.v > q.v) != (b.v > q.v)) {
@@ -226,8 +230,7 @@ std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, 
   const Point2 ahead = project(ahead_point, f.drop_axis);
   bool inside = false;
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
-    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
+    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
     if (on_segment(q, a, b)) {
       // An edge through p: q + e d runs along it unless d leaves its line or
       // points away from an edge that ends at p.
