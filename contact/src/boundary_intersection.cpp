@@ -32,22 +32,26 @@ bool boxes_meet(const Vec3& a, const Vec3& b, const Vec3& u, const Vec3& w) {
 // The cuts are kept as points, ordered along the edge by a coordinate that
 // varies on it: the usual cuts are face vertices on the edge's line, found
 // without any arithmetic.
-void clip_coplanar(const Solid& solid, const SolidFace& f, const Vec3& a, const Vec3& b, Pieces& out) {
+void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of, std::size_t ia, std::size_t ib,
+                   Pieces& out) {
+  const Vec3& a = edges_of.vertices[ia];
+  const Vec3& b = edges_of.vertices[ib];
   const Vec3 d = b - a;
   int axis = 0;
   while (d[axis].is_zero()) ++axis;
   const bool increasing = d[axis].sign() > 0;
   const auto ahead_of = [&](const Vec3& x, const Vec3& y) { return increasing ? y[axis] < x[axis] : x[axis] < y[axis]; };
   const auto strictly_inside = [&](const Vec3& x) { return ahead_of(x, a) && ahead_of(b, x); };
-  const Point2 pa = project(a, f.drop_axis), pb = project(b, f.drop_axis);
+  const Point2 pa = project(a, edges_of.approx_vertices[ia], edges_of.exact_vertices[ia], f.drop_axis);
+  const Point2 pb = project(b, edges_of.approx_vertices[ib], edges_of.exact_vertices[ib], f.drop_axis);
   std::vector<Vec3> cuts{a, b};
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
     const std::size_t iu = f.loop[i], iw = f.loop[(i + 1) % f.loop.size()];
     const Vec3& u = solid.vertices[iu];
     const Vec3& w = solid.vertices[iw];
     if (!boxes_meet(a, b, u, w)) continue;
-    const Point2 pu = project(u, solid.approx_vertices[iu], f.drop_axis);
-    const Point2 pw = project(w, solid.approx_vertices[iw], f.drop_axis);
+    const Point2 pu = project(u, solid.approx_vertices[iu], solid.exact_vertices[iu], f.drop_axis);
+    const Point2 pw = project(w, solid.approx_vertices[iw], solid.exact_vertices[iw], f.drop_axis);
     const int side_u = turn_sign(pa, pb, pu), side_w = turn_sign(pa, pb, pw);
     if (side_u == 0 && side_w == 0) {  // collinear: the edge's ends cut [a, b]
       for (const Vec3* end : {&u, &w})
@@ -95,7 +99,7 @@ void edges_against_faces(const Solid& edges_of, const Solid& faces_of, Pieces& o
     const int side_b = plane_side(f, edges_of, edges_of.edges[e][1]);
     if (side_a * side_b > 0) continue;
     if (side_a == 0 && side_b == 0) {
-      clip_coplanar(faces_of, f, a, b, out);
+      clip_coplanar(faces_of, f, edges_of, edges_of.edges[e][0], edges_of.edges[e][1], out);
       continue;
     }
     const Rational da = dot(f.normal, a) - f.offset, db = dot(f.normal, b) - f.offset;

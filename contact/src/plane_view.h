@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "exact3.h"
 
@@ -16,6 +17,7 @@ struct Point2 {
   const Rational& u;
   const Rational& v;
   double du, dv;
+  bool exact = false;  // du and dv are u and v exactly (known for a solid's vertices)
 };
 
 inline Point2 project(const Vec3& p, int drop_axis) {
@@ -25,9 +27,40 @@ inline Point2 project(const Vec3& p, int drop_axis) {
 }
 
 // The same for a point whose nearest doubles are known (a solid's vertex).
-inline Point2 project(const Vec3& p, const std::array<double, 3>& approx, int drop_axis) {
+inline Point2 project(const Vec3& p, const std::array<double, 3>& approx, bool exact, int drop_axis) {
   const int iu = (drop_axis + 1) % 3, iv = (drop_axis + 2) % 3;
-  return {p[iu], p[iv], approx[iu], approx[iv]};
+  return {p[iu], p[iv], approx[iu], approx[iv], exact};
+}
+
+// x - y rounded, and whether the rounding was exact: Knuth's two-sum error
+// is zero (valid without overflow).
+inline bool exact_difference(double x, double y, double& out) {
+  out = x - y;
+  const double y_rounded = out - x, x_rounded = out - y_rounded;
+  return (x - x_rounded) + (-y - y_rounded) == 0;
+}
+
+// x * y rounded, and whether the rounding was exact: the fused error is zero
+// (valid while the error cannot underflow).
+inline bool exact_product(double x, double y, double& out) {
+  out = x * y;
+  return std::fma(x, y, -out) == 0;
+}
+
+// The sign of (a - o) x (b - o) for exact doubles when every double
+// operation of the formula is exact, which certifies zero too (the common
+// case of collinear points with short binary coordinates). Inputs are zero
+// or within [2^-200, 2^200], so no step over- or underflows: differences have
+// their lowest bit at 2^-252 or above, products at 2^-504.
+inline std::optional<int> error_free_turn_sign(const Point2& o, const Point2& a, const Point2& b) {
+  for (const double x : {o.du, o.dv, a.du, a.dv, b.du, b.dv})
+    if (x != 0 && !(std::fabs(x) >= 0x1p-200 && std::fabs(x) <= 0x1p200)) return std::nullopt;
+  double au, av, bu, bv, left, right, turn;
+  if (exact_difference(a.du, o.du, au) && exact_difference(a.dv, o.dv, av) && exact_difference(b.du, o.du, bu) &&
+      exact_difference(b.dv, o.dv, bv) && exact_product(au, bv, left) && exact_product(av, bu, right) &&
+      exact_difference(left, right, turn))
+    return (turn > 0) - (turn < 0);
+  return std::nullopt;
 }
 
 // Sign of (a - o) x (b - o). A double evaluation decides when its error
@@ -50,6 +83,8 @@ inline int turn_sign(const Point2& o, const Point2& a, const Point2& b) {
     if (left - right > bound) return 1;
     if (right - left > bound) return -1;
   }
+  if (o.exact && a.exact && b.exact)
+    if (const std::optional<int> sign = error_free_turn_sign(o, a, b)) return *sign;
   return ((a.u - o.u) * (b.v - o.v) - (a.v - o.v) * (b.u - o.u)).sign();
 }
 

@@ -21,7 +21,7 @@ bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
 // The 2-D view of f's i-th loop vertex (cyclically).
 Point2 loop_point(const Solid& solid, const SolidFace& f, std::size_t i) {
   const std::size_t v = f.loop[i % f.loop.size()];
-  return project(solid.vertices[v], solid.approx_vertices[v], f.drop_axis);
+  return project(solid.vertices[v], solid.approx_vertices[v], solid.exact_vertices[v], f.drop_axis);
 }
 
 bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
@@ -192,7 +192,13 @@ Solid make_solid(const PartMesh& mesh) {
       }
     }
   }
-  for (const Vec3& p : solid.vertices) solid.approx_vertices.push_back({p[0].to_double(), p[1].to_double(), p[2].to_double()});
+  for (const Vec3& p : solid.vertices) {
+    const std::array<double, 3> approx{p[0].to_double(), p[1].to_double(), p[2].to_double()};
+    solid.approx_vertices.push_back(approx);
+    solid.exact_vertices.push_back(std::all_of(approx.begin(), approx.end(), [&, k = 0](double x) mutable {
+      return std::isfinite(x) && Rational::from_double(x) == p[k++];
+    }));
+  }
   for (SolidFace& face : solid.faces) {
     for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
     face.approx_offset = face.offset.to_double();

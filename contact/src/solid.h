@@ -35,6 +35,7 @@ struct Solid {
   std::string source;
   std::vector<Vec3> vertices;
   std::vector<std::array<double, 3>> approx_vertices;  // nearest doubles of `vertices`
+  std::vector<bool> exact_vertices;                     // approx_vertices[v] is vertices[v] exactly
   std::vector<SolidFace> faces;
   // The real edges (distinct, undirected): where the surface bends; see check_closed.
   std::vector<std::array<std::size_t, 2>> edges;
