@@ -102,6 +102,13 @@ void edges_against_faces(const Solid& edges_of, const Solid& faces_of, Pieces& o
       clip_coplanar(faces_of, f, edges_of, edges_of.edges[e][0], edges_of.edges[e][1], out);
       continue;
     }
+    // An end on the plane is the meeting point (common: edges ending on a
+    // face); else the crossing strictly between the ends.
+    if (side_a == 0 || side_b == 0) {
+      const Vec3& end = side_a == 0 ? a : b;
+      if (face_contains(faces_of, f, end)) out.points.insert(end);
+      continue;
+    }
     const Rational da = dot(f.normal, a) - f.offset, db = dot(f.normal, b) - f.offset;
     const Vec3 p = a + (da / (da - db)) * (b - a);
     if (face_contains(faces_of, f, p)) out.points.insert(p);

@@ -113,6 +113,29 @@ std::vector<std::array<std::size_t, 2>> check_closed(const Solid& solid) {
   return {real.begin(), real.end()};
 }
 
+bool exact_doubles(const std::array<double, 3>& approx, const Vec3& exact) {
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(approx[k]) || Rational::from_double(approx[k]) != exact[k]) return false;
+  return true;
+}
+
+// Sign of f.normal . x - f.offset for exact doubles when every double
+// operation is exact, which certifies zero too (a vertex on the plane).
+// Inputs are zero or within [2^-200, 2^200], so no step over- or
+// underflows (lowest bits at 2^-504 or above, magnitudes below 2^403).
+std::optional<int> error_free_plane_side(const SolidFace& f, const std::array<double, 3>& x) {
+  const auto in_range = [](double y) { return y == 0 || (std::fabs(y) >= 0x1p-200 && std::fabs(y) <= 0x1p200); };
+  if (!in_range(f.approx_offset)) return std::nullopt;
+  double value = -f.approx_offset;
+  for (int k = 0; k < 3; ++k) {
+    double product;
+    if (!in_range(f.approx_normal[k]) || !in_range(x[k]) || !exact_product(f.approx_normal[k], x[k], product) ||
+        !exact_difference(value, -product, value))
+      return std::nullopt;
+  }
+  return (value > 0) - (value < 0);
+}
+
 }  // namespace
 
 Solid make_solid(const PartMesh& mesh) {
@@ -195,13 +218,13 @@ Solid make_solid(const PartMesh& mesh) {
   for (const Vec3& p : solid.vertices) {
     const std::array<double, 3> approx{p[0].to_double(), p[1].to_double(), p[2].to_double()};
     solid.approx_vertices.push_back(approx);
-    solid.exact_vertices.push_back(std::all_of(approx.begin(), approx.end(), [&, k = 0](double x) mutable {
-      return std::isfinite(x) && Rational::from_double(x) == p[k++];
-    }));
+    solid.exact_vertices.push_back(exact_doubles(approx, p));
   }
   for (SolidFace& face : solid.faces) {
     for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
     face.approx_offset = face.offset.to_double();
+    face.exact_doubles = exact_doubles(face.approx_normal, face.normal) && std::isfinite(face.approx_offset) &&
+                         Rational::from_double(face.approx_offset) == face.offset;
   }
   solid.box_lo = solid.faces[0].box_lo;
   solid.box_hi = solid.faces[0].box_hi;
@@ -283,6 +306,8 @@ int plane_side(const SolidFace& f, const Solid& solid, std::size_t v) {
     if (value > bound) return 1;
     if (value < -bound) return -1;
   }
+  if (solid.exact_vertices[v] && f.exact_doubles)
+    if (const std::optional<int> sign = error_free_plane_side(f, x)) return *sign;
   return (dot(f.normal, solid.vertices[v]) - f.offset).sign();
 }
 

@@ -28,6 +28,7 @@ struct SolidFace {
   Vec3 box_lo, box_hi;
   std::array<double, 3> approx_normal{};  // nearest doubles, for plane_side's filter
   double approx_offset = 0;
+  bool exact_doubles = false;  // approx_normal and approx_offset are exact
 };
 
 struct Solid {
