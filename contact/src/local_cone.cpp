@@ -198,7 +198,7 @@ std::vector<Candidate> split_cells(const std::vector<Vec3>& planes) {
 
 }  // namespace
 
-LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces) {
+LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces, CellSearch search) {
   std::vector<Vec3> planes;
   for (const std::size_t f : faces) add_unique_primitive(planes, plane_key(solid.faces[f].normal));
   // Faces of one plane and orientation: p is inside their union (on its rim
@@ -213,8 +213,9 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
     cone.halfspace_normal = outward;
     return cone;
   }
+  const bool independent = planes.size() <= 3 && rank_of(planes) == planes.size();
   const std::vector<Candidate> cells =
-      planes.size() <= 3 && rank_of(planes) == planes.size() ? independent_cells(planes) : split_cells(planes);
+      search == CellSearch::shortcut && independent ? independent_cells(planes) : split_cells(planes);
 
   // Winding numbers of the cells relative to one another: the signed count
   // of face sectors crossed by the path d + s r (s > 0) from each cell.

@@ -41,9 +41,16 @@ struct LocalCone {
   std::optional<Vec3> halfspace_normal;
 };
 
+// How the cells of the planes' arrangement are found: `shortcut` lists the
+// sign patterns of up to three independent planes directly (the common
+// edges and corners), `split` always splits plane by plane with emptiness
+// tests (the general method, which the tests compare with the shortcut).
+enum class CellSearch { shortcut, split };
+
 // `faces` are the indices of the solid's faces that contain p.
 // Throws MeshError if the faces around p do not bound a solid there.
-LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces);
+LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::size_t>& faces,
+                     CellSearch search = CellSearch::shortcut);
 
 // The allowed first-order velocities of the moving solid at p:
 // every `regular` n gives n . u >= 0; each of `unions` gives "n . u >= 0 for
