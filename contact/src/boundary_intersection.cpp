@@ -81,17 +81,7 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
 
 // Edges of `edges_of` against faces of `faces_of`.
 void edges_against_faces(const Solid& edges_of, const Solid& faces_of, Pieces& out) {
-  std::vector<OuterBox> edge_boxes, face_boxes;
-  for (const auto& [i, j] : edges_of.edges) {
-    Vec3 lo = edges_of.vertices[i], hi = edges_of.vertices[i];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], edges_of.vertices[j][k]);
-      hi[k] = std::max(hi[k], edges_of.vertices[j][k]);
-    }
-    edge_boxes.push_back(outer_box(lo, hi));
-  }
-  for (const SolidFace& f : faces_of.faces) face_boxes.push_back(outer_box(f.box_lo, f.box_hi));
-  for (const auto& [e, fi] : overlapping_pairs(edge_boxes, face_boxes)) {
+  for (const auto& [e, fi] : overlapping_pairs(edges_of.edge_boxes, faces_of.face_boxes)) {
     const Vec3& a = edges_of.vertices[edges_of.edges[e][0]];
     const Vec3& b = edges_of.vertices[edges_of.edges[e][1]];
     const SolidFace& f = faces_of.faces[fi];

@@ -158,7 +158,13 @@ std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes) {
     for (std::size_t i = 0; i < k; ++i) {
       const bool negative = (pattern >> (k - 1 - i)) & 1;  // the first plane's sign varies slowest
       cell.inward.push_back(negative ? -planes[i] : planes[i]);
-      cell.direction = negative ? cell.direction - duals[i] : cell.direction + duals[i];
+      for (int j = 0; j < 3; ++j) {
+        if (negative) {
+          cell.direction[j] -= duals[i][j];
+        } else {
+          cell.direction[j] += duals[i][j];
+        }
+      }
     }
     if (k == 1) {
       cell.generators = generators_of(cell.inward);
@@ -214,7 +220,7 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
     return cone;
   }
   const bool independent = planes.size() <= 3 && rank_of(planes) == planes.size();
-  const std::vector<Candidate> cells =
+  std::vector<Candidate> cells =
       search == CellSearch::shortcut && independent ? independent_cells(planes) : split_cells(planes);
 
   // Winding numbers of the cells relative to one another: the signed count
@@ -251,10 +257,11 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
       throw MeshError("part \"" + solid.name + "\" (" + solid.source + "): the faces through " + to_text(p) +
                       " do not bound a solid there (overlapping or inconsistently oriented faces)");
     LocalCone cone;
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      if (winding[c] == high)
-        cone.cells.push_back({cells[c].inward, cells[c].generators.empty() ? generators_of(cells[c].inward)
-                                                                            : cells[c].generators});
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (winding[c] != high) continue;
+      if (cells[c].generators.empty()) cells[c].generators = generators_of(cells[c].inward);
+      cone.cells.push_back({std::move(cells[c].inward), std::move(cells[c].generators)});
+    }
     if (planes.size() == 1) cone.halfspace_normal = -cone.cells[0].inward[0];
     return cone;
   }

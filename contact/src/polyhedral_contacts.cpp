@@ -228,11 +228,10 @@ class PairAnalysis {
 
   // For each query point, the faces of `solid` that contain it.
   static std::vector<std::vector<std::size_t>> faces_containing(const Solid& solid, const std::vector<Vec3>& queries) {
-    std::vector<OuterBox> point_boxes, face_boxes;
+    std::vector<OuterBox> point_boxes;
     for (const Vec3& q : queries) point_boxes.push_back(outer_box(q, q));
-    for (const SolidFace& f : solid.faces) face_boxes.push_back(outer_box(f.box_lo, f.box_hi));
     std::vector<std::vector<std::size_t>> out(queries.size());
-    for (const auto& [q, f] : overlapping_pairs(point_boxes, face_boxes)) {
+    for (const auto& [q, f] : overlapping_pairs(point_boxes, solid.face_boxes)) {
       const SolidFace& face = solid.faces[f];
       if (dot(face.normal, queries[q]) == face.offset && face_contains(solid, face, queries[q])) out[q].push_back(f);
     }

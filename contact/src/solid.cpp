@@ -226,6 +226,15 @@ Solid make_solid(const PartMesh& mesh) {
     face.exact_doubles = exact_doubles(face.approx_normal, face.normal) && std::isfinite(face.approx_offset) &&
                          Rational::from_double(face.approx_offset) == face.offset;
   }
+  for (const SolidFace& face : solid.faces) solid.face_boxes.push_back(outer_box(face.box_lo, face.box_hi));
+  for (const auto& [i, j] : solid.edges) {
+    Vec3 lo = solid.vertices[i], hi = solid.vertices[i];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], solid.vertices[j][k]);
+      hi[k] = std::max(hi[k], solid.vertices[j][k]);
+    }
+    solid.edge_boxes.push_back(outer_box(lo, hi));
+  }
   solid.box_lo = solid.faces[0].box_lo;
   solid.box_hi = solid.faces[0].box_hi;
   for (const SolidFace& face : solid.faces)

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "broad_phase.h"
 #include "exact3.h"
 #include "interlock/contact/mesh.h"
 
@@ -40,6 +41,8 @@ struct Solid {
   std::vector<SolidFace> faces;
   // The real edges (distinct, undirected): where the surface bends; see check_closed.
   std::vector<std::array<std::size_t, 2>> edges;
+  // Outward-rounded double boxes of `edges` and `faces`, for the broad phases.
+  std::vector<OuterBox> edge_boxes, face_boxes;
   Vec3 box_lo, box_hi;
   std::vector<std::string> notes;  // repairs made, one line each
 };
