@@ -36,10 +36,9 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
                    Pieces& out) {
   const Vec3& a = edges_of.vertices[ia];
   const Vec3& b = edges_of.vertices[ib];
-  const Vec3 d = b - a;
   int axis = 0;
-  while (d[axis].is_zero()) ++axis;
-  const bool increasing = d[axis].sign() > 0;
+  while (a[axis] == b[axis]) ++axis;
+  const bool increasing = a[axis] < b[axis];
   const auto ahead_of = [&](const Vec3& x, const Vec3& y) { return increasing ? y[axis] < x[axis] : x[axis] < y[axis]; };
   const auto strictly_inside = [&](const Vec3& x) { return ahead_of(x, a) && ahead_of(b, x); };
   const Point2 pa = project(a, edges_of.approx_vertices[ia], edges_of.exact_vertices[ia], f.drop_axis);
@@ -61,7 +60,7 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
     if (side_u * side_w > 0 || turn_sign(pu, pw, pa) * turn_sign(pu, pw, pb) > 0) continue;
     // The segments cross (or touch) at one point: a + (t / length) d on the
     // face edge, inside [a, b] iff 0 < t < length.
-    const Vec3 e = w - u;
+    const Vec3 d = b - a, e = w - u;
     const Vec3 n = cross(d, e);
     const Rational t = dot(cross(u - a, e), n), length = dot(n, n);
     if (t.sign() > 0 && t < length) cuts.push_back(a + (t / length) * d);
@@ -74,7 +73,11 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
     piece_inside[k] = face_contains(solid, f, Rational(1, 2) * (cuts[k] + cuts[k + 1]));
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     const bool before = k > 0 && piece_inside[k - 1], after = k + 1 < cuts.size() && piece_inside[k];
-    if (before || after || face_contains(solid, f, cuts[k])) out.points.insert(cuts[k]);
+    // The first and last cuts are a and b, whose views are at hand.
+    const bool on_face = before || after || (k == 0                 ? face_contains(solid, f, a, pa)
+                                             : k + 1 == cuts.size() ? face_contains(solid, f, b, pb)
+                                                                    : face_contains(solid, f, cuts[k]));
+    if (on_face) out.points.insert(cuts[k]);
     if (after) out.segments.push_back({cuts[k], cuts[k + 1]});
   }
 }

@@ -32,6 +32,27 @@ bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
   return false;
 }
 
+bool in_box(const SolidFace& f, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < f.box_lo[k] || p[k] > f.box_hi[k]) return false;
+  return true;
+}
+
+// q, in f's plane's view, lies in the closed polygon f.
+bool polygon_contains(const Solid& solid, const SolidFace& f, const Point2& q) {
+  bool inside = false;
+  for (std::size_t i = 0; i < f.loop.size(); ++i) {
+    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
+    if (on_segment(q, a, b)) return true;
+    // Half-open rule on v: a vertex on the ray's line is counted once.
+    if ((a.v > q.v) != (b.v > q.v)) {
+      const int side = turn_sign(a, b, q);  // > 0: q left of a->b
+      if ((side > 0) == (b.v > a.v)) inside = !inside;
+    }
+  }
+  return inside;
+}
+
 std::string face_name(const Solid& solid, std::size_t f) {
   return "part \"" + solid.name + "\" (" + solid.source + "): face " + std::to_string(f + 1);
 }
@@ -246,20 +267,11 @@ Solid make_solid(const PartMesh& mesh) {
 }
 
 bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
-  for (int k = 0; k < 3; ++k)
-    if (p[k] < f.box_lo[k] || p[k] > f.box_hi[k]) return false;
-  const Point2 q = project(p, f.drop_axis);
-  bool inside = false;
-  for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
-    if (on_segment(q, a, b)) return true;
-    // Half-open rule on v: a vertex on the ray's line is counted once.
-    if ((a.v > q.v) != (b.v > q.v)) {
-      const int side = turn_sign(a, b, q);  // > 0: q left of a->b
-      if ((side > 0) == (b.v > a.v)) inside = !inside;
-    }
-  }
-  return inside;
+  return in_box(f, p) && polygon_contains(solid, f, project(p, f.drop_axis));
+}
+
+bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q) {
+  return in_box(f, p) && polygon_contains(solid, f, q);
 }
 
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x) {

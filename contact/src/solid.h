@@ -18,6 +18,7 @@
 #include "broad_phase.h"
 #include "exact3.h"
 #include "interlock/contact/mesh.h"
+#include "plane_view.h"
 
 namespace interlock {
 
@@ -57,6 +58,8 @@ Solid make_solid(const PartMesh& mesh);
 
 // p (on f's plane) lies in the closed polygon f.
 bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p);
+// The same with p's view in f's plane (project(p, f.drop_axis) or better).
+bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q);
 
 // For p in the closed face f and a direction x in f's plane: whether p + e x
 // lies in f's relative interior for all small e > 0; nullopt when p + e x
