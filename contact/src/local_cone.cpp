@@ -1,6 +1,8 @@
 #include "local_cone.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <set>
 
 #include "interlock/lp/cgal_lp.h"
@@ -109,6 +111,52 @@ std::vector<Vec3> facets_of(const std::vector<Vec3>& generators) {
         const bool supporting =
             std::all_of(generators.begin(), generators.end(), [&](const Vec3& g) { return dot(n, g).sign() >= 0; });
         if (supporting) add_unique(out, n);
+      }
+    }
+  return out;
+}
+
+// Integer vectors with entries of magnitude at most 2^20 (the usual
+// generators): their cross products (below 2^42) and the dot products of
+// those with them (below 2^63) are exact in 64-bit integers.
+using Int3 = std::array<std::int64_t, 3>;
+constexpr std::int64_t small_bound = std::int64_t{1} << 20;
+
+std::optional<std::vector<Int3>> as_small_integers(const std::vector<Vec3>& vectors) {
+  const Rational bound(small_bound);
+  std::vector<Int3> out;
+  for (const Vec3& v : vectors) {
+    Int3 w;
+    for (int k = 0; k < 3; ++k) {
+      if (!v[k].is_integer() || v[k].abs() > bound) return std::nullopt;
+      w[k] = static_cast<std::int64_t>(v[k].to_double());  // exact: a small integer
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+
+Int3 cross(const Int3& a, const Int3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Vec3 primitive(Int3 v) {
+  const std::int64_t g = std::gcd(std::gcd(v[0], v[1]), v[2]);
+  return {Rational(v[0] / g), Rational(v[1] / g), Rational(v[2] / g)};
+}
+
+// facets_of in exact integer arithmetic, same facets in the same order.
+std::vector<Vec3> facets_of(const std::vector<Int3>& generators) {
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < generators.size(); ++i)
+    for (std::size_t j = i + 1; j < generators.size(); ++j) {
+      const Int3 c = cross(generators[i], generators[j]);
+      if (c == Int3{0, 0, 0}) continue;
+      for (const Int3& n : {c, Int3{-c[0], -c[1], -c[2]}}) {
+        const bool supporting = std::all_of(generators.begin(), generators.end(), [&](const Int3& g) {
+          return n[0] * g[0] + n[1] * g[1] + n[2] * g[2] >= 0;
+        });
+        if (supporting) add_unique_primitive(out, primitive(n));
       }
     }
   return out;
@@ -300,7 +348,8 @@ LocalConstraint local_constraint(const LocalCone& moving, const LocalCone& fixed
       std::vector<Vec3> generators = b.generators;
       for (const Vec3& g : a.generators) add_unique_primitive(generators, -g);
       std::vector<Vec3> allowed;
-      for (const Vec3& c : facets_of(generators)) allowed.push_back(-c);
+      const std::optional<std::vector<Int3>> small = as_small_integers(generators);
+      for (const Vec3& c : small ? facets_of(*small) : facets_of(generators)) allowed.push_back(-c);
       if (allowed.empty()) {
         std::vector<Vec3> inward = a.inward;
         inward.insert(inward.end(), b.inward.begin(), b.inward.end());
