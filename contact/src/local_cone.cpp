@@ -6,6 +6,7 @@
 #include <set>
 
 #include "interlock/lp/cgal_lp.h"
+#include "plane_view.h"
 
 namespace interlock {
 namespace {
@@ -273,6 +274,7 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
 
   // Winding numbers of the cells relative to one another: the signed count
   // of face sectors crossed by the path d + s r (s > 0) from each cell.
+  const Doubles3 doubles_of_p = doubles_of(p);  // once for all the faces' views
   static const long directions[][3] = {{3, 5, 7},    {-7, 2, 11},  {13, -17, 4}, {5, 19, -23}, {-29, -3, 31},
                                        {37, 41, 2},  {-1, 43, -47}, {53, -59, 61}, {67, 7, -71}, {-73, 79, 83}};
   for (const auto& dir : directions) {
@@ -288,7 +290,8 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
         // The crossing d - (from / toward) r, scaled by |toward| (only its
         // direction matters): no division.
         const Vec3 x = toward.sign() > 0 ? toward * cell.direction - from * r : from * r - toward * cell.direction;
-        const std::optional<bool> in_sector = face_interior_along(solid, face, p, x);
+        const std::optional<bool> in_sector =
+            face_interior_along(solid, face, p, project(p, doubles_of_p, face.drop_axis), x);
         if (!in_sector) {
           generic = false;
           break;

@@ -32,6 +32,24 @@ inline Point2 project(const Vec3& p, const std::array<double, 3>& approx, bool e
   return {p[iu], p[iv], approx[iu], approx[iv], exact};
 }
 
+// The nearest doubles of a 3-D point, and whether they are it exactly.
+struct Doubles3 {
+  std::array<double, 3> approx;
+  bool exact;
+};
+
+inline Doubles3 doubles_of(const Vec3& p) {
+  Doubles3 out{{p[0].to_double(), p[1].to_double(), p[2].to_double()}, true};
+  for (int k = 0; k < 3; ++k)
+    out.exact = out.exact && std::isfinite(out.approx[k]) && Rational::from_double(out.approx[k]) == p[k];
+  return out;
+}
+
+// p's view when its doubles are known.
+inline Point2 project(const Vec3& p, const Doubles3& doubles, int drop_axis) {
+  return project(p, doubles.approx, doubles.exact, drop_axis);
+}
+
 // x - y rounded, and whether the rounding was exact: Knuth's two-sum error
 // is zero (valid without overflow).
 inline bool exact_difference(double x, double y, double& out) {

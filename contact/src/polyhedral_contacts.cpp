@@ -13,6 +13,7 @@
 #include "contact_kinds.h"
 #include "exact3.h"
 #include "local_cone.h"
+#include "plane_view.h"
 #include "solid.h"
 
 namespace interlock {
@@ -229,11 +230,17 @@ class PairAnalysis {
   // For each query point, the faces of `solid` that contain it.
   static std::vector<std::vector<std::size_t>> faces_containing(const Solid& solid, const std::vector<Vec3>& queries) {
     std::vector<OuterBox> point_boxes;
-    for (const Vec3& q : queries) point_boxes.push_back(outer_box(q, q));
+    std::vector<Doubles3> doubles;  // once per point for all its faces' views
+    for (const Vec3& q : queries) {
+      point_boxes.push_back(outer_box(q, q));
+      doubles.push_back(doubles_of(q));
+    }
     std::vector<std::vector<std::size_t>> out(queries.size());
     for (const auto& [q, f] : overlapping_pairs(point_boxes, solid.face_boxes)) {
       const SolidFace& face = solid.faces[f];
-      if (dot(face.normal, queries[q]) == face.offset && face_contains(solid, face, queries[q])) out[q].push_back(f);
+      if (dot(face.normal, queries[q]) == face.offset &&
+          face_contains(solid, face, queries[q], project(queries[q], doubles[q], face.drop_axis)))
+        out[q].push_back(f);
     }
     return out;
   }

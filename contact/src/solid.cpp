@@ -27,8 +27,7 @@ Point2 loop_point(const Solid& solid, const SolidFace& f, std::size_t i) {
 bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
   const Point2 q = project(p, f.drop_axis);
   for (std::size_t i = 0; i < f.loop.size(); ++i)
-    if (on_segment(q, loop_point(solid, f, i), loop_point(solid, f, i + 1)))
-      return true;
+    if (on_segment(q, loop_point(solid, f, i), loop_point(solid, f, i + 1))) return true;
   return false;
 }
 
@@ -134,12 +133,6 @@ std::vector<std::array<std::size_t, 2>> check_closed(const Solid& solid) {
   return {real.begin(), real.end()};
 }
 
-bool exact_doubles(const std::array<double, 3>& approx, const Vec3& exact) {
-  for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(approx[k]) || Rational::from_double(approx[k]) != exact[k]) return false;
-  return true;
-}
-
 // Sign of f.normal . x - f.offset for exact doubles when every double
 // operation is exact, which certifies zero too (a vertex on the plane).
 // Inputs are zero or within [2^-200, 2^200], so no step over- or
@@ -237,14 +230,14 @@ Solid make_solid(const PartMesh& mesh) {
     }
   }
   for (const Vec3& p : solid.vertices) {
-    const std::array<double, 3> approx{p[0].to_double(), p[1].to_double(), p[2].to_double()};
-    solid.approx_vertices.push_back(approx);
-    solid.exact_vertices.push_back(exact_doubles(approx, p));
+    const Doubles3 doubles = doubles_of(p);
+    solid.approx_vertices.push_back(doubles.approx);
+    solid.exact_vertices.push_back(doubles.exact);
   }
   for (SolidFace& face : solid.faces) {
     for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
     face.approx_offset = face.offset.to_double();
-    face.exact_doubles = exact_doubles(face.approx_normal, face.normal) && std::isfinite(face.approx_offset) &&
+    face.exact_doubles = doubles_of(face.normal).exact && std::isfinite(face.approx_offset) &&
                          Rational::from_double(face.approx_offset) == face.offset;
   }
   for (const SolidFace& face : solid.faces) solid.face_boxes.push_back(outer_box(face.box_lo, face.box_hi));
@@ -275,7 +268,11 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p, const 
 }
 
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x) {
-  const Point2 q = project(p, f.drop_axis);
+  return face_interior_along(solid, f, p, project(p, f.drop_axis), x);
+}
+
+std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q,
+                                        const Vec3& x) {
   const Vec3 ahead_point = p + x;  // q + d in the 2-D view
   const Point2 ahead = project(ahead_point, f.drop_axis);
   bool inside = false;

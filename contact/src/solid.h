@@ -65,6 +65,9 @@ bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p, const 
 // lies in f's relative interior for all small e > 0; nullopt when p + e x
 // runs along f's boundary (x is along an edge of f through p).
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x);
+// The same with p's view in f's plane (project(p, f.drop_axis) or better).
+std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q,
+                                        const Vec3& x);
 
 // Sign of normal . v - offset for vertex v of `solid` and a face f (of any
 // solid): a double evaluation decides when its error bound
