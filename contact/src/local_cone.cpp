@@ -175,7 +175,12 @@ Vec3 plane_key(const Vec3& normal) {
 struct Candidate {
   std::vector<Vec3> inward;
   Vec3 direction;
-  std::vector<Vec3> generators;  // filled in by the fast path only
+};
+
+// The extreme rays shared by the cells of independent planes, primitive.
+struct SimplicialRays {
+  std::vector<Vec3> duals;
+  std::optional<Vec3> line;  // two planes: their line, a generator both ways
 };
 
 // Cells of the arrangement of up to three linearly independent planes: every
@@ -184,9 +189,9 @@ struct Candidate {
 // Each cell { s_i m_i . x >= 0 } is simplicial: with duals d_i
 // (m_j . d_i = 0 for j != i, m_i . d_i > 0), sum s_i d_i is inside it and
 // its extreme rays are the s_i d_i (and the planes' common line for two).
-std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes) {
+std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes, SimplicialRays& rays) {
   std::vector<Vec3> duals;
-  std::optional<Vec3> line;  // two planes: their line, a generator both ways
+  std::optional<Vec3> line;
   if (planes.size() == 1) {
     duals = planes;
   } else if (planes.size() == 2) {
@@ -197,13 +202,12 @@ std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes) {
     if (det3(planes[0], planes[1], planes[2]).sign() < 0)
       for (Vec3& d : duals) d = -d;
   }
-  std::vector<Vec3> rays;
-  for (const Vec3& d : duals) rays.push_back(primitive(d));
-  const Vec3 line_ray = line ? primitive(*line) : Vec3{};
+  for (const Vec3& d : duals) rays.duals.push_back(primitive(d));
+  if (line) rays.line = primitive(*line);
   const std::size_t k = planes.size();
   std::vector<Candidate> cells;
   for (std::size_t pattern = 0; pattern < (std::size_t{1} << k); ++pattern) {
-    Candidate cell{{}, {Rational(0), Rational(0), Rational(0)}, {}};
+    Candidate cell{{}, {Rational(0), Rational(0), Rational(0)}};
     for (std::size_t i = 0; i < k; ++i) {
       const bool negative = (pattern >> (k - 1 - i)) & 1;  // the first plane's sign varies slowest
       cell.inward.push_back(negative ? -planes[i] : planes[i]);
@@ -215,29 +219,30 @@ std::vector<Candidate> independent_cells(const std::vector<Vec3>& planes) {
         }
       }
     }
-    if (k == 1) {
-      cell.generators = generators_of(cell.inward);
-    } else {
-      if (line) cell.generators = {line_ray, -line_ray};
-      for (std::size_t i = k; i-- > 0;) {
-        const bool negative = (pattern >> (k - 1 - i)) & 1;
-        cell.generators.push_back(negative ? -rays[i] : rays[i]);
-      }
-    }
     cells.push_back(std::move(cell));
   }
   return cells;
 }
 
+// The generators of independent_cells' cell number `pattern` (two or three
+// planes), built only for the cells inside the cone.
+std::vector<Vec3> simplicial_generators(const SimplicialRays& rays, std::size_t pattern) {
+  std::vector<Vec3> out;
+  if (rays.line) out = {*rays.line, -*rays.line};
+  const std::size_t k = rays.duals.size();
+  for (std::size_t i = k; i-- > 0;) out.push_back((pattern >> (k - 1 - i)) & 1 ? -rays.duals[i] : rays.duals[i]);
+  return out;
+}
+
 // Cells of the arrangement of any planes: split plane by plane, dropping
 // empty cells (found by interior_direction).
 std::vector<Candidate> split_cells(const std::vector<Vec3>& planes) {
-  std::vector<Candidate> cells{{{}, {Rational(1), Rational(0), Rational(0)}, {}}};
+  std::vector<Candidate> cells{{{}, {Rational(1), Rational(0), Rational(0)}}};
   for (const Vec3& m : planes) {
     std::vector<Candidate> split;
     for (const Candidate& cell : cells)
       for (const Vec3& side : {m, -m}) {
-        Candidate next{cell.inward, cell.direction, {}};
+        Candidate next{cell.inward, cell.direction};
         next.inward.push_back(side);
         if (dot(side, cell.direction).sign() <= 0) {
           const std::optional<Vec3> d = interior_direction(next.inward);
@@ -269,8 +274,9 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
     return cone;
   }
   const bool independent = planes.size() <= 3 && rank_of(planes) == planes.size();
-  std::vector<Candidate> cells =
-      search == CellSearch::shortcut && independent ? independent_cells(planes) : split_cells(planes);
+  const bool shortcut = search == CellSearch::shortcut && independent;
+  SimplicialRays rays;
+  std::vector<Candidate> cells = shortcut ? independent_cells(planes, rays) : split_cells(planes);
 
   // Winding numbers of the cells relative to one another: the signed count
   // of face sectors crossed by the path d + s r (s > 0) from each cell.
@@ -310,8 +316,9 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
     LocalCone cone;
     for (std::size_t c = 0; c < cells.size(); ++c) {
       if (winding[c] != high) continue;
-      if (cells[c].generators.empty()) cells[c].generators = generators_of(cells[c].inward);
-      cone.cells.push_back({std::move(cells[c].inward), std::move(cells[c].generators)});
+      std::vector<Vec3> generators =
+          shortcut && planes.size() > 1 ? simplicial_generators(rays, c) : generators_of(cells[c].inward);
+      cone.cells.push_back({std::move(cells[c].inward), std::move(generators)});
     }
     if (planes.size() == 1) cone.halfspace_normal = -cone.cells[0].inward[0];
     return cone;
