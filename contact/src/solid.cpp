@@ -18,13 +18,38 @@ bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
   return between(p.u, a.u, b.u) && between(p.v, a.v, b.v) && turn_sign(a, b, p) == 0;
 }
 
+// The 2-D view of f's i-th loop vertex (cyclically).
+Point2 loop_point(const Solid& solid, const SolidFace& f, std::size_t i) {
+  const std::size_t v = f.loop[i % f.loop.size()];
+  return project(solid.vertices[v], solid.approx_vertices[v], solid.exact_vertices[v], f.drop_axis);
+}
+
 bool on_face_boundary(const Solid& solid, const SolidFace& f, const Vec3& p) {
   const Point2 q = project(p, f.drop_axis);
   for (std::size_t i = 0; i < f.loop.size(); ++i)
-    if (on_segment(q, project(solid.vertices[f.loop[i]], f.drop_axis),
-                   project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis)))
-      return true;
+    if (on_segment(q, loop_point(solid, f, i), loop_point(solid, f, i + 1))) return true;
   return false;
+}
+
+bool in_box(const SolidFace& f, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < f.box_lo[k] || p[k] > f.box_hi[k]) return false;
+  return true;
+}
+
+// q, in f's plane's view, lies in the closed polygon f.
+bool polygon_contains(const Solid& solid, const SolidFace& f, const Point2& q) {
+  bool inside = false;
+  for (std::size_t i = 0; i < f.loop.size(); ++i) {
+    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
+    if (on_segment(q, a, b)) return true;
+    // Half-open rule on v: a vertex on the ray's line is counted once.
+    if ((a.v > q.v) != (b.v > q.v)) {
+      const int side = turn_sign(a, b, q);  // > 0: q left of a->b
+      if ((side > 0) == (b.v > a.v)) inside = !inside;
+    }
+  }
+  return inside;
 }
 
 std::string face_name(const Solid& solid, std::size_t f) {
@@ -108,6 +133,23 @@ std::vector<std::array<std::size_t, 2>> check_closed(const Solid& solid) {
   return {real.begin(), real.end()};
 }
 
+// Sign of f.normal . x - f.offset for exact doubles when every double
+// operation is exact, which certifies zero too (a vertex on the plane).
+// Inputs are zero or within [2^-200, 2^200], so no step over- or
+// underflows (lowest bits at 2^-504 or above, magnitudes below 2^403).
+std::optional<int> error_free_plane_side(const SolidFace& f, const std::array<double, 3>& x) {
+  const auto in_range = [](double y) { return y == 0 || (std::fabs(y) >= 0x1p-200 && std::fabs(y) <= 0x1p200); };
+  if (!in_range(f.approx_offset)) return std::nullopt;
+  double value = -f.approx_offset;
+  for (int k = 0; k < 3; ++k) {
+    double product;
+    if (!in_range(f.approx_normal[k]) || !in_range(x[k]) || !exact_product(f.approx_normal[k], x[k], product) ||
+        !exact_difference(value, -product, value))
+      return std::nullopt;
+  }
+  return (value > 0) - (value < 0);
+}
+
 }  // namespace
 
 Solid make_solid(const PartMesh& mesh) {
@@ -187,10 +229,25 @@ Solid make_solid(const PartMesh& mesh) {
       }
     }
   }
-  for (const Vec3& p : solid.vertices) solid.approx_vertices.push_back({p[0].to_double(), p[1].to_double(), p[2].to_double()});
+  for (const Vec3& p : solid.vertices) {
+    const Doubles3 doubles = doubles_of(p);
+    solid.approx_vertices.push_back(doubles.approx);
+    solid.exact_vertices.push_back(doubles.exact);
+  }
   for (SolidFace& face : solid.faces) {
     for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
     face.approx_offset = face.offset.to_double();
+    face.exact_doubles = doubles_of(face.normal).exact && std::isfinite(face.approx_offset) &&
+                         Rational::from_double(face.approx_offset) == face.offset;
+  }
+  for (const SolidFace& face : solid.faces) solid.face_boxes.push_back(outer_box(face.box_lo, face.box_hi));
+  for (const auto& [i, j] : solid.edges) {
+    Vec3 lo = solid.vertices[i], hi = solid.vertices[i];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], solid.vertices[j][k]);
+      hi[k] = std::max(hi[k], solid.vertices[j][k]);
+    }
+    solid.edge_boxes.push_back(outer_box(lo, hi));
   }
   solid.box_lo = solid.faces[0].box_lo;
   solid.box_hi = solid.faces[0].box_hi;
@@ -203,31 +260,24 @@ Solid make_solid(const PartMesh& mesh) {
 }
 
 bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p) {
-  for (int k = 0; k < 3; ++k)
-    if (p[k] < f.box_lo[k] || p[k] > f.box_hi[k]) return false;
-  const Point2 q = project(p, f.drop_axis);
-  bool inside = false;
-  for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
-    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
-    if (on_segment(q, a, b)) return true;
-    // Half-open rule on v: a vertex on the ray's line is counted once.
-    if ((a.v > q.v) != (b.v > q.v)) {
-      const int side = turn_sign(a, b, q);  // > 0: q left of a->b
-      if ((side > 0) == (b.v > a.v)) inside = !inside;
-    }
-  }
-  return inside;
+  return in_box(f, p) && polygon_contains(solid, f, project(p, f.drop_axis));
+}
+
+bool face_contains(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q) {
+  return in_box(f, p) && polygon_contains(solid, f, q);
 }
 
 std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Vec3& x) {
-  const Point2 q = project(p, f.drop_axis);
+  return face_interior_along(solid, f, p, project(p, f.drop_axis), x);
+}
+
+std::optional<bool> face_interior_along(const Solid& solid, const SolidFace& f, const Vec3& p, const Point2& q,
+                                        const Vec3& x) {
   const Vec3 ahead_point = p + x;  // q + d in the 2-D view
   const Point2 ahead = project(ahead_point, f.drop_axis);
   bool inside = false;
   for (std::size_t i = 0; i < f.loop.size(); ++i) {
-    const Point2 a = project(solid.vertices[f.loop[i]], f.drop_axis);
-    const Point2 b = project(solid.vertices[f.loop[(i + 1) % f.loop.size()]], f.drop_axis);
+    const Point2 a = loop_point(solid, f, i), b = loop_point(solid, f, i + 1);
     if (on_segment(q, a, b)) {
       // An edge through p: q + e d runs along it unless d leaves its line or
       // points away from an edge that ends at p.
@@ -274,6 +324,8 @@ int plane_side(const SolidFace& f, const Solid& solid, std::size_t v) {
     if (value > bound) return 1;
     if (value < -bound) return -1;
   }
+  if (solid.exact_vertices[v] && f.exact_doubles)
+    if (const std::optional<int> sign = error_free_plane_side(f, x)) return *sign;
   return (dot(f.normal, solid.vertices[v]) - f.offset).sign();
 }
 
