@@ -2,10 +2,14 @@
 // one run, on growing random assemblies (bench/families.h: dense_family).
 // Each method decides (stops at its first separation).
 //
-//   bench_mcc_vs_subsets [--min-parts N] [--max-parts N] [--max-rigid-parts N] [--per-size K] [--seed S] [--csv]
+//   bench_mcc_vs_subsets [--min-parts N] [--max-parts N] [--max-rigid-parts N] [--per-size K] [--seed S]
+//                        [--interlocked] [--csv]
 //
 // Rows run from --min-parts (default 6) to the largest in steps of 2; a row's
 // instances do not depend on the other rows (e.g. --min-parts 16 --per-size 8).
+// --interlocked keeps only interlocked instances (drawn from the same stream
+// until sides, the fastest method, finds one interlocked; at most
+// kMaxDraws draws per instance), so every method searches in full.
 //
 // Columns (--csv):
 //   motion, parts, instances, separable
@@ -21,9 +25,13 @@
 //   median_cpu_ratio       median over the instances of subsets / mcc CPU seconds
 //   interlocked            instances that are interlocked (both methods search in full)
 //   interlocked_cpu_ratio  subsets / mcc CPU seconds over those only (empty if none)
+//   draws                  instances drawn for the row (more than `instances`
+//                          with --interlocked: the separable ones were dropped)
 // The text form shows CPU seconds.
 // The methods' answers are compared: a disagreement is an error (exit 1).
 #include <cstdio>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -53,12 +61,30 @@ void add(Timing& t, const bench::TimedPartition& timed) {
   t.separable += r.separable;
 }
 
+constexpr std::size_t kMaxDraws = 2000;
+
+// The next instance of the family, or with `interlocked` the next one that
+// sides finds interlocked (nullopt after kMaxDraws draws).
+std::optional<Assembly> draw(std::mt19937& rng, std::size_t parts, MotionKind motion, bool interlocked,
+                             std::size_t& draws) {
+  for (std::size_t attempt = 0; attempt < kMaxDraws; ++attempt) {
+    ++draws;
+    Assembly a = testing::random_assembly(rng, bench::dense_family(parts, motion));
+    if (!interlocked) return a;
+    PartitionOptions options;
+    options.motion = motion;
+    options.method = PartitionMethod::sides;
+    if (!partition(a, options).separable) return a;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t min_parts = 6, max_parts = 16, max_rigid_parts = 16, per_size = 3;
   unsigned seed = 1;
-  bool csv = false;
+  bool csv = false, interlocked_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--min-parts" && i + 1 < argc) min_parts = std::stoul(argv[++i]);
@@ -67,10 +93,11 @@ int main(int argc, char** argv) {
     else if (arg == "--per-size" && i + 1 < argc) per_size = std::stoul(argv[++i]);
     else if (arg == "--seed" && i + 1 < argc) seed = static_cast<unsigned>(std::stoul(argv[++i]));
     else if (arg == "--csv") csv = true;
+    else if (arg == "--interlocked") interlocked_only = true;
     else {
       std::fprintf(stderr,
                    "usage: %s [--min-parts N] [--max-parts N] [--max-rigid-parts N] [--per-size K] [--seed S] "
-                   "[--csv]\n",
+                   "[--interlocked] [--csv]\n",
                    argv[0]);
       return 2;
     }
@@ -79,19 +106,26 @@ int main(int argc, char** argv) {
     std::printf(
         "motion,parts,instances,separable,mcc_seconds,mcc_lps,mcc_pivots,subsets_seconds,subsets_lps,ratio,"
         "sides_seconds,sides_lps,mcc_cpu_seconds,subsets_cpu_seconds,sides_cpu_seconds,cpu_ratio,"
-        "median_cpu_ratio,interlocked,interlocked_cpu_ratio\n");
+        "median_cpu_ratio,interlocked,interlocked_cpu_ratio,draws\n");
   else
-    std::printf("%-12s %5s %4s %4s | %9s %8s %8s | %9s %8s | %9s %8s | %8s %8s | %4s %8s\n", "motion", "parts",
-                "inst", "sep", "mcc cpu", "mcc LPs", "pivots", "subs cpu", "subs LPs", "sides cpu", "sideLPs",
-                "subs/mcc", "median", "intl", "intl s/m");
+    std::printf("%-12s %5s %4s %4s | %9s %8s %8s | %9s %8s | %9s %8s | %8s %8s | %4s %8s | %5s\n", "motion",
+                "parts", "inst", "sep", "mcc cpu", "mcc LPs", "pivots", "subs cpu", "subs LPs", "sides cpu", "sideLPs",
+                "subs/mcc", "median", "intl", "intl s/m", "draws");
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
     const std::size_t largest = motion == MotionKind::rigid ? max_rigid_parts : max_parts;
     for (std::size_t n = min_parts; n <= largest; n += 2) {
       std::mt19937 rng(seed * 1000 + static_cast<unsigned>(n));
       Timing mcc, subsets, sides, interlocked_mcc, interlocked_subsets;
       std::vector<double> ratios;
+      std::size_t draws = 0;
       for (std::size_t k = 0; k < per_size; ++k) {
-        const Assembly a = testing::random_assembly(rng, bench::dense_family(n, motion));
+        const std::optional<Assembly> drawn = draw(rng, n, motion, interlocked_only, draws);
+        if (!drawn) {
+          std::fprintf(stderr, "%s, %zu parts: no interlocked instance in %zu draws\n", to_string(motion), n,
+                       kMaxDraws);
+          return 1;
+        }
+        const Assembly& a = *drawn;
         PartitionOptions options;
         options.motion = motion;
         const bench::TimedPartition by_mcc = bench::timed_partition(a, options);
@@ -123,16 +157,16 @@ int main(int argc, char** argv) {
         std::snprintf(interlocked_ratio, sizeof interlocked_ratio, "%.3f",
                       cpu_ratio(interlocked_subsets, interlocked_mcc));
       if (csv)
-        std::printf("%s,%zu,%zu,%zu,%.6f,%zu,%zu,%.6f,%zu,%.3f,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f,%zu,%s\n",
+        std::printf("%s,%zu,%zu,%zu,%.6f,%zu,%zu,%.6f,%zu,%.3f,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f,%zu,%s,%zu\n",
                     to_string(motion), n, per_size, mcc.separable, mcc.seconds, mcc.lps, mcc.pivots, subsets.seconds,
                     subsets.lps, ratio(subsets.seconds, mcc.seconds), sides.seconds, sides.lps, mcc.cpu_seconds,
                     subsets.cpu_seconds, sides.cpu_seconds, cpu_ratio(subsets, mcc), median_ratio, interlocked,
-                    interlocked_ratio);
+                    interlocked_ratio, draws);
       else
-        std::printf("%-12s %5zu %4zu %4zu | %9.4f %8zu %8zu | %9.4f %8zu | %9.4f %8zu | %8.2f %8.2f | %4zu %8s\n",
+        std::printf("%-12s %5zu %4zu %4zu | %9.4f %8zu %8zu | %9.4f %8zu | %9.4f %8zu | %8.2f %8.2f | %4zu %8s | %5zu\n",
                     to_string(motion), n, per_size, mcc.separable, mcc.cpu_seconds, mcc.lps, mcc.pivots,
                     subsets.cpu_seconds, subsets.lps, sides.cpu_seconds, sides.lps, cpu_ratio(subsets, mcc),
-                    median_ratio, interlocked, interlocked > 0 ? interlocked_ratio : "-");
+                    median_ratio, interlocked, interlocked > 0 ? interlocked_ratio : "-", draws);
       std::fflush(stdout);
     }
   }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "distinct_polytopes.h"
 #include "interlock/lp/certificate.h"
@@ -135,39 +137,60 @@ class CoverSearch {
     return false;
   }
 
-  // Children of `chosen` are the later polytopes meeting all of its members
-  // (`common`); returns false when the callback asked to stop.
-  bool descend(const LpState& parent, std::vector<std::size_t>& chosen, const Bitset& common) {
+  // Children of `chosen` are the later polytopes in `common`, a superset of
+  // those meeting the intersection of its members. All children are solved
+  // before any is descended into: an empty child leaves `common`, which then
+  // bounds the covers below every sibling (and their children's candidates)
+  // more tightly than the pairwise graph does. Returns false when the
+  // callback asked to stop.
+  bool descend(const LpState& parent, std::vector<std::size_t>& chosen, Bitset common) {
     if (chosen.size() == problem_.dimension) return true;
+    struct Child {
+      std::size_t index;
+      std::optional<LpState> state;  // nullopt: the parent's point, inherited with no LP
+      std::size_t removals_seen;     // `removals` when may_matter last accepted the child
+    };
+    std::vector<Child> children;
+    std::size_t removals = 0;
     const std::size_t first = chosen.empty() ? 0 : chosen.back() + 1;
     for (std::size_t s = first; s < polytopes_.rows.size(); ++s) {
-      if (!common[s]) continue;
-      Bitset child_common(common.size());
-      for (std::size_t t = 0; t < common.size(); ++t) child_common[t] = common[t] && neighbours_[s][t];
-      if (!may_matter(child_common)) continue;
-      chosen.push_back(s);
+      if (!common[s] || !may_matter(restricted(common, s))) continue;
       ++stats_.candidates;
-      bool keep_going = true;
+      chosen.push_back(s);
       if (chosen.size() == 1) {
-        count_meeting(chosen);
-        keep_going = record(*singletons_[s]) && descend(*singletons_[s], chosen, child_common);
+        children.push_back({s, singletons_[s], removals});
       } else if (contains(parent, s)) {
-        count_meeting(chosen);
-        keep_going = descend(parent, chosen, child_common);  // same lexmin, no LP
+        children.push_back({s, std::nullopt, removals});
       } else {
         LpState child = parent;
-        const LexminResult result = solve(child, active_ranges(chosen));
-        if (result.status == LpStatus::infeasible) {
+        if (solve(child, active_ranges(chosen)).status == LpStatus::infeasible) {
           ++stats_.empty;
+          common[s] = false;
+          ++removals;
         } else {
-          count_meeting(chosen);
-          keep_going = record(child) && descend(child, chosen, child_common);
+          children.push_back({s, std::move(child), removals});
         }
       }
+      if (common[s]) count_meeting(chosen);
+      chosen.pop_back();
+    }
+    for (const Child& child : children) {
+      const Bitset child_common = restricted(common, child.index);
+      if (child.removals_seen != removals && !may_matter(child_common)) continue;
+      chosen.push_back(child.index);
+      const bool keep_going = child.state ? record(*child.state) && descend(*child.state, chosen, child_common)
+                                          : descend(parent, chosen, child_common);
       chosen.pop_back();
       if (!keep_going) return false;
     }
     return true;
+  }
+
+  // The members of `common` that also meet polytope s.
+  Bitset restricted(const Bitset& common, std::size_t s) const {
+    Bitset result(common.size());
+    for (std::size_t t = 0; t < common.size(); ++t) result[t] = common[t] && neighbours_[s][t];
+    return result;
   }
 
   void count_meeting(const std::vector<std::size_t>& chosen) {

@@ -301,30 +301,18 @@ Rational Rational::operator-() const {
   return result;
 }
 
-void Rational::add_product(const Rational& a, const Rational& b) {
-  if (a.is_zero() || b.is_zero()) return;
-  if (big_ == nullptr && a.big_ == nullptr && b.big_ == nullptr) {
-    std::int64_t n, m;
-    if (multiply_small(a.num_, a.den_, b.num_, b.den_, n, m) && add_small(num_, den_, n, m, num_, den_)) return;
-  }
-  mpq_ptr product = product_scratch();
-  {
-    const MpqView x(a), y(b);
-    mpq_mul(product, x.get(), y.get());
-  }
-  mpq_ptr result = result_scratch();
-  {
-    const MpqView self(*this);
-    mpq_add(result, self.get(), product);
-  }
-  take_mpq(result);
-}
+void Rational::add_product(const Rational& a, const Rational& b) { accumulate_product(a, b, false); }
 
-void Rational::sub_product(const Rational& a, const Rational& b) {
+void Rational::sub_product(const Rational& a, const Rational& b) { accumulate_product(a, b, true); }
+
+void Rational::accumulate_product(const Rational& a, const Rational& b, bool subtract) {
   if (a.is_zero() || b.is_zero()) return;
   if (big_ == nullptr && a.big_ == nullptr && b.big_ == nullptr) {
     std::int64_t n, m;
-    if (multiply_small(a.num_, a.den_, b.num_, b.den_, n, m) && add_small(num_, den_, -n, m, num_, den_)) return;
+    // multiply_small never yields INT64_MIN, so -n cannot overflow.
+    if (multiply_small(a.num_, a.den_, b.num_, b.den_, n, m) &&
+        add_small(num_, den_, subtract ? -n : n, m, num_, den_))
+      return;
   }
   mpq_ptr product = product_scratch();
   {
@@ -334,7 +322,7 @@ void Rational::sub_product(const Rational& a, const Rational& b) {
   mpq_ptr result = result_scratch();
   {
     const MpqView self(*this);
-    mpq_sub(result, self.get(), product);
+    (subtract ? mpq_sub : mpq_add)(result, self.get(), product);
   }
   take_mpq(result);
 }

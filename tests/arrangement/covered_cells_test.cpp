@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "interlock/lp/cgal_lp.h"
@@ -240,6 +241,60 @@ TEST(CoveredCells, RandomAgainstBruteForce) {
     ++instances;
   }
   EXPECT_EQ(instances, 120);
+}
+
+// may_matter prunes with a bound on the covers below each set (the pairwise
+// graph, tightened by the empty children of each node). With a monotone
+// predicate ("the set includes one of a few required sets", as a separating
+// blocking graph needs a whole cut) every maximal cover it accepts must still
+// be found: checked against brute force on random polytopes in d = 2..4.
+TEST(CoveredCells, MayMatterKeepsEveryAcceptedMaximalCover) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<long> coef(-3, 3);
+  std::size_t pruned = 0, accepted = 0;
+  for (int trial = 0; trial < 90; ++trial) {
+    const std::size_t d = 2 + static_cast<std::size_t>(trial % 3);
+    CoveredCellsProblem p;
+    p.dimension = d;
+    p.domain = box(d, -2, 2);
+    const std::size_t k = 5 + static_cast<std::size_t>(trial % 4);
+    for (std::size_t r = 0; r < k; ++r) {
+      std::vector<Halfspace> poly;
+      const int rows = 1 + static_cast<int>(rng() % (d + 2));
+      for (int i = 0; i < rows; ++i) {
+        Halfspace h;
+        for (std::size_t l = 0; l < d; ++l) h.a.emplace_back(coef(rng));
+        h.b = coef(rng) / 2;
+        poly.push_back(h);
+      }
+      p.polytopes.push_back(poly);
+    }
+    std::vector<std::vector<std::size_t>> required(1 + rng() % 3);
+    for (std::vector<std::size_t>& set : required) {
+      for (std::size_t r = 0; r < k; ++r)
+        if (rng() % 3 == 0) set.push_back(r);
+    }
+    const auto accepts = [&required](const std::vector<std::size_t>& cover) {
+      for (const std::vector<std::size_t>& set : required)
+        if (std::includes(cover.begin(), cover.end(), set.begin(), set.end())) return true;
+      return false;
+    };
+    CoveredCellsOptions options;
+    options.check_certificates = true;
+    options.may_matter = accepts;
+    const CoveredCellsResult r = maximal_covering_sets(p, options);
+    expect_points_match_covers(p, r);
+    Covers found, expected;
+    for (const std::vector<std::size_t>& cover : covers_of(r))
+      if (accepts(cover)) found.push_back(cover);
+    for (const std::vector<std::size_t>& cover : brute_force_maximal(p))
+      if (accepts(cover)) expected.push_back(cover);
+    ASSERT_EQ(found, expected) << "trial " << trial;
+    pruned += r.stats.pruned;
+    accepted += expected.size();
+  }
+  EXPECT_GT(pruned, 0u);    // the predicate did cut the search
+  EXPECT_GT(accepted, 0u);  // and some covers had to survive it
 }
 
 }  // namespace

@@ -17,7 +17,9 @@
 // walked depth-first in increasing index order over its cliques only (a set
 // whose members do not all meet pairwise has an empty intersection), empty
 // intersections prune their supersets, and a child whose polytope already
-// contains the parent's point inherits it with no LP.
+// contains the parent's point inherits it with no LP. A node solves all its
+// children before descending, so that an empty child is dropped from what
+// its siblings' subtrees may meet.
 #pragma once
 
 #include <atomic>

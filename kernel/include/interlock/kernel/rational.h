@@ -131,6 +131,8 @@ class Rational {
   // out = operation(a, b) on mpq_t's; out may be a or b (defined and used in rational.cpp).
   template <class Operation>
   static void through_gmp(Rational& out, const Rational& a, const Rational& b, Operation operation);
+  // this += a * b, or this -= a * b when `subtract`.
+  void accumulate_product(const Rational& a, const Rational& b, bool subtract);
   void copy_big(const Rational& other);
   void assign_slow(const Rational& other);
   void free_big();
