@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "distinct_polytopes.h"
+#include "index_set.h"
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/filtered_lexmin.h"
 #include "interlock/lp/lexmin.h"
@@ -62,20 +63,18 @@ class CoverSearch {
     stats_.pivots += root.pivots();
     ++stats_.candidates;
     const std::size_t k = polytopes_.rows.size();
-    Bitset all(k, true);
-    if (!may_matter(all) || !record(root)) return stats_;
+    if (!may_matter(IndexSet(k, true)) || !record(root)) return stats_;
     solve_singletons(root);
     build_intersection_graph();
     std::vector<std::size_t> chosen;
-    Bitset nonempty(k, false);
-    for (std::size_t s = 0; s < k; ++s) nonempty[s] = singletons_[s].has_value();
+    IndexSet nonempty(k, false);
+    for (std::size_t s = 0; s < k; ++s)
+      if (singletons_[s]) nonempty.insert(s);
     descend(root, chosen, nonempty);
     return stats_;
   }
 
  private:
-  using Bitset = std::vector<bool>;
-
   void solve_singletons(const LpState& root) {
     for (std::size_t s = 0; s < polytopes_.rows.size(); ++s) {
       if (contains(root, s)) {
@@ -92,45 +91,47 @@ class CoverSearch {
     }
   }
 
-  // neighbours_[r][s]: P_r and P_s meet inside the domain (r itself included).
+  // neighbours_[r] holds s when P_r and P_s meet inside the domain (r itself included).
   // A pair meets for certain when some singleton's lexmin lies in both (each
   // lies in its own polytope); only the other pairs need an LP.
   void build_intersection_graph() {
     const std::size_t k = polytopes_.rows.size();
-    const std::size_t words = (k + 63) / 64;
-    std::vector<std::vector<std::uint64_t>> witnesses(k, std::vector<std::uint64_t>(words, 0));
+    std::vector<IndexSet> witnesses(k, IndexSet(k, false));
     for (std::size_t w = 0; w < k; ++w) {
       if (!singletons_[w]) continue;
       check_budget();
       for (std::size_t r = 0; r < k; ++r)
-        if (singletons_[r] && (r == w || contains(*singletons_[w], r))) witnesses[r][w / 64] |= 1ull << (w % 64);
+        if (singletons_[r] && (r == w || contains(*singletons_[w], r))) witnesses[r].insert(w);
     }
-    neighbours_.assign(k, Bitset(k, false));
+    neighbours_.assign(k, IndexSet(k, false));
     for (std::size_t r = 0; r < k; ++r) {
       if (!singletons_[r]) continue;
-      neighbours_[r][r] = true;
+      neighbours_[r].insert(r);
       for (std::size_t s = r + 1; s < k; ++s) {
         if (!singletons_[s]) continue;
-        bool meet = false;
-        for (std::size_t i = 0; i < words && !meet; ++i) meet = (witnesses[r][i] & witnesses[s][i]) != 0;
+        bool meet = witnesses[r].intersects(witnesses[s]);
         if (!meet) {
           LpState state = *singletons_[r];
           ++stats_.pair_lps;
           meet = solve(state, active_ranges({r, s})).status == LpStatus::optimal;
         }
-        neighbours_[r][s] = neighbours_[s][r] = meet;
-        stats_.meeting_pairs += meet;
+        if (meet) {
+          neighbours_[r].insert(s);
+          neighbours_[s].insert(r);
+          ++stats_.meeting_pairs;
+        }
       }
     }
   }
 
   // The original polytopes that could cover a point meeting every member of
   // a set whose common neighbours are `candidates`, for may_matter.
-  bool may_matter(const Bitset& candidates) {
+  bool may_matter(const IndexSet& candidates) {
     if (!options_.may_matter) return true;
     std::vector<std::size_t> possible = polytopes_.universal;
-    for (std::size_t r = 0; r < candidates.size(); ++r)
-      if (candidates[r]) possible.insert(possible.end(), polytopes_.members[r].begin(), polytopes_.members[r].end());
+    candidates.for_each([&](std::size_t r) {
+      possible.insert(possible.end(), polytopes_.members[r].begin(), polytopes_.members[r].end());
+    });
     std::sort(possible.begin(), possible.end());
     if (options_.may_matter(possible)) return true;
     ++stats_.pruned;
@@ -143,7 +144,7 @@ class CoverSearch {
   // bounds the covers below every sibling (and their children's candidates)
   // more tightly than the pairwise graph does. Returns false when the
   // callback asked to stop.
-  bool descend(const LpState& parent, std::vector<std::size_t>& chosen, Bitset common) {
+  bool descend(const LpState& parent, std::vector<std::size_t>& chosen, IndexSet common) {
     if (chosen.size() == problem_.dimension) return true;
     struct Child {
       std::size_t index;
@@ -154,7 +155,7 @@ class CoverSearch {
     std::size_t removals = 0;
     const std::size_t first = chosen.empty() ? 0 : chosen.back() + 1;
     for (std::size_t s = first; s < polytopes_.rows.size(); ++s) {
-      if (!common[s] || !may_matter(restricted(common, s))) continue;
+      if (!common.contains(s) || !may_matter(common & neighbours_[s])) continue;
       ++stats_.candidates;
       chosen.push_back(s);
       if (chosen.size() == 1) {
@@ -165,17 +166,17 @@ class CoverSearch {
         LpState child = parent;
         if (solve(child, active_ranges(chosen)).status == LpStatus::infeasible) {
           ++stats_.empty;
-          common[s] = false;
+          common.erase(s);
           ++removals;
         } else {
           children.push_back({s, std::move(child), removals});
         }
       }
-      if (common[s]) count_meeting(chosen);
+      if (common.contains(s)) count_meeting(chosen);
       chosen.pop_back();
     }
     for (const Child& child : children) {
-      const Bitset child_common = restricted(common, child.index);
+      const IndexSet child_common = common & neighbours_[child.index];
       if (child.removals_seen != removals && !may_matter(child_common)) continue;
       chosen.push_back(child.index);
       const bool keep_going = child.state ? record(*child.state) && descend(*child.state, chosen, child_common)
@@ -184,13 +185,6 @@ class CoverSearch {
       if (!keep_going) return false;
     }
     return true;
-  }
-
-  // The members of `common` that also meet polytope s.
-  Bitset restricted(const Bitset& common, std::size_t s) const {
-    Bitset result(common.size());
-    for (std::size_t t = 0; t < common.size(); ++t) result[t] = common[t] && neighbours_[s][t];
-    return result;
   }
 
   void count_meeting(const std::vector<std::size_t>& chosen) {
@@ -267,7 +261,7 @@ class CoverSearch {
   RowRange domain_range_;
   std::vector<RowRange> polytope_ranges_;
   std::vector<std::optional<LpState>> singletons_;  // lexmin of each polytope alone (nullopt: empty)
-  std::vector<std::vector<bool>> neighbours_;
+  std::vector<IndexSet> neighbours_;
   std::set<std::vector<std::size_t>> seen_;
   CoveredCellsStats stats_;
 };

@@ -10,8 +10,9 @@
 namespace interlock {
 
 // Some X != 0 in the cone, or nullopt if the cone is {0}. If the rows have
-// rank < D, a kernel vector; otherwise the cone is pointed, (sum of rows) . X
-// is positive on it away from 0, and it is nonzero iff
+// rank < D, a kernel vector. Otherwise the cone is pointed: the sum of the
+// rows, then each row, is tried as X (checked exactly, no LP); failing that,
+// (sum of rows) . X is positive on the cone away from 0, so it is nonzero iff
 // { X : rows . X >= 0, (sum of rows) . X = 1 } is feasible: one exact LP
 // (counted in `lps`), whose Farkas certificate is always checked.
 std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension, std::size_t& lps);

@@ -196,7 +196,7 @@ class Engine {
       // even the most permissive blocking graph possible is strongly connected.
       cell_options.may_matter = [this](const std::vector<std::size_t>& possible) {
         const DbgTimer timer(result_.stats.dbg_seconds);
-        return !sink_components(body_count(), arcs_outside(possible)).empty();
+        return !is_strongly_connected(body_count(), arcs_outside(possible));
       };
       cell_options.check_certificates = options_.check_certificates;
       // The budget counts the work of earlier charts (and of the translation shortcut) too.
@@ -233,11 +233,12 @@ class Engine {
 
   // Tests the DBG of a covering set; false = stop searching.
   bool test_cover(const CoveringSet& set, std::size_t chart) {
-    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs_outside(set.cover));
-    if (sinks.empty()) {
+    const std::vector<Arc> arcs = arcs_outside(set.cover);
+    if (is_strongly_connected(body_count(), arcs)) {
       ++result_.stats.strongly_connected;
       return true;
     }
+    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count(), arcs);
     Vector twist = embed_chart_point(set.point, chart);
     make_primitive(twist);
     for (const std::vector<std::size_t>& sink : sinks)

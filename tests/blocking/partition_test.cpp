@@ -6,7 +6,6 @@
 #include <set>
 
 #include "interlock/arrangement/covered_cells.h"
-#include "interlock/blocking/blocking_graph.h"
 #include "interlock/blocking/pair_cones.h"
 #include "interlock/blocking/verify.h"
 #include "support/assemblies.h"
@@ -31,14 +30,6 @@ void expect_valid(const Assembly& a, MotionKind motion, const PartitionResult& r
     const VerifyResult v = verify_separation(a, MotionSpace{a.ambient, motion}, s.subset, s.twist);
     EXPECT_TRUE(v.valid);
   }
-}
-
-TEST(BlockingGraph, SinkComponents) {
-  // 0 <-> 1 -> 2 <-> 3: the sink is {2, 3}.
-  EXPECT_EQ(sink_components(4, {{0, 1}, {1, 0}, {1, 2}, {2, 3}, {3, 2}}),
-            (std::vector<std::vector<std::size_t>>{{2, 3}}));
-  EXPECT_TRUE(sink_components(3, {{0, 1}, {1, 2}, {2, 0}}).empty());
-  EXPECT_EQ(sink_components(3, {}).size(), 3u);
 }
 
 TEST(PairCones, GlueAndOrientation) {

@@ -15,6 +15,12 @@ using Arc = std::pair<std::size_t, std::size_t>;
 std::pair<std::vector<std::size_t>, std::size_t> strong_components_of(std::size_t nodes,
                                                                       const std::vector<Arc>& arcs);
 
+// Whether every node reaches every other (true for 0 or 1 nodes): the same
+// as sink_components(nodes, arcs).empty(), by bit-parallel reachability from
+// node 0 forwards and backwards, without building a graph (the searches ask
+// it for every subtree they may prune).
+bool is_strongly_connected(std::size_t nodes, const std::vector<Arc>& arcs);
+
 // The sink components of the condensation: node sets with no arc leaving
 // them. Each can move with the twist while the rest stays (the rest moves
 // with the opposite twist). Empty iff the graph is strongly connected.
