@@ -1,6 +1,7 @@
 add_library(interlock_blocking
   src/charts.cpp
   src/chart_view.cpp
+  src/cut_polytopes.cpp
   src/pair_cones.cpp
   src/blocking_graph.cpp
   src/partition.cpp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -49,6 +48,10 @@ class CoverSearch {
     const std::optional<Box> box = bounding_box(problem_.domain, problem_.dimension);
     if (!box) return stats_;
     polytopes_ = distinct_polytopes(problem_, *box);
+    distinct_of_.assign(problem_.polytopes.size(), kEmpty);
+    for (const std::size_t original : polytopes_.universal) distinct_of_[original] = kUniversal;
+    for (std::size_t r = 0; r < polytopes_.members.size(); ++r)
+      for (const std::size_t original : polytopes_.members[r]) distinct_of_[original] = r;
     table_ = problem_.domain;
     domain_range_ = {0, table_.size()};
     for (const std::vector<Halfspace>& polytope : polytopes_.rows) {
@@ -128,14 +131,46 @@ class CoverSearch {
   // a set whose common neighbours are `candidates`, for may_matter.
   bool may_matter(const IndexSet& candidates) {
     if (!options_.may_matter) return true;
+    if (options_.may_matter(possible_cover(candidates))) return true;
+    ++stats_.pruned;
+    return false;
+  }
+
+  std::vector<std::size_t> possible_cover(const IndexSet& candidates) const {
     std::vector<std::size_t> possible = polytopes_.universal;
     candidates.for_each([&](std::size_t r) {
       possible.insert(possible.end(), polytopes_.members[r].begin(), polytopes_.members[r].end());
     });
     std::sort(possible.begin(), possible.end());
-    if (options_.may_matter(possible)) return true;
+    return possible;
+  }
+
+  // Whether must_contain_one_of rules out the part of the search below
+  // `chosen` (whose lexmin is `state`, whose candidates are `candidates`):
+  // it offers sets, and none meets the intersection of `chosen`.
+  bool ruled_out(const LpState& state, const std::vector<std::size_t>& chosen, const IndexSet& candidates) {
+    if (!options_.must_contain_one_of || chosen.size() == problem_.dimension) return false;
+    const auto alternatives = options_.must_contain_one_of(possible_cover(candidates));
+    if (!alternatives) return false;
+    for (const std::vector<std::size_t>& alternative : *alternatives) {
+      std::vector<std::size_t> needed = chosen;
+      bool reachable = true;
+      for (const std::size_t original : alternative) {
+        const std::size_t r = distinct_of_.at(original);
+        if (r == kUniversal) continue;
+        reachable = reachable && r != kEmpty && candidates.contains(r);
+        if (!reachable) break;
+        needed.push_back(r);
+      }
+      if (!reachable) continue;
+      std::sort(needed.begin(), needed.end());
+      needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
+      LpState trial = state;
+      ++stats_.alternative_lps;
+      if (solve(trial, active_ranges(needed)).status == LpStatus::optimal) return false;
+    }
     ++stats_.pruned;
-    return false;
+    return true;
   }
 
   // Children of `chosen` are the later polytopes in `common`, a superset of
@@ -179,8 +214,9 @@ class CoverSearch {
       const IndexSet child_common = common & neighbours_[child.index];
       if (child.removals_seen != removals && !may_matter(child_common)) continue;
       chosen.push_back(child.index);
-      const bool keep_going = child.state ? record(*child.state) && descend(*child.state, chosen, child_common)
-                                          : descend(parent, chosen, child_common);
+      const LpState& state = child.state ? *child.state : parent;
+      const bool keep_going = ruled_out(state, chosen, child_common) ||
+                              ((!child.state || record(state)) && descend(state, chosen, child_common));
       chosen.pop_back();
       if (!keep_going) return false;
     }
@@ -257,6 +293,8 @@ class CoverSearch {
   const std::function<Visit(const CoveringSet&)>& on_new_cover_;
   CoveredCellsOptions options_;
   DistinctPolytopes polytopes_;
+  static constexpr std::size_t kUniversal = static_cast<std::size_t>(-1), kEmpty = kUniversal - 1;
+  std::vector<std::size_t> distinct_of_;  // per original polytope: its distinct one, kUniversal or kEmpty
   std::vector<Halfspace> table_;
   RowRange domain_range_;
   std::vector<RowRange> polytope_ranges_;

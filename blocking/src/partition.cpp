@@ -17,11 +17,15 @@
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/cgal_lp.h"
 #include "charts.h"
+#include "cut_polytopes.h"
 #include "nonzero_cone.h"
 #include "side_search.h"
 
 namespace interlock {
 namespace {
+
+// At most this many cuts (an LP each) are tried to rule out part of an mcc search.
+constexpr std::size_t kMaxCuts = 16;
 
 // Adds the lifetime of the timer to `total`.
 class DbgTimer {
@@ -197,6 +201,13 @@ class Engine {
       cell_options.may_matter = [this](const std::vector<std::size_t>& possible) {
         const DbgTimer timer(result_.stats.dbg_seconds);
         return !is_strongly_connected(body_count(), arcs_outside(possible));
+      };
+      // Where that graph is not strongly connected, a separating point must
+      // still lie in every polytope of some cut: an LP per cut can rule it out.
+      const CutPolytopes cuts(cones_, polytope_owners_, body_count());
+      cell_options.must_contain_one_of = [this, &cuts](const std::vector<std::size_t>& possible) {
+        const DbgTimer timer(result_.stats.dbg_seconds);
+        return cuts.of(possible, kMaxCuts);
       };
       cell_options.check_certificates = options_.check_certificates;
       // The budget counts the work of earlier charts (and of the translation shortcut) too.

@@ -238,12 +238,12 @@ class SideSearch {
       if (!allows(p, true)) arcs.emplace_back(cones_[p].first, cones_[p].second);
       if (!allows(p, false)) arcs.emplace_back(cones_[p].second, cones_[p].first);
     }
-    const std::vector<std::vector<std::size_t>> sinks = sink_components(body_count_, arcs);
-    if (sinks.empty()) ++stats_.strongly_connected;
+    const bool connected = is_strongly_connected(body_count_, arcs);
+    if (connected) ++stats_.strongly_connected;
     stats_.dbg_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (sinks.empty()) return;
+    if (connected) return;
     const Vector twist = witness(node, h);
-    for (const std::vector<std::size_t>& sink : sinks)
+    for (const std::vector<std::size_t>& sink : sink_components(body_count_, arcs))
       if (!stopped_ && !on_separation_(sink, twist)) stopped_ = true;
   }
 

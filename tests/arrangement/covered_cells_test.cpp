@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <random>
 
 #include "interlock/lp/cgal_lp.h"
@@ -248,11 +249,13 @@ TEST(CoveredCells, RandomAgainstBruteForce) {
 // predicate ("the set includes one of a few required sets", as a separating
 // blocking graph needs a whole cut) every maximal cover it accepts must still
 // be found: checked against brute force on random polytopes in d = 2..4.
+// Every other trial also offers the required sets to must_contain_one_of,
+// whose LPs then prune where none of them meets the current intersection.
 TEST(CoveredCells, MayMatterKeepsEveryAcceptedMaximalCover) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<long> coef(-3, 3);
-  std::size_t pruned = 0, accepted = 0;
-  for (int trial = 0; trial < 90; ++trial) {
+  std::size_t pruned = 0, accepted = 0, alternative_lps = 0;
+  for (int trial = 0; trial < 120; ++trial) {
     const std::size_t d = 2 + static_cast<std::size_t>(trial % 3);
     CoveredCellsProblem p;
     p.dimension = d;
@@ -282,6 +285,11 @@ TEST(CoveredCells, MayMatterKeepsEveryAcceptedMaximalCover) {
     CoveredCellsOptions options;
     options.check_certificates = true;
     options.may_matter = accepts;
+    if (trial % 2 == 1)
+      options.must_contain_one_of = [&required, &accepts](const std::vector<std::size_t>& possible) {
+        EXPECT_TRUE(accepts(possible));  // asked only where may_matter said yes
+        return std::optional<std::vector<std::vector<std::size_t>>>(required);
+      };
     const CoveredCellsResult r = maximal_covering_sets(p, options);
     expect_points_match_covers(p, r);
     Covers found, expected;
@@ -292,9 +300,11 @@ TEST(CoveredCells, MayMatterKeepsEveryAcceptedMaximalCover) {
     ASSERT_EQ(found, expected) << "trial " << trial;
     pruned += r.stats.pruned;
     accepted += expected.size();
+    alternative_lps += r.stats.alternative_lps;
   }
-  EXPECT_GT(pruned, 0u);    // the predicate did cut the search
-  EXPECT_GT(accepted, 0u);  // and some covers had to survive it
+  EXPECT_GT(pruned, 0u);           // the predicate did cut the search
+  EXPECT_GT(accepted, 0u);         // and some covers had to survive it
+  EXPECT_GT(alternative_lps, 0u);  // the required sets were tried
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ struct CoveredCellsStats {
   // containing the whole domain) that meet inside it; index 0 unused. Without
   // may_matter and a budget, that is every such set with k <= d.
   std::vector<std::size_t> meeting_sets;
-  std::size_t pruned = 0;         // subtrees skipped because may_matter said no
+  std::size_t pruned = 0;         // subtrees skipped because may_matter said no (or must_contain_one_of ruled out)
+  std::size_t alternative_lps = 0;  // LPs of must_contain_one_of's sets (included in lps)
   std::size_t covering_sets = 0;  // distinct covering sets met at candidate points
   std::size_t float_certified = 0;  // LPs answered in doubles and certified exactly (float_lp)
   std::size_t float_fallbacks = 0;  // LPs whose double answer failed its certificate: solved exactly
@@ -90,6 +91,13 @@ struct CoveredCellsOptions {
   // it returns false that part of the search is skipped. Only covers the
   // predicate accepts are then guaranteed to be found.
   std::function<bool(const std::vector<std::size_t>& possible_cover)> may_matter;
+  // Optional, a stronger test where may_matter said yes: sets of polytopes
+  // such that every cover that matters below the current set R contains one
+  // of them whole (nullopt: no such sets to offer). The search then skips
+  // that part unless one of them meets the intersection of R (an LP each;
+  // a set with a member outside possible_cover needs none).
+  std::function<std::optional<std::vector<std::vector<std::size_t>>>(const std::vector<std::size_t>& possible_cover)>
+      must_contain_one_of;
   // Give up (throw LpBudgetExhausted) rather than let work(stats) pass
   // lp_budget; none: no limit. A count, not a time, so that what finishes is
   // the same on every machine.
