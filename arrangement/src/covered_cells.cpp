@@ -152,6 +152,11 @@ class CoverSearch {
     if (!options_.must_contain_one_of || chosen.size() == problem_.dimension) return false;
     const auto alternatives = options_.must_contain_one_of(possible_cover(candidates));
     if (!alternatives) return false;
+    // One level above the leaves only the children's LPs could be skipped:
+    // tried when they outnumber the sets' LPs fourfold (ti_plate, rigid: 16%
+    // faster than trying always).
+    if (chosen.size() + 1 == problem_.dimension && candidates.count_above(chosen.back()) <= 4 * alternatives->size())
+      return false;
     for (const std::vector<std::size_t>& alternative : *alternatives) {
       std::vector<std::size_t> needed = chosen;
       bool reachable = true;

@@ -19,6 +19,17 @@ class IndexSet {
   void insert(std::size_t i) { words_[i / 64] |= std::uint64_t{1} << (i % 64); }
   void erase(std::size_t i) { words_[i / 64] &= ~(std::uint64_t{1} << (i % 64)); }
 
+  // How many members are greater than i.
+  std::size_t count_above(std::size_t i) const {
+    std::size_t count = 0;
+    for (std::size_t w = (i + 1) / 64; w < words_.size(); ++w) {
+      std::uint64_t bits = words_[w];
+      if (w == (i + 1) / 64) bits &= ~std::uint64_t{0} << ((i + 1) % 64);
+      count += static_cast<std::size_t>(__builtin_popcountll(bits));
+    }
+    return count;
+  }
+
   bool intersects(const IndexSet& other) const {
     for (std::size_t w = 0; w < words_.size(); ++w)
       if ((words_[w] & other.words_[w]) != 0) return true;

@@ -19,7 +19,8 @@
 // intersections prune their supersets, and a child whose polytope already
 // contains the parent's point inherits it with no LP. A node solves all its
 // children before descending, so that an empty child is dropped from what
-// its siblings' subtrees may meet.
+// its siblings' subtrees may meet. Callers that want only some covers can
+// prune with may_matter and must_contain_one_of (CoveredCellsOptions).
 #pragma once
 
 #include <atomic>
