@@ -25,7 +25,7 @@ namespace interlock {
 namespace {
 
 // At most this many cuts (an LP each) are tried to rule out part of an mcc search.
-constexpr std::size_t kMaxCuts = 16;
+constexpr std::size_t kMaxCuts = 64;
 
 // Adds the lifetime of the timer to `total`.
 class DbgTimer {
