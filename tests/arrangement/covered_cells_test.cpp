@@ -205,6 +205,14 @@ TEST(CoveredCells, PolytopesContainingTheDomainAreInEveryCover) {
   EXPECT_EQ(r.maximal[0].point, (Vector{Rational(1), Rational(1)}));
 }
 
+// a . x <= b with coefficients drawn from `coef` and b half of one (rounded to an integer).
+Halfspace random_halfspace(std::mt19937& rng, std::uniform_int_distribution<long>& coef, std::size_t d) {
+  Halfspace h;
+  for (std::size_t l = 0; l < d; ++l) h.a.emplace_back(coef(rng));
+  h.b = coef(rng) / 2;
+  return h;
+}
+
 // Random polytopes in d = 1, 3, 4 (d = 2 has its own Arrangement_2 check):
 // the module equals brute-force subset enumeration, with all certificates checked.
 TEST(CoveredCells, RandomAgainstBruteForce) {
@@ -225,9 +233,7 @@ TEST(CoveredCells, RandomAgainstBruteForce) {
       } else {
         const int rows = 1 + static_cast<int>(rng() % (d + 3));
         for (int i = 0; i < rows; ++i) {
-          Halfspace h;
-          for (std::size_t l = 0; l < d; ++l) h.a.emplace_back(coef(rng));
-          h.b = coef(rng) / 2;
+          const Halfspace h = random_halfspace(rng, coef, d);
           poly.push_back(h);
           if (trial % 6 == 1 && i == 0) poly.push_back(Halfspace{-h.a, -h.b});  // a hyperplane: lower-dimensional
         }
@@ -264,12 +270,7 @@ TEST(CoveredCells, MayMatterKeepsEveryAcceptedMaximalCover) {
     for (std::size_t r = 0; r < k; ++r) {
       std::vector<Halfspace> poly;
       const int rows = 1 + static_cast<int>(rng() % (d + 2));
-      for (int i = 0; i < rows; ++i) {
-        Halfspace h;
-        for (std::size_t l = 0; l < d; ++l) h.a.emplace_back(coef(rng));
-        h.b = coef(rng) / 2;
-        poly.push_back(h);
-      }
+      for (int i = 0; i < rows; ++i) poly.push_back(random_halfspace(rng, coef, d));
       p.polytopes.push_back(poly);
     }
     std::vector<std::vector<std::size_t>> required(1 + rng() % 3);
