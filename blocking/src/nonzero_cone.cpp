@@ -15,13 +15,10 @@ bool in_cone(const Matrix& rows, const Vector& x) {
   return true;
 }
 
-// A nonzero element found without an LP: the sum of the rows, or one row,
+// A nonzero element found without an LP: `sum` (of the rows), or one row,
 // if it lies in the cone (the cones of most pairs that can move apart
 // contain one).
-std::optional<Vector> easy_cone_element(const Matrix& rows, std::size_t dimension) {
-  Vector sum(dimension);
-  for (const Vector& g : rows)
-    for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
+std::optional<Vector> easy_cone_element(const Matrix& rows, const Vector& sum) {
   if (!is_zero(sum) && in_cone(rows, sum)) return sum;
   for (const Vector& g : rows)
     if (!is_zero(g) && in_cone(rows, g)) return g;
@@ -32,13 +29,12 @@ std::optional<Vector> easy_cone_element(const Matrix& rows, std::size_t dimensio
 
 std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
   if (rank(rows) < dimension) return kernel_vector(rows, dimension);
-  if (std::optional<Vector> easy = easy_cone_element(rows, dimension)) return easy;
-  std::vector<Halfspace> lp;
   Vector sum(dimension);
-  for (const Vector& g : rows) {
-    lp.push_back(Halfspace{-g, Rational(0)});
+  for (const Vector& g : rows)
     for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
-  }
+  if (std::optional<Vector> easy = easy_cone_element(rows, sum)) return easy;
+  std::vector<Halfspace> lp;
+  for (const Vector& g : rows) lp.push_back(Halfspace{-g, Rational(0)});
   lp.push_back(Halfspace{sum, Rational(1)});
   lp.push_back(Halfspace{-sum, Rational(-1)});
   ++lps;
