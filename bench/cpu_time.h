@@ -19,7 +19,7 @@ struct TimedPartition {
   double cpu_seconds = 0;
 };
 
-inline TimedPartition timed_partition(const Assembly& assembly, const PartitionOptions& options) {
+inline TimedPartition timed_partition(const ContactSet& assembly, const PartitionOptions& options) {
   const double start = thread_cpu_seconds();
   PartitionResult result = partition(assembly, options);
   return {std::move(result), thread_cpu_seconds() - start};

@@ -40,7 +40,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // The D chart problems of an assembly, as the partitioner builds them (every
 // part its own body).
-std::vector<CoveredCellsProblem> chart_problems(const Assembly& assembly, MotionKind motion) {
+std::vector<CoveredCellsProblem> chart_problems(const ContactSet& assembly, MotionKind motion) {
   MotionSpace space;
   space.ambient = assembly.ambient;
   space.kind = motion;
@@ -107,7 +107,7 @@ bool same_covers(const Search& a, const Search& b) {
 }
 
 // Adds the searches of every chart of `assembly`; false if they disagree.
-bool measure(const Assembly& assembly, MotionKind motion, Totals& totals) {
+bool measure(const ContactSet& assembly, MotionKind motion, Totals& totals) {
   for (const CoveredCellsProblem& chart : chart_problems(assembly, motion)) {
     const Search exact = search(chart, false);
     const Search filtered = search(chart, true);
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
 
   print_header(csv);
   bool agree = true;
-  const auto report = [&agree, &only, csv](const std::string& name, const Assembly& assembly, MotionKind motion) {
+  const auto report = [&agree, &only, csv](const std::string& name, const ContactSet& assembly, MotionKind motion) {
     if (name.find(only) == std::string::npos) return;
     Totals totals;
     const bool same = measure(assembly, motion, totals);
@@ -219,12 +219,12 @@ int main(int argc, char** argv) {
     }
   }
   for (const std::string& file : contact_files) {
-    const Assembly assembly = read_contacts_file(file);
+    const ContactSet assembly = read_contacts_file(file);
     const std::string name = file.substr(file.find_last_of('/') + 1);
     for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) report(name + " " + to_string(motion), assembly, motion);
   }
   for (const std::string& path : assemblies) {
-    const Assembly assembly = open_assembly(path).analyse(ContactBound::outer).assembly;
+    const ContactSet assembly = open_assembly(path).analyse(ContactBound::outer).assembly;
     report(path.substr(path.find_last_of('/') + 1) + " translation", assembly, MotionKind::translation);
   }
   return agree ? 0 : 1;

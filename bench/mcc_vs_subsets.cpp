@@ -65,11 +65,11 @@ constexpr std::size_t kMaxDraws = 2000;
 
 // The next instance of the family, or with `interlocked` the next one that
 // sides finds interlocked (nullopt after kMaxDraws draws).
-std::optional<Assembly> draw(std::mt19937& rng, std::size_t parts, MotionKind motion, bool interlocked,
+std::optional<ContactSet> draw(std::mt19937& rng, std::size_t parts, MotionKind motion, bool interlocked,
                              std::size_t& draws) {
   for (std::size_t attempt = 0; attempt < kMaxDraws; ++attempt) {
     ++draws;
-    Assembly a = testing::random_assembly(rng, bench::dense_family(parts, motion));
+    ContactSet a = testing::random_assembly(rng, bench::dense_family(parts, motion));
     if (!interlocked) return a;
     PartitionOptions options;
     options.motion = motion;
@@ -119,13 +119,13 @@ int main(int argc, char** argv) {
       std::vector<double> ratios;
       std::size_t draws = 0;
       for (std::size_t k = 0; k < per_size; ++k) {
-        const std::optional<Assembly> drawn = draw(rng, n, motion, interlocked_only, draws);
+        const std::optional<ContactSet> drawn = draw(rng, n, motion, interlocked_only, draws);
         if (!drawn) {
           std::fprintf(stderr, "%s, %zu parts: no interlocked instance in %zu draws\n", to_string(motion), n,
                        kMaxDraws);
           return 1;
         }
-        const Assembly& a = *drawn;
+        const ContactSet& a = *drawn;
         PartitionOptions options;
         options.motion = motion;
         const bench::TimedPartition by_mcc = bench::timed_partition(a, options);

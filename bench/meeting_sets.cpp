@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
                  argv[0]);
     return 2;
   }
-  const Assembly assembly = open_assembly(assembly_path).analyse(ContactBound::outer).assembly;
+  const ContactSet assembly = open_assembly(assembly_path).analyse(ContactBound::outer).assembly;
   MotionSpace space;
   space.ambient = assembly.ambient;
   space.kind = motion_name == "rigid" ? MotionKind::rigid : MotionKind::translation;

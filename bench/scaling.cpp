@@ -209,7 +209,7 @@ std::vector<Samples> run_point(const Sweep& sweep, const Point& point, const Set
                    to_string(sweep.motion), point.parts(), point.contacts_per_pair().c_str(), i + 1,
                    settings.instances);
     std::mt19937 rng = sweep.rng(point, i, settings.seed);
-    const Assembly a = testing::random_assembly(rng, point.gen);
+    const ContactSet a = testing::random_assembly(rng, point.gen);
     PartitionOptions options;
     options.motion = sweep.motion;
     options.all = settings.all;

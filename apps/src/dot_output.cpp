@@ -20,7 +20,7 @@ std::string quoted(const std::string& text) {
 
 }  // namespace
 
-std::string blocking_graph_dot(const Assembly& assembly, const MotionSpace& space,
+std::string blocking_graph_dot(const ContactSet& assembly, const MotionSpace& space,
                                const std::vector<std::vector<std::size_t>>& groups, const Vector& twist,
                                const std::vector<std::size_t>& moving) {
   const Bodies bodies = glue(assembly.parts.size(), groups);

@@ -124,7 +124,7 @@ class ContactReader {
 
 }  // namespace
 
-Assembly parse_contacts(const std::string& text, const std::string& source) {
+ContactSet parse_contacts(const std::string& text, const std::string& source) {
   const JsonDocument reader(parse_exact_json(text, source), source);
   const json& root = reader.root();
   reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
@@ -134,7 +134,7 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
                     "an interlock-contacts/1 file");
   reader.check_description();
 
-  Assembly out;
+  ContactSet out;
   const json& parts = reader.require_array(reader.require_key(root, "", "parts", "the list of part names"), "/parts",
                                            "an array of part names");
   if (parts.empty()) reader.fail("/parts", "no parts; at least one part name is needed");
@@ -201,7 +201,7 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
   return out;
 }
 
-Assembly read_contacts_file(const std::string& path) { return parse_contacts(read_text_file(path), path); }
+ContactSet read_contacts_file(const std::string& path) { return parse_contacts(read_text_file(path), path); }
 
 PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {
   const JsonDocument reader(parse_exact_json(text, source), source);

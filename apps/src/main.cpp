@@ -43,7 +43,7 @@ std::vector<std::string> split_commas(const std::string& text) {
 }
 
 // A part named on the command line, by name or by index.
-std::size_t resolve_part(const Assembly& assembly, const std::string& token, const std::string& option) {
+std::size_t resolve_part(const ContactSet& assembly, const std::string& token, const std::string& option) {
   for (std::size_t p = 0; p < assembly.parts.size(); ++p)
     if (assembly.parts[p] == token) return p;
   if (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos && token.size() < 10) {
@@ -53,7 +53,7 @@ std::size_t resolve_part(const Assembly& assembly, const std::string& token, con
   throw InputError(option + ": unknown part \"" + token + "\"");
 }
 
-std::vector<std::size_t> resolve_parts(const Assembly& assembly, const std::string& list, const std::string& option) {
+std::vector<std::size_t> resolve_parts(const ContactSet& assembly, const std::string& list, const std::string& option) {
   std::vector<std::size_t> parts;
   if (list.empty()) return parts;
   for (const std::string& token : split_commas(list)) parts.push_back(resolve_part(assembly, token, option));
@@ -145,7 +145,7 @@ Vector parse_twist(const std::string& text, const std::string& option, const Mot
 }
 
 // --dot FILE: the blocking graph at --dot-twist, or at the separating twist.
-void write_dot(const Arguments& args, const Assembly& assembly, const PartitionOptions& options,
+void write_dot(const Arguments& args, const ContactSet& assembly, const PartitionOptions& options,
                const PartitionResult& result) {
   if (args.dot.empty()) return;
   const MotionSpace space{assembly.ambient, options.motion};
@@ -175,7 +175,7 @@ void require_svg_motion_space(const Arguments& args, const MotionSpace& space) {
 
 // --svg FILE: chart --svg-chart, or the first chart holding the separating
 // twist, or chart 0.
-void write_svg(const Arguments& args, const Assembly& assembly, const PartitionOptions& options,
+void write_svg(const Arguments& args, const ContactSet& assembly, const PartitionOptions& options,
                const PartitionResult& result, const std::string& title) {
   if (args.svg.empty()) return;
   const MotionSpace space{assembly.ambient, options.motion};
@@ -213,7 +213,7 @@ std::optional<ToleranceOptions> tolerance_options(const Arguments& args) {
 }
 
 // The engine's options from the command line; `assembly` names the parts.
-PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
+PartitionOptions partition_options(const Arguments& args, const ContactSet& assembly) {
   PartitionOptions options;
   options.motion = parse_motion(args.motion);
   options.method = *parse_partition_method(args.method);  // CLI11 checked the name
@@ -232,7 +232,7 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
 // The same for an assembly file, whose own groups and ground come first
 // (--fixed replaces the file's ground).
 PartitionOptions partition_options(const Arguments& args, const AssemblyInput& input) {
-  Assembly names;
+  ContactSet names;
   names.parts = input.parts;
   PartitionOptions options = partition_options(args, names);
   for (const std::vector<std::string>& group : input.groups) {
@@ -250,7 +250,7 @@ PartitionOptions partition_options(const Arguments& args, const AssemblyInput& i
 }
 
 int run_partition(const Arguments& args) {
-  const Assembly assembly = read_contacts_file(args.file);
+  const ContactSet assembly = read_contacts_file(args.file);
   PartitionOptions options = partition_options(args, assembly);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
@@ -269,7 +269,7 @@ int run_partition(const Arguments& args) {
 }
 
 int run_verify(const Arguments& args) {
-  const Assembly assembly = read_contacts_file(args.file);
+  const ContactSet assembly = read_contacts_file(args.file);
   const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
   const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
   if (subset.empty()) throw InputError("--subset: the subset is empty");

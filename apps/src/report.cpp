@@ -19,7 +19,7 @@ nlohmann::json exact_strings(const Vector& v) {
   return out;
 }
 
-nlohmann::json part_names(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+nlohmann::json part_names(const ContactSet& assembly, const std::vector<std::size_t>& parts) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t p : parts) out.push_back(assembly.parts[p]);
   return out;
@@ -83,7 +83,7 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
   return "screw about axis " + join_exact(w) + " through " + join_exact(point) + ", pitch " + pitch.to_string();
 }
 
-std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
+std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result) {
   std::ostringstream out;
   if (!result.separable) {
     out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
@@ -114,7 +114,7 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
   return out.str();
 }
 
-std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
+std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result) {
   nlohmann::json out;
   out["result"] = result.separable ? "separable" : "interlocked";
   out["motion"] = to_string(space.kind);
@@ -134,7 +134,7 @@ std::string partition_json(const Assembly& assembly, const MotionSpace& space, c
   return out.dump(2) + "\n";
 }
 
-std::string contacts_json(const Assembly& assembly, const std::string& description) {
+std::string contacts_json(const ContactSet& assembly, const std::string& description) {
   const auto point_plane = [](const Vector& point, const Vector& normal) {
     return nlohmann::json{{"point", exact_strings(point)}, {"normal", exact_strings(normal)}};
   };

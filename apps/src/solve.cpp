@@ -31,7 +31,7 @@ bool is_translation(const Vector& twist, std::size_t ambient) {
                      [](const Rational& x) { return x.is_zero(); });
 }
 
-std::string row_description(const Assembly& a, std::size_t row) {
+std::string row_description(const ContactSet& a, std::size_t row) {
   const Contact& c = a.contacts[row];
   return "\"" + a.parts[c.moving] + "\" / \"" + a.parts[c.fixed] + "\": point contact " + join_exact(c.point) +
          ", normal " + join_exact(c.normal);
@@ -101,7 +101,7 @@ std::string kinds_text(const ContactKinds& k) {
   return out;
 }
 
-std::string pair_line(const Assembly& a, const PairSummary& s) {
+std::string pair_line(const ContactSet& a, const PairSummary& s) {
   std::ostringstream out;
   out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << s.contacts << " point contacts on "
       << s.planes << " planes, " << s.union_contacts << " union contacts";
@@ -133,7 +133,7 @@ void list_lines(std::ostringstream& out, const std::vector<std::string>& lines) 
 }
 
 std::string undecided_text(const SolveResult& result, const MotionSpace& space) {
-  const Assembly& a = result.contacts.assembly;
+  const ContactSet& a = result.contacts.assembly;
   const Separation& tried = result.partition.separations.front();
   std::ostringstream out;
   out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the segment contacts, "
@@ -218,7 +218,7 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
 
 std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
-  const Assembly& a = contacts.assembly;
+  const ContactSet& a = contacts.assembly;
   out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
   for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
@@ -236,7 +236,7 @@ std::string analysis_json(const ContactAnalysis& contacts, const std::string& de
 std::string solve_text(const SolveResult& result, MotionKind motion) {
   const MotionSpace space{result.contacts.assembly.ambient, motion};
   std::ostringstream out;
-  const Assembly& a = result.contacts.assembly;
+  const ContactSet& a = result.contacts.assembly;
   out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << result.contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
       << " bound)\n";

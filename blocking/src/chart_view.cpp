@@ -44,7 +44,7 @@ void start_at_lowest(std::vector<Vector>& polygon) {
 
 }  // namespace
 
-ChartView chart_view(const Assembly& assembly, const PartitionOptions& options, std::size_t chart) {
+ChartView chart_view(const ContactSet& assembly, const PartitionOptions& options, std::size_t chart) {
   ChartView view;
   view.space = MotionSpace{assembly.ambient, options.motion};
   const std::size_t dimension = static_cast<std::size_t>(view.space.dimension());

@@ -100,7 +100,7 @@ Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>&
   return bodies;
 }
 
-std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies) {
+std::vector<PairCone> pair_cones(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies) {
   std::map<std::pair<std::size_t, std::size_t>, PairData> pairs;
   for (const Contact& c : assembly.contacts) {
     const std::size_t i = bodies.body_of_part[c.moving], j = bodies.body_of_part[c.fixed];

@@ -44,7 +44,7 @@ class DbgTimer {
 // with one method, as often as auto needs.
 class Engine {
  public:
-  Engine(const Assembly& assembly, const PartitionOptions& options)
+  Engine(const ContactSet& assembly, const PartitionOptions& options)
       : assembly_(assembly), options_(options), start_(std::chrono::steady_clock::now()) {
     space_.ambient = assembly.ambient;
     space_.kind = options.motion;
@@ -350,7 +350,7 @@ class Engine {
     return options_.all;
   }
 
-  const Assembly& assembly_;
+  const ContactSet& assembly_;
   PartitionOptions options_;
   std::chrono::steady_clock::time_point start_;
   MotionSpace space_;
@@ -461,7 +461,7 @@ std::size_t auto_threads(std::size_t requested) {
 
 }  // namespace
 
-PartitionResult partition(const Assembly& assembly, const PartitionOptions& options) {
+PartitionResult partition(const ContactSet& assembly, const PartitionOptions& options) {
   Engine engine(assembly, options);
   if (options.method == PartitionMethod::automatic) return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1), auto_threads(options.threads)).run();
   return engine.run(options.method, options.lp_budget);

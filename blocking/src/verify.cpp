@@ -5,7 +5,7 @@
 
 namespace interlock {
 
-VerifyResult verify_separation(const Assembly& assembly, const MotionSpace& space,
+VerifyResult verify_separation(const ContactSet& assembly, const MotionSpace& space,
                                const std::vector<std::size_t>& subset, const Vector& twist) {
   if (twist.size() != static_cast<std::size_t>(space.dimension()))
     throw std::invalid_argument("twist of the wrong length");

@@ -7,7 +7,7 @@ namespace interlock {
 
 const char* to_string(ContactBound bound) { return bound == ContactBound::outer ? "outer" : "inner"; }
 
-std::vector<PairSummary> pair_summaries(const Assembly& assembly) {
+std::vector<PairSummary> pair_summaries(const ContactSet& assembly) {
   std::vector<PairSummary> out;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
   std::vector<std::set<std::pair<Vector, Rational>>> planes;

@@ -403,7 +403,7 @@ ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const Po
     touching += r.touching;
     points += r.points;
     segments += r.segments;
-    Assembly& a = r.rows.assembly;
+    ContactSet& a = r.rows.assembly;
     out.assembly.contacts.insert(out.assembly.contacts.end(), a.contacts.begin(), a.contacts.end());
     out.assembly.union_contacts.insert(out.assembly.union_contacts.end(), a.union_contacts.begin(), a.union_contacts.end());
     out.union_notes.insert(out.union_notes.end(), r.rows.union_notes.begin(), r.rows.union_notes.end());

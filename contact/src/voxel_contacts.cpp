@@ -365,7 +365,7 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
   return out;
 }
 
-Assembly voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes) {
+ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes) {
   VoxelContacts result = voxel_contacts(grid, bound);
   if (notes != nullptr) {
     notes->clear();

@@ -86,7 +86,7 @@ std::size_t drawn_polygons(const ChartView& view) {
 }
 
 TEST(ChartSvg, OneElementPerPolygonAndPointWithEscapedNames) {
-  Assembly a;
+  ContactSet a;
   a.parts = {"peg <1> & \"co\"", "block"};
   a.contacts.push_back(Contact{0, 1, {0, 0, 0}, {0, 0, 1}});
   a.contacts.push_back(Contact{0, 1, {0, 0, 0}, {1, 0, 0}});

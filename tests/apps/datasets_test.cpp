@@ -23,7 +23,7 @@ TEST(VoxelDataSets, TheKeyPartTranslatesOutAndNoOtherSinglePartMoves) {
   for (const char* name : kPuzzles) {
     SCOPED_TRACE(name);
     const VoxelGrid grid = read_puz_file(data(name));
-    const Assembly assembly = voxel_contacts(grid, ContactBound::outer).assembly;
+    const ContactSet assembly = voxel_contacts(grid, ContactBound::outer).assembly;
     std::vector<std::string> movable;
     for (std::size_t p = 0; p < assembly.parts.size(); ++p)
       if (testing::single_part_moves(assembly, p, MotionKind::translation)) movable.push_back(assembly.parts[p]);

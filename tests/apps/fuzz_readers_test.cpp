@@ -295,7 +295,7 @@ TEST(FuzzReaders, SeedsAreValid) {
 TEST(FuzzReaders, Contacts) {
   const std::size_t runs = fuzz_runs();
   const Tally t = fuzz(kContactSeeds, fuzz_seed(20240601u), runs, [](const std::string& text) {
-    const Assembly a = parse_contacts(text, kSource);
+    const ContactSet a = parse_contacts(text, kSource);
     ASSERT_FALSE(a.parts.empty());
     ASSERT_TRUE(a.ambient == 2 || a.ambient == 3);
     for (const Contact& c : a.contacts) {

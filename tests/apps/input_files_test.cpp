@@ -67,7 +67,7 @@ std::string contact_with(const std::string& point, const std::string& normal) {
 // ---------------------------------------------------------------- contacts
 
 TEST(ParseContacts, ReadsNamesIndicesAndExactNumbers) {
-  const Assembly a = parse_contacts(contacts_doc(R"([
+  const ContactSet a = parse_contacts(contacts_doc(R"([
       {"moving": "A", "fixed": "B", "point": ["1", "1/2", "0"], "normal": ["0", "0", "1"]},
       {"moving": 2, "fixed": "A", "point": [0.1, "-3/6", "1e400"], "normal": ["+2", "1E-3", ".5"]},
       {"moving": "B", "fixed": 0, "point": [12345678901234567890123, ")" +
@@ -102,7 +102,7 @@ TEST(ParseContacts, ReadsNamesIndicesAndExactNumbers) {
 }
 
 TEST(ParseContacts, PlanarContacts) {
-  const Assembly a = parse_contacts(contacts_doc(R"([
+  const ContactSet a = parse_contacts(contacts_doc(R"([
       {"moving": 0, "fixed": 1, "point": [0, 0], "normal": [1, 0]},
       {"moving": 1, "fixed": 0, "point": ["1/3", "2"], "normal": ["-1", "1"]}])",
                                                  R"(["A", "B"])"),
@@ -114,7 +114,7 @@ TEST(ParseContacts, PlanarContacts) {
 }
 
 TEST(ParseContacts, NoContactsIsValidAndSpatial) {
-  const Assembly a = parse_contacts(contacts_doc("[]", R"(["only"])"), kSource);
+  const ContactSet a = parse_contacts(contacts_doc("[]", R"(["only"])"), kSource);
   EXPECT_EQ(a.ambient, 3);
   EXPECT_EQ(a.parts, std::vector<std::string>{"only"});
   EXPECT_TRUE(a.contacts.empty());
@@ -122,21 +122,21 @@ TEST(ParseContacts, NoContactsIsValidAndSpatial) {
 
 TEST(ParseContacts, PartNamedLikeANumberIsAName) {
   // "1" (a string) names part "1"; 1 (a number) is the index of part "0".
-  const Assembly a = parse_contacts(
+  const ContactSet a = parse_contacts(
       contacts_doc(R"([{"moving": "1", "fixed": 1, "point": [0, 0], "normal": [0, 1]}])", R"(["1", "0"])"), kSource);
   EXPECT_EQ(a.contacts[0].moving, 0u);
   EXPECT_EQ(a.contacts[0].fixed, 1u);
 }
 
 TEST(ParseContacts, OptionalDescription) {
-  const Assembly a = parse_contacts(
+  const ContactSet a = parse_contacts(
       R"({"format": "interlock-contacts/1", "description": "two blocks", "parts": ["A", "B"], "contacts": []})",
       kSource);
   EXPECT_EQ(a.parts.size(), 2u);
 }
 
 TEST(ParseContacts, KeyOrderAndWhitespaceDoNotMatter) {
-  const Assembly a = parse_contacts(
+  const ContactSet a = parse_contacts(
       "\xEF\xBB\xBF\r\n{ \"contacts\" : [ { \"normal\":[0,0,1],\"point\":[0,0,0],\"fixed\":\"B\",\"moving\":\"A\" } ] "
       ",\n"
       "\t\"parts\":[\"A\",\"B\"], \"format\":\"interlock-contacts/1\" }\n",
@@ -156,7 +156,7 @@ TEST(ParseContacts, FileErrors) {
 }
 
 TEST(ParseContacts, ReadsAFile) {
-  const Assembly a = read_contacts_file(data_path("stacked_blocks.json"));
+  const ContactSet a = read_contacts_file(data_path("stacked_blocks.json"));
   EXPECT_EQ(a.parts.size(), 3u);
   ASSERT_EQ(a.contacts.size(), 4u);
   EXPECT_EQ(a.contacts[3].moving, 2u);
@@ -263,7 +263,7 @@ std::string unions_doc(const std::string& unions) {
 }
 
 TEST(ParseContacts, UnionContacts) {
-  const Assembly a = parse_contacts(unions_doc(R"([{"moving": "B", "fixed": 0, "any_of": [
+  const ContactSet a = parse_contacts(unions_doc(R"([{"moving": "B", "fixed": 0, "any_of": [
       [{"point": ["1", "1"], "normal": ["1", "0"]}],
       [{"point": ["1", "1"], "normal": ["0", "1"]}, {"point": ["1", "2"], "normal": ["0", "1/2"]}]]}])"),
                                     kSource);

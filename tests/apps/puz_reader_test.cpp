@@ -197,7 +197,7 @@ TEST(PuzReader, FuzzedInputsSucceedOrThrowInputError) {
       for (std::size_t i = 1; i < g.ids.size(); ++i) ASSERT_TRUE(numerically_less(g.ids[i - 1], g.ids[i]));
       if (g.cells.size() <= 1000) {
         for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-          const Assembly a = voxel_assembly(g, bound);
+          const ContactSet a = voxel_assembly(g, bound);
           ASSERT_EQ(a.parts, g.ids);
         }
       }

@@ -18,9 +18,9 @@ TEST(ContactsJson, RoundTripsExactly) {
   gen.degenerate = true;
   for (int i = 0; i < 50; ++i) {
     gen.ambient = 2 + i % 2;
-    Assembly a = testing::random_assembly(rng, gen);
+    ContactSet a = testing::random_assembly(rng, gen);
     if (!a.contacts.empty()) a.contacts[0].point[0] = Rational(1, 3) + Rational::power_of_ten(60);
-    const Assembly b = parse_contacts(contacts_json(a, "round trip"), "round-trip.json");
+    const ContactSet b = parse_contacts(contacts_json(a, "round trip"), "round-trip.json");
     ASSERT_EQ(b.parts, a.parts);
     ASSERT_EQ(b.contacts.size(), a.contacts.size());
     for (std::size_t c = 0; c < a.contacts.size(); ++c) {

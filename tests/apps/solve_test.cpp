@@ -17,8 +17,8 @@ Vector half_v2(long x2, long y2) { return {Rational(x2, 2), Rational(y2, 2)}; }
 // (normals into "in") leave exactly one ray of twists (vx, vy, w):
 // t (-1/2, 1, -1), a clockwise turn about (1, 1/2), the middle of its right
 // side; no translation.
-Assembly turning_only() {
-  Assembly a;
+ContactSet turning_only() {
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"in", "out"};
   a.contacts.push_back({0, 1, v2(0, 0), v2(0, 1)});           // vy >= 0
@@ -39,7 +39,7 @@ enum class Variant { plain, locked, lift };
 
 ContactAnalysis analysis(ContactBound bound, Variant variant = Variant::plain) {
   ContactAnalysis c;
-  Assembly a = turning_only();
+  ContactSet a = turning_only();
   if (variant == Variant::lift) a.contacts.erase(a.contacts.begin() + 2);
   if (variant == Variant::locked) {
     a.contacts.push_back({0, 1, v2(1, 1), v2(-1, 0)});  // vx <= w

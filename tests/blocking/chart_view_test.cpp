@@ -18,7 +18,7 @@ using testing::ints;
 
 Vector rationals(std::initializer_list<Rational> values) { return Vector(values); }
 
-ChartView view_of(const Assembly& assembly, MotionKind motion, std::size_t chart,
+ChartView view_of(const ContactSet& assembly, MotionKind motion, std::size_t chart,
                   std::vector<std::vector<std::size_t>> groups = {}) {
   PartitionOptions options;
   options.motion = motion;
@@ -28,16 +28,16 @@ ChartView view_of(const Assembly& assembly, MotionKind motion, std::size_t chart
 
 // Block on a ramp: one contact at the origin with normal (2, 3, 1), so the
 // block may translate with 2 vx + 3 vy + vz >= 0 relative to the ramp.
-Assembly block_on_ramp() {
-  Assembly a;
+ContactSet block_on_ramp() {
+  ContactSet a;
   a.parts = {"block", "ramp"};
   add_contact(a, 0, 1, ints({0, 0, 0}), ints({2, 3, 1}));
   return a;
 }
 
 // A key in a slot along y, open on top: vx = 0 and vz >= 0.
-Assembly key_in_slot() {
-  Assembly a;
+ContactSet key_in_slot() {
+  ContactSet a;
   a.parts = {"key", "slot"};
   add_contact(a, 0, 1, ints({0, 0, 0}), ints({1, 0, 0}));
   add_contact(a, 0, 1, ints({1, 0, 0}), ints({-1, 0, 0}));
@@ -115,7 +115,7 @@ TEST(ChartView, DegeneratePolygonsAreSegmentsPointsOrEmpty) {
 }
 
 TEST(ChartView, GroupsGlueParts) {
-  Assembly a = testing::block_on_table();
+  ContactSet a = testing::block_on_table();
   a.parts.push_back("lid");
   add_contact(a, 2, 0, ints({0, 0, 1}), ints({0, 0, 1}));
   const ChartView view = view_of(a, MotionKind::translation, 2, {{0, 2}});
@@ -128,7 +128,7 @@ TEST(ChartView, GroupsGlueParts) {
 TEST(ChartView, PlanarRigidUnionsGiveOnePolygonPerPiece) {
   // Corner touch: B moves relative to A with vx >= 0 or vy >= 0 (about the
   // corner (1, 1) the rotation enters both rows).
-  Assembly a;
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B"};
   a.union_contacts.push_back(
@@ -195,7 +195,7 @@ TEST(ChartView, AgreesWithPartitionAndTheBlockingGraphsOnRandomAssemblies) {
     random.degenerate = trial % 3 != 0;
     random.min_contacts_per_pair = 2;  // enough to interlock some of them
     random.max_contacts_per_pair = 5;
-    const Assembly a = testing::random_assembly(rng, random);
+    const ContactSet a = testing::random_assembly(rng, random);
     const MotionKind motion = random.ambient == 3 ? MotionKind::translation : MotionKind::rigid;
     SCOPED_TRACE("trial " + std::to_string(trial));
     PartitionOptions options;

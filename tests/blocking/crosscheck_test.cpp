@@ -34,7 +34,7 @@ testing::RandomAssemblyOptions generator(int ambient, std::size_t max_parts, std
   return gen;
 }
 
-std::set<std::vector<std::size_t>> partitions_of(const Assembly& a, const PartitionResult& r) {
+std::set<std::vector<std::size_t>> partitions_of(const ContactSet& a, const PartitionResult& r) {
   std::set<std::vector<std::size_t>> keys;
   for (const Separation& s : r.separations) {
     std::vector<bool> in(a.parts.size(), false);
@@ -69,7 +69,7 @@ TEST(CrossCheck, MccAndSidesAgreeWithSubsets) {
   for (const Family& f : families) {
     int family_separable = 0;
     for (int i = 0; i < f.instances; ++i) {
-      const Assembly a = testing::random_assembly(rng, f.gen);
+      const ContactSet a = testing::random_assembly(rng, f.gen);
       PartitionOptions options;
       options.motion = f.motion;
       options.all = true;

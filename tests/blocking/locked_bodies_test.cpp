@@ -12,7 +12,7 @@ Vector v3(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z
 
 // `moving` touches `fixed` on all six sides of the unit cube [0,1]^3 (as if
 // in a closed cavity): under translation they cannot move relative to each other.
-void enclose(Assembly& a, std::size_t moving, std::size_t fixed) {
+void enclose(ContactSet& a, std::size_t moving, std::size_t fixed) {
   for (int k = 0; k < 3; ++k)
     for (int side : {0, 1}) {
       Vector n(3), p{Rational(1, 2), Rational(1, 2), Rational(1, 2)};
@@ -23,7 +23,7 @@ void enclose(Assembly& a, std::size_t moving, std::size_t fixed) {
 }
 
 TEST(LockedBodies, EnclosedPartsAreGluedAndTheRestStillMoves) {
-  Assembly a;
+  ContactSet a;
   a.parts = {"core", "shell", "lid"};
   enclose(a, 0, 1);
   a.contacts.push_back({2, 1, v3(0, 0, 2), v3(0, 0, 1)});  // the lid rests on the shell
@@ -43,7 +43,7 @@ TEST(LockedBodies, EnclosedPartsAreGluedAndTheRestStillMoves) {
 }
 
 TEST(LockedBodies, ChainsOfLocksProveInterlockedWithoutSearch) {
-  Assembly a;
+  ContactSet a;
   a.parts = {"a", "b", "c", "d"};
   enclose(a, 0, 1);
   enclose(a, 2, 1);
@@ -60,7 +60,7 @@ TEST(LockedBodies, ChainsOfLocksProveInterlockedWithoutSearch) {
 TEST(LockedBodies, LocksThroughAGluedGroup) {
   // b alone allows c to slide along +x, and a alone along -x; glued (once a
   // and b lock), they block c both ways.
-  Assembly a;
+  ContactSet a;
   a.parts = {"a", "b", "c"};
   enclose(a, 0, 1);
   for (int k : {1, 2})
@@ -86,7 +86,7 @@ namespace {
 TEST(BlockingArcs, OneArcPerBlockedDirection) {
   // A block on a table: lifting it (+z) is free, pushing it down is blocked;
   // the table moved up collides with the block.
-  Assembly a;
+  ContactSet a;
   a.parts = {"block", "table"};
   a.contacts.push_back({0, 1, v3(0, 0, 0), v3(0, 0, 1)});
   const MotionSpace space{3, MotionKind::translation};

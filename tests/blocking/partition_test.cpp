@@ -15,7 +15,7 @@ namespace {
 
 using testing::ints;
 
-PartitionResult run(const Assembly& a, MotionKind motion, PartitionMethod method = PartitionMethod::mcc,
+PartitionResult run(const ContactSet& a, MotionKind motion, PartitionMethod method = PartitionMethod::mcc,
                     bool all = false) {
   PartitionOptions options;
   options.motion = motion;
@@ -25,7 +25,7 @@ PartitionResult run(const Assembly& a, MotionKind motion, PartitionMethod method
   return partition(a, options);
 }
 
-void expect_valid(const Assembly& a, MotionKind motion, const PartitionResult& r) {
+void expect_valid(const ContactSet& a, MotionKind motion, const PartitionResult& r) {
   for (const Separation& s : r.separations) {
     const VerifyResult v = verify_separation(a, MotionSpace{a.ambient, motion}, s.subset, s.twist);
     EXPECT_TRUE(v.valid);
@@ -35,7 +35,7 @@ void expect_valid(const Assembly& a, MotionKind motion, const PartitionResult& r
 TEST(PairCones, GlueAndOrientation) {
   const Bodies bodies = glue(4, {{0, 2}, {2, 3}});
   EXPECT_EQ(bodies.members, (std::vector<std::vector<std::size_t>>{{0, 2, 3}, {1}}));
-  Assembly a = testing::block_on_table();
+  ContactSet a = testing::block_on_table();
   // The same contact stated from the table's side gives the opposite row.
   a.contacts.push_back(Contact{1, 0, ints({0, 0, 0}), ints({0, 0, -1})});
   const std::vector<PairCone> cones = pair_cones(a, {3, MotionKind::translation}, glue(2, {}));
@@ -46,8 +46,8 @@ TEST(PairCones, GlueAndOrientation) {
 
 // Two unit squares touching only at the corner (1, 1): B may move relative
 // to A with vx >= 0 or vy >= 0, a union of two halfplanes.
-Assembly corner_touch() {
-  Assembly a;
+ContactSet corner_touch() {
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B"};
   a.union_contacts.push_back(
@@ -57,7 +57,7 @@ Assembly corner_touch() {
 
 TEST(PairCones, UnionsExpandIntoPieces) {
   const MotionSpace t{2, MotionKind::translation};
-  Assembly a = corner_touch();
+  ContactSet a = corner_touch();
   std::vector<PairCone> cones = pair_cones(a, t, glue(2, {}));
   ASSERT_EQ(cones.size(), 1u);
   // X of A relative to B: -vx >= 0 or -vy >= 0.
@@ -69,7 +69,7 @@ TEST(PairCones, UnionsExpandIntoPieces) {
   EXPECT_EQ(cones[0].pieces[0], (Matrix{ints({-1, 0})}));
   // Two unions of two give four choices: {a}, {a, c}, {a, b}, {b, c} with
   // a = (-1, 0), b = (0, -1), c = (-1, -1); the two that contain {a} are dropped.
-  Assembly b = corner_touch();
+  ContactSet b = corner_touch();
   b.union_contacts.push_back(
       UnionContact{1, 0, {{PointPlane{ints({1, 1}), ints({1, 0})}}, {PointPlane{ints({1, 1}), ints({1, 1})}}}});
   cones = pair_cones(b, t, glue(2, {}));
@@ -78,7 +78,7 @@ TEST(PairCones, UnionsExpandIntoPieces) {
 
 TEST(Partition, UnionContactsDecideLikeTheirPieces) {
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
-    const Assembly a = corner_touch();
+    const ContactSet a = corner_touch();
     for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
       const PartitionResult r = run(a, motion, method);
       ASSERT_TRUE(r.separable);
@@ -86,7 +86,7 @@ TEST(Partition, UnionContactsDecideLikeTheirPieces) {
     }
   }
   // Verify: moving B along (-1, -1) enters A's corner; along (-1, 1) it slides off.
-  const Assembly a = corner_touch();
+  const ContactSet a = corner_touch();
   const MotionSpace t{2, MotionKind::translation};
   VerifyResult v = verify_separation(a, t, {1}, ints({-1, -1}));
   EXPECT_FALSE(v.valid);
@@ -96,7 +96,7 @@ TEST(Partition, UnionContactsDecideLikeTheirPieces) {
 
 TEST(Partition, BlockOnTable) {
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
-    const Assembly a = testing::block_on_table();
+    const ContactSet a = testing::block_on_table();
     const PartitionResult r = run(a, motion);
     ASSERT_TRUE(r.separable);
     expect_valid(a, motion, r);
@@ -104,7 +104,7 @@ TEST(Partition, BlockOnTable) {
 }
 
 TEST(Partition, PegInHoleOnlyRises) {
-  const Assembly a = testing::peg_in_hole();
+  const ContactSet a = testing::peg_in_hole();
   const PartitionResult r = run(a, MotionKind::translation, PartitionMethod::mcc, true);
   ASSERT_TRUE(r.separable);
   ASSERT_EQ(r.separations.size(), 1u);
@@ -120,7 +120,7 @@ TEST(Partition, PegInHoleOnlyRises) {
 }
 
 TEST(Partition, DrawerSlidesAlongY) {
-  const Assembly a = testing::drawer();
+  const ContactSet a = testing::drawer();
   const PartitionResult r = run(a, MotionKind::translation, PartitionMethod::mcc, true);
   ASSERT_TRUE(r.separable);
   const Separation& s = r.separations[0];
@@ -129,7 +129,7 @@ TEST(Partition, DrawerSlidesAlongY) {
 }
 
 TEST(Partition, ThreePartsOnlyRotationSeparates) {
-  const Assembly a = testing::rotation_only_planar();
+  const ContactSet a = testing::rotation_only_planar();
   for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
     EXPECT_FALSE(run(a, MotionKind::translation, method).separable);
     const PartitionResult r = run(a, MotionKind::rigid, method, true);
@@ -143,7 +143,7 @@ TEST(Partition, ThreePartsOnlyRotationSeparates) {
 }
 
 TEST(Partition, GroupsAndTheDisconnectedShortcut) {
-  Assembly a = testing::block_on_table();
+  ContactSet a = testing::block_on_table();
   a.parts.push_back("loose");
   const PartitionResult r = run(a, MotionKind::translation);
   EXPECT_TRUE(r.separable);
@@ -152,7 +152,7 @@ TEST(Partition, GroupsAndTheDisconnectedShortcut) {
   PartitionOptions glued;
   glued.groups = {{0, 1}};
   EXPECT_THROW(partition(testing::block_on_table(), glued), std::invalid_argument);
-  const Assembly frame = testing::rotation_only_planar();
+  const ContactSet frame = testing::rotation_only_planar();
   PartitionOptions pinned;
   pinned.motion = MotionKind::rigid;
   pinned.groups = {{0, 1}};
@@ -160,7 +160,7 @@ TEST(Partition, GroupsAndTheDisconnectedShortcut) {
 }
 
 TEST(Partition, LpBudgetStopsTheSearch) {
-  const Assembly a = testing::rotation_only_planar();
+  const ContactSet a = testing::rotation_only_planar();
   for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::sides}) {
     SCOPED_TRACE(to_string(method));
     PartitionOptions options;
@@ -177,7 +177,7 @@ TEST(Partition, LpBudgetStopsTheSearch) {
 }
 
 TEST(Partition, AutoDecidesLikeMccAndNamesTheMethodThatDecided) {
-  const Assembly a = testing::rotation_only_planar();
+  const ContactSet a = testing::rotation_only_planar();
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
     const PartitionResult automatic = run(a, motion, PartitionMethod::automatic);
     EXPECT_EQ(automatic.separable, run(a, motion).separable);
@@ -201,7 +201,7 @@ TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
   std::set<PartitionMethod> deciders;
   std::size_t abandoned = 0;
   for (int i = 0; i < 40; ++i) {
-    const Assembly a = testing::random_assembly(rng, gen);
+    const ContactSet a = testing::random_assembly(rng, gen);
     for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
       PartitionOptions options;
       options.motion = motion;
@@ -232,7 +232,7 @@ TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
 }
 
 TEST(Partition, SubsetsRefusesLargeAssemblies) {
-  Assembly a;
+  ContactSet a;
   a.ambient = 3;
   for (int i = 0; i < 21; ++i) a.parts.push_back("P" + std::to_string(i));
   for (std::size_t i = 0; i + 1 < 21; ++i) testing::add_contact(a, i, i + 1, ints({0, 0, 0}), ints({0, 0, 1}));
@@ -242,7 +242,7 @@ TEST(Partition, SubsetsRefusesLargeAssemblies) {
 }
 
 TEST(Verify, ReportsViolationsAndZeroTwist) {
-  const Assembly a = testing::block_on_table();
+  const ContactSet a = testing::block_on_table();
   const MotionSpace t{3, MotionKind::translation};
   VerifyResult v = verify_separation(a, t, {0}, ints({0, 0, -1}));
   EXPECT_FALSE(v.valid);

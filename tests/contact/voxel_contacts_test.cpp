@@ -53,7 +53,7 @@ P3 as_p3(const Vector& v) {
 
 // (moving, fixed, point, normal) of a regular contact.
 using C = std::tuple<std::size_t, std::size_t, P3, P3>;
-std::vector<C> contacts_of(const Assembly& a) {
+std::vector<C> contacts_of(const ContactSet& a) {
   std::vector<C> out;
   for (const Contact& c : a.contacts) out.emplace_back(c.moving, c.fixed, as_p3(c.point), as_p3(c.normal));
   return out;
@@ -76,7 +76,7 @@ std::ostream& operator<<(std::ostream& out, const U& u) {
   }
   return out << " }";
 }
-std::vector<U> unions_of(const Assembly& a) {
+std::vector<U> unions_of(const ContactSet& a) {
   std::vector<U> out;
   for (const UnionContact& u : a.union_contacts) {
     U x{u.moving, u.fixed, {}};
@@ -94,7 +94,7 @@ const P3 kMinusX{-1, 0, 0}, kPlusX{1, 0, 0}, kMinusY{0, -1, 0}, kPlusY{0, 1, 0},
 
 TEST(VoxelContacts, FaceNeighboursGiveTheSquaresCorners) {
   // P1 in [0,1]^3, P2 in [1,2]x[0,1]^2: D = +x, P1 may move towards -x: n = (-1,0,0).
-  const Assembly a = voxel_assembly(make_grid(2, 1, 1, 2, {{0, 0, 0, 1}, {1, 0, 0, 2}}), ContactBound::outer);
+  const ContactSet a = voxel_assembly(make_grid(2, 1, 1, 2, {{0, 0, 0, 1}, {1, 0, 0, 2}}), ContactBound::outer);
   EXPECT_EQ(a.ambient, 3);
   EXPECT_EQ(a.parts, (std::vector<std::string>{"P1", "P2"}));
   EXPECT_EQ(contacts_of(a), (std::vector<C>{{0, 1, {1, 0, 0}, kMinusX},
@@ -104,7 +104,7 @@ TEST(VoxelContacts, FaceNeighboursGiveTheSquaresCorners) {
   EXPECT_TRUE(a.union_contacts.empty());
 
   // Swapped: P1 (moving) is on the +x side, so n = (1,0,0).
-  const Assembly b = voxel_assembly(make_grid(2, 1, 1, 2, {{0, 0, 0, 2}, {1, 0, 0, 1}}), ContactBound::inner);
+  const ContactSet b = voxel_assembly(make_grid(2, 1, 1, 2, {{0, 0, 0, 2}, {1, 0, 0, 1}}), ContactBound::inner);
   EXPECT_EQ(
       contacts_of(b),
       (std::vector<C>{
@@ -112,7 +112,7 @@ TEST(VoxelContacts, FaceNeighboursGiveTheSquaresCorners) {
   EXPECT_TRUE(b.union_contacts.empty());
 
   // Along z: P1 on top of P2, P1 may lift: n = (0,0,1); the plane z = 1, corners in (x, y).
-  const Assembly c = voxel_assembly(make_grid(1, 1, 2, 2, {{0, 0, 0, 2}, {0, 0, 1, 1}}), ContactBound::outer);
+  const ContactSet c = voxel_assembly(make_grid(1, 1, 2, 2, {{0, 0, 0, 2}, {0, 0, 1, 1}}), ContactBound::outer);
   EXPECT_EQ(
       contacts_of(c),
       (std::vector<C>{
@@ -154,7 +154,7 @@ TEST(VoxelContacts, EdgeOnly) {
   const VoxelGrid g = make_grid(2, 2, 1, 2, {{0, 0, 0, 1}, {1, 1, 0, 2}});
   const P3 p{1, 1, 0}, q{1, 1, 1};
   std::vector<std::string> notes;
-  const Assembly outer = voxel_assembly(g, ContactBound::outer, &notes);
+  const ContactSet outer = voxel_assembly(g, ContactBound::outer, &notes);
   EXPECT_TRUE(outer.contacts.empty());
   EXPECT_EQ(unions_of(outer),
             (std::vector<U>{{0, 1, {{{p, kMinusX}}, {{p, kMinusY}}}}, {0, 1, {{{q, kMinusX}}, {{q, kMinusY}}}}}));
@@ -219,11 +219,11 @@ TEST(VoxelContacts, EdgeNotImpliedByAFaceElsewhere) {
   // y in [0,1], z in [2,3]; the edge (1,1,0)-(1,1,1) is outside: kept.
   const VoxelGrid g = make_grid(2, 2, 3, 2, {{0, 0, 0, 1}, {0, 0, 2, 1}, {1, 0, 2, 2}, {1, 1, 0, 2}});
   const P3 p{1, 1, 0}, q{1, 1, 1};
-  const Assembly outer = voxel_assembly(g, ContactBound::outer);
+  const ContactSet outer = voxel_assembly(g, ContactBound::outer);
   EXPECT_EQ(outer.contacts.size(), 4u);
   EXPECT_EQ(unions_of(outer),
             (std::vector<U>{{0, 1, {{{p, kMinusX}}, {{p, kMinusY}}}}, {0, 1, {{{q, kMinusX}}, {{q, kMinusY}}}}}));
-  const Assembly inner = voxel_assembly(g, ContactBound::inner);
+  const ContactSet inner = voxel_assembly(g, ContactBound::inner);
   EXPECT_EQ(inner.contacts.size(), 4u);
   EXPECT_EQ(unions_of(inner), (std::vector<U>{{0, 1, {{{p, kMinusX}, {q, kMinusX}}, {{p, kMinusY}, {q, kMinusY}}}}}));
 }
@@ -288,7 +288,7 @@ TEST(VoxelContacts, NoContactsWithoutTouchingOrWithinAPart) {
                              ContactBound::outer)
                   .contacts.empty());
   // Two parts two cells apart, and a part id without cells.
-  const Assembly a = voxel_assembly(make_grid(3, 3, 3, 3, {{0, 0, 0, 1}, {2, 2, 2, 2}, {2, 0, 0, 2}, {0, 2, 1, 1}}),
+  const ContactSet a = voxel_assembly(make_grid(3, 3, 3, 3, {{0, 0, 0, 1}, {2, 2, 2, 2}, {2, 0, 0, 2}, {0, 2, 1, 1}}),
                                     ContactBound::inner);
   EXPECT_EQ(a.parts.size(), 3u);
   EXPECT_TRUE(a.contacts.empty());
@@ -356,7 +356,7 @@ bool translation_allowed_by_cubes(const std::vector<CubePair>& pairs, std::size_
 }
 
 // The emitted constraints of pair (a, b) evaluated at twist X (3 or 6 components).
-bool allowed_by_assembly(const Assembly& asm_, const MotionSpace& space, std::size_t a, std::size_t b,
+bool allowed_by_assembly(const ContactSet& asm_, const MotionSpace& space, std::size_t a, std::size_t b,
                          const Vector& twist) {
   for (const Contact& c : asm_.contacts)
     if (c.moving == a && c.fixed == b && dot(contact_row(space, c.point, c.normal), twist).sign() < 0) return false;
@@ -382,7 +382,7 @@ TEST(VoxelContactsBruteForce, TranslationsMatchTheCubePairRuleExactly) {
     const VoxelGrid g = random_grid(rng, 3, parts);
     const std::vector<CubePair> pairs = cube_pairs(g);
     for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-      const Assembly asm_ = voxel_assembly(g, bound);
+      const ContactSet asm_ = voxel_assembly(g, bound);
       unions_seen += asm_.union_contacts.size();
       for (const Contact& c : asm_.contacts) ASSERT_LT(c.moving, c.fixed);
       for (const UnionContact& u : asm_.union_contacts) ASSERT_LT(u.moving, u.fixed);
@@ -497,7 +497,7 @@ TEST(VoxelContactsBruteForce, RigidBoundsMatchTheirDefinitionsExactly) {
     const VoxelGrid g = random_grid(rng, 3, parts);
     const std::vector<CubePair> pairs = cube_pairs(g);
     for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-      const Assembly asm_ = voxel_assembly(g, bound);
+      const ContactSet asm_ = voxel_assembly(g, bound);
       for (int sample = 0; sample < 100; ++sample) {
         Vector twist(6);
         for (Rational& t : twist) t = Rational(component(rng));
@@ -523,8 +523,8 @@ TEST(VoxelContactsBruteForce, RigidInnerImpliesExactImpliesOuter) {
     const std::size_t parts = 2 + static_cast<std::size_t>(trial % 3);
     const VoxelGrid g = random_grid(rng, 3, parts);
     const std::vector<CubePair> pairs = cube_pairs(g);
-    const Assembly outer = voxel_assembly(g, ContactBound::outer);
-    const Assembly inner = voxel_assembly(g, ContactBound::inner);
+    const ContactSet outer = voxel_assembly(g, ContactBound::outer);
+    const ContactSet inner = voxel_assembly(g, ContactBound::inner);
     for (int sample = 0; sample < 150; ++sample) {
       Vector twist(6);
       for (Rational& t : twist) t = Rational(component(rng));
@@ -553,8 +553,8 @@ TEST(VoxelContactsBruteForce, DeterministicOutput) {
   for (int trial = 0; trial < 20; ++trial) {
     const VoxelGrid g = random_grid(rng, 4, 4);
     for (const ContactBound bound : {ContactBound::outer, ContactBound::inner}) {
-      const Assembly x = voxel_assembly(g, bound);
-      const Assembly y = voxel_assembly(g, bound);
+      const ContactSet x = voxel_assembly(g, bound);
+      const ContactSet y = voxel_assembly(g, bound);
       EXPECT_EQ(contacts_of(x), contacts_of(y));
       EXPECT_EQ(unions_of(x), unions_of(y));
       // Unions sorted by (moving, fixed) and never identical.

@@ -77,7 +77,7 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
   }
   // As in the paper, one tetrahedron alone can be taken out; by the
   // symmetry any of them, and each only with a rotation.
-  const Assembly assembly = open_assembly(example("six_tetrahedra/assembly.json")).analyse(ContactBound::outer).assembly;
+  const ContactSet assembly = open_assembly(example("six_tetrahedra/assembly.json")).analyse(ContactBound::outer).assembly;
   for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
     SCOPED_TRACE(assembly.parts[p]);
     EXPECT_TRUE(testing::single_part_moves(assembly, p, MotionKind::rigid));

@@ -18,13 +18,13 @@ inline Vector ints(std::initializer_list<long> values) {
   return v;
 }
 
-inline void add_contact(Assembly& a, std::size_t moving, std::size_t fixed, Vector point, Vector normal) {
+inline void add_contact(ContactSet& a, std::size_t moving, std::size_t fixed, Vector point, Vector normal) {
   a.contacts.push_back(Contact{moving, fixed, std::move(point), std::move(normal)});
 }
 
 // Unit cube A (part 0) resting on table B (part 1).
-inline Assembly block_on_table() {
-  Assembly a;
+inline ContactSet block_on_table() {
+  ContactSet a;
   a.ambient = 3;
   a.parts = {"block", "table"};
   for (auto [x, y] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) add_contact(a, 0, 1, ints({x, y, 0}), ints({0, 0, 1}));
@@ -32,8 +32,8 @@ inline Assembly block_on_table() {
 }
 
 // Square peg [-1,1]^2 x [0,3] in a closed-bottom hole of block H: it can only rise.
-inline Assembly peg_in_hole() {
-  Assembly a;
+inline ContactSet peg_in_hole() {
+  ContactSet a;
   a.ambient = 3;
   a.parts = {"peg", "holed_block"};
   for (long z : {0, 2}) {
@@ -49,8 +49,8 @@ inline Assembly peg_in_hole() {
 }
 
 // Drawer [0,2]x[0,3]x[0,1] in a cabinet open towards +y: it slides out along +y only.
-inline Assembly drawer() {
-  Assembly a;
+inline ContactSet drawer() {
+  ContactSet a;
   a.ambient = 3;
   a.parts = {"drawer", "cabinet"};
   for (long y : {0, 3}) {
@@ -70,8 +70,8 @@ inline Assembly drawer() {
 
 // Planar: square A in a frame made of B1 and B2 pinned together. Every
 // translation is blocked; the rotation about the origin is free.
-inline Assembly rotation_only_planar() {
-  Assembly a;
+inline ContactSet rotation_only_planar() {
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B1", "B2"};
   // 2x the half-unit points so that coordinates stay integers: square [-2,2]^2.
@@ -106,9 +106,9 @@ struct RandomAssemblyOptions {
 };
 
 // Parts in a chain (connected contact graph) plus random extra pairs; integer data.
-inline Assembly random_assembly(std::mt19937& rng, const RandomAssemblyOptions& options) {
+inline ContactSet random_assembly(std::mt19937& rng, const RandomAssemblyOptions& options) {
   std::uniform_int_distribution<long> coord(-3, 3), small(-options.normal_range, options.normal_range), coin(0, 1);
-  Assembly a;
+  ContactSet a;
   a.ambient = options.ambient;
   const std::size_t n = options.min_parts + rng() % (options.max_parts - options.min_parts + 1);
   for (std::size_t i = 0; i < n; ++i) a.parts.push_back("P" + std::to_string(i));

@@ -11,7 +11,7 @@
 namespace interlock::testing {
 
 // The regular rows of an assembly as comparable text (normals primitive).
-inline std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> rows_of(const Assembly& assembly) {
+inline std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> rows_of(const ContactSet& assembly) {
   std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> rows;
   for (const Contact& c : assembly.contacts) {
     Vector n = c.normal;
@@ -25,7 +25,7 @@ inline std::set<std::tuple<std::size_t, std::size_t, std::vector<std::string>>> 
 }
 
 // Can part p alone move away from all the others (glued together)?
-inline bool single_part_moves(const Assembly& assembly, std::size_t p, MotionKind motion) {
+inline bool single_part_moves(const ContactSet& assembly, std::size_t p, MotionKind motion) {
   PartitionOptions options;
   options.motion = motion;
   std::vector<std::size_t> rest;

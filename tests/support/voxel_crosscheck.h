@@ -31,7 +31,7 @@ inline void expect_mesh_matches_voxel(const std::vector<PartMesh>& meshes, const
     PolyhedralContactOptions options;
     options.bound = bound;
     const ContactAnalysis mesh = polyhedral_contacts(meshes, options);
-    const Assembly voxel = voxel_assembly(grid, bound);
+    const ContactSet voxel = voxel_assembly(grid, bound);
     ASSERT_EQ(rows_of(mesh.assembly), rows_of(voxel)) << trace;
     tally.unions += mesh.assembly.union_contacts.size();
     for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {

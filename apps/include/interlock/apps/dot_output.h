@@ -13,7 +13,7 @@ namespace interlock {
 
 // `groups` glue parts into bodies as in PartitionOptions; `moving` lists the
 // parts to highlight (may be empty).
-std::string blocking_graph_dot(const Assembly& assembly, const MotionSpace& space,
+std::string blocking_graph_dot(const ContactSet& assembly, const MotionSpace& space,
                                const std::vector<std::vector<std::size_t>>& groups, const Vector& twist,
                                const std::vector<std::size_t>& moving);
 

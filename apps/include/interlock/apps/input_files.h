@@ -15,8 +15,8 @@
 namespace interlock {
 
 // "interlock-contacts/1". `source` names the input in error messages.
-Assembly parse_contacts(const std::string& text, const std::string& source);
-Assembly read_contacts_file(const std::string& path);
+ContactSet parse_contacts(const std::string& text, const std::string& source);
+ContactSet read_contacts_file(const std::string& path);
 
 struct PolytopesFile {
   CoveredCellsProblem problem;

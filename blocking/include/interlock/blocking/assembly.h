@@ -34,7 +34,7 @@ struct UnionContact {
   std::vector<std::vector<PointPlane>> alternatives;  // nonempty, each nonempty
 };
 
-struct Assembly {
+struct ContactSet {
   int ambient = 3;  // 2 = planar, 3 = spatial
   std::vector<std::string> parts;
   std::vector<Contact> contacts;

@@ -52,7 +52,7 @@ struct ChartView {
 // covering set the search meets (without the decision's pruning, so also the
 // strongly connected ones). Throws std::invalid_argument unless D = 3 and
 // chart < 3, for fewer than two bodies, and as pair_cones does.
-ChartView chart_view(const Assembly& assembly, const PartitionOptions& options, std::size_t chart);
+ChartView chart_view(const ContactSet& assembly, const PartitionOptions& options, std::size_t chart);
 
 // The first chart holding the direction of `twist` or of its opposite
 // (which has the same blocking graph reversed): the first k of largest

@@ -45,7 +45,7 @@ Matrix shared_rows(const PairCone& cone);
 
 // Throws std::invalid_argument if a pair's unions expand to more than
 // kMaxPiecesPerPair convex pieces.
-std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies);
+std::vector<PairCone> pair_cones(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies);
 
 inline constexpr std::size_t kMaxPiecesPerPair = 4096;
 

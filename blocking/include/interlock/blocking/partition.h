@@ -90,7 +90,7 @@ struct PartitionResult {
 // `subsets` with more than kMaxSubsetBodies bodies. Every reported
 // separation is checked with verify_separation; a failure throws
 // std::logic_error (an internal error, which the tests show cannot happen).
-PartitionResult partition(const Assembly& assembly, const PartitionOptions& options);
+PartitionResult partition(const ContactSet& assembly, const PartitionOptions& options);
 
 // Work in LP equivalents, what lp_budget limits: LPs plus one per
 // kChecksPerLp point-in-polytope tests (covered_cells.h).

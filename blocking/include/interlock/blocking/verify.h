@@ -19,7 +19,7 @@ struct VerifyResult {
 };
 
 // `subset` holds part indices; `twist` has space.dimension() components.
-VerifyResult verify_separation(const Assembly& assembly, const MotionSpace& space,
+VerifyResult verify_separation(const ContactSet& assembly, const MotionSpace& space,
                                const std::vector<std::size_t>& subset, const Vector& twist);
 
 }  // namespace interlock

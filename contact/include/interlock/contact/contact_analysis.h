@@ -61,7 +61,7 @@ struct PairSummary {
 };
 
 struct ContactAnalysis {
-  Assembly assembly;
+  ContactSet assembly;
   std::vector<UnionContactNote> union_notes;  // parallel to assembly.union_contacts
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
@@ -73,6 +73,6 @@ struct ContactAnalysis {
 
 // contacts, union_contacts and planes of every pair with constraints (the
 // kind counts are left zero), in the order of first appearance.
-std::vector<PairSummary> pair_summaries(const Assembly& assembly);
+std::vector<PairSummary> pair_summaries(const ContactSet& assembly);
 
 }  // namespace interlock

@@ -129,7 +129,7 @@ struct VoxelContactStats {
 };
 
 struct VoxelContacts {
-  Assembly assembly;                         // ambient 3, parts = grid.ids
+  ContactSet assembly;                         // ambient 3, parts = grid.ids
   std::vector<UnionContactInfo> union_info;  // parallel to assembly.union_contacts
   VoxelContactStats stats;
 };
@@ -141,7 +141,7 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound);
 // The assembly alone; if `notes` is given it receives one line per union
 // contact (notes[i] describes assembly.union_contacts[i], see
 // UnionContactInfo::description).
-Assembly voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes = nullptr);
+ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes = nullptr);
 
 // The same as a ContactAnalysis (for `interlock solve` and `contacts`).
 ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound);
