@@ -29,7 +29,11 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 
+include(GNUInstallDirs)
+include(cmake/interlock_module.cmake)
+
 add_subdirectory(kernel)
+add_subdirectory(model)
 add_subdirectory(lp)
 add_subdirectory(arrangement)
 add_subdirectory(blocking)

@@ -1,15 +1,15 @@
-add_library(interlock_lp
-  src/halfspace.cpp
-  src/lexmin.cpp
-  src/lexmin_start.cpp
-  src/certificate.cpp
-  src/row_filter.cpp
-  src/float_lexmin.cpp
-  src/machine_integers.cpp
-  src/basis_solution.cpp
-  src/certify_claim.cpp
-  src/filtered_lexmin.cpp
-  src/cgal_lp.cpp)
-add_library(interlock::lp ALIAS interlock_lp)
-target_include_directories(interlock_lp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(interlock_lp PUBLIC interlock::kernel PRIVATE interlock::kernel_gmp CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+interlock_module(lp
+  SOURCES
+    src/halfspace.cpp
+    src/lexmin.cpp
+    src/lexmin_start.cpp
+    src/certificate.cpp
+    src/row_filter.cpp
+    src/float_lexmin.cpp
+    src/machine_integers.cpp
+    src/basis_solution.cpp
+    src/certify_claim.cpp
+    src/filtered_lexmin.cpp
+    src/cgal_lp.cpp
+  PUBLIC interlock::kernel
+  PRIVATE interlock::kernel_gmp CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})

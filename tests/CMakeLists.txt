@@ -13,7 +13,7 @@ interlock_module_test(kernel interlock::kernel interlock::kernel_gmp)
 interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
-interlock_module_test(contact interlock::contact)
+interlock_module_test(contact interlock::contact interlock::blocking)
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.

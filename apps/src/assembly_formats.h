@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "json_document.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 #include "interlock/kernel/rational.h"
 
 namespace interlock {

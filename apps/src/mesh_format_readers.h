@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 #include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
 #include "text_words.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "boundary_intersection.h"
-#include "interlock/contact/contact_analysis.h"
+#include "interlock/model/contact_analysis.h"
 #include "solid.h"
 
 namespace interlock {

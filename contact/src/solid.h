@@ -17,7 +17,7 @@
 
 #include "broad_phase.h"
 #include "exact3.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 #include "plane_view.h"
 
 namespace interlock {

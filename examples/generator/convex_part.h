@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 
 namespace interlock::examples {
 

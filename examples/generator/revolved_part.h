@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 
 namespace interlock::examples {
 

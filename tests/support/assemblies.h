@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock::testing {
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <utility>
 
-#include "interlock/contact/contact_analysis.h"
+#include "interlock/model/contact_analysis.h"
 
 namespace interlock::test {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/contact/mesh.h"
-#include "interlock/contact/voxel_grid.h"
+#include "interlock/model/mesh.h"
+#include "interlock/model/voxel_grid.h"
 
 namespace interlock::test {
 

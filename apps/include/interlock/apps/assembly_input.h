@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/contact/contact_analysis.h"
+#include "interlock/model/contact_analysis.h"
 
 namespace interlock {
 

@@ -89,7 +89,7 @@
 #include <string>
 
 #include "interlock/apps/input_error.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 
 namespace interlock {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
 
 namespace interlock {

@@ -10,7 +10,7 @@
 
 #include "interlock/apps/input_error.h"
 #include "interlock/arrangement/covered_cells.h"
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

@@ -93,7 +93,7 @@
 #include <vector>
 
 #include "interlock/apps/input_error.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 
 namespace interlock {
 

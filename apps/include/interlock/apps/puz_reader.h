@@ -32,7 +32,7 @@
 #include <string>
 
 #include "interlock/apps/input_error.h"
-#include "interlock/contact/voxel_grid.h"
+#include "interlock/model/voxel_grid.h"
 
 namespace interlock {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "interlock/blocking/partition.h"
-#include "interlock/contact/contact_analysis.h"
+#include "interlock/model/contact_analysis.h"
 
 namespace interlock {
 

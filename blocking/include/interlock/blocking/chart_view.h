@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/kernel/motion.h"
 

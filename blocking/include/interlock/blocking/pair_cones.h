@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
 
 namespace interlock {

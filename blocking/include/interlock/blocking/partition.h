@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "interlock/arrangement/covered_cells.h"
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
 
 namespace interlock {

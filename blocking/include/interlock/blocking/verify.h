@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
 
 namespace interlock {

@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "interlock/contact/contact_analysis.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/contact_analysis.h"
+#include "interlock/model/mesh.h"
 #include "interlock/contact/polyhedral_contacts.h"
 
 namespace interlock {

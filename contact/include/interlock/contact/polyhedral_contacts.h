@@ -29,8 +29,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "interlock/contact/contact_analysis.h"
-#include "interlock/contact/mesh.h"
+#include "interlock/model/contact_analysis.h"
+#include "interlock/model/mesh.h"
 
 namespace interlock {
 

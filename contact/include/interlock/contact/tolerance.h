@@ -74,7 +74,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/contact/mesh.h"
+#include "interlock/model/mesh.h"
 #include "interlock/kernel/rational.h"
 
 namespace interlock {

@@ -84,9 +84,9 @@
 #include <string>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
-#include "interlock/contact/contact_analysis.h"
-#include "interlock/contact/voxel_grid.h"
+#include "interlock/model/contact_set.h"
+#include "interlock/model/contact_analysis.h"
+#include "interlock/model/voxel_grid.h"
 
 namespace interlock {
 

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "interlock/blocking/assembly.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

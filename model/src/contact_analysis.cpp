@@ -1,4 +1,4 @@
-#include "interlock/contact/contact_analysis.h"
+#include "interlock/model/contact_analysis.h"
 
 #include <map>
 #include <set>
