@@ -38,6 +38,7 @@ add_subdirectory(lp)
 add_subdirectory(arrangement)
 add_subdirectory(blocking)
 add_subdirectory(contact)
+add_subdirectory(io)
 add_subdirectory(apps)
 add_subdirectory(examples)
 

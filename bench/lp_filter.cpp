@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "charts.h"
-#include "interlock/apps/assembly_input.h"
-#include "interlock/apps/input_files.h"
+#include "interlock/io/assembly_input.h"
+#include "interlock/io/input_files.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
 #include "interlock/lp/row_filter.h"

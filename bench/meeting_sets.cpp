@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "charts.h"
-#include "interlock/apps/assembly_input.h"
+#include "interlock/io/assembly_input.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
 #include "interlock/lp/filtered_lexmin.h"

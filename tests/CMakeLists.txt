@@ -14,6 +14,9 @@ interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
 interlock_module_test(contact interlock::contact interlock::blocking)
+interlock_module_test(io interlock::io nlohmann_json::nlohmann_json)
+target_compile_definitions(io_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                            INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.

@@ -11,10 +11,10 @@
 #include <iostream>
 #include <optional>
 
-#include "interlock/apps/assembly_input.h"
+#include "interlock/io/assembly_input.h"
 #include "interlock/apps/chart_svg.h"
 #include "interlock/apps/dot_output.h"
-#include "interlock/apps/input_files.h"
+#include "interlock/io/input_files.h"
 #include "interlock/apps/report.h"
 #include "interlock/contact/tolerance.h"
 #include "interlock/apps/solve.h"

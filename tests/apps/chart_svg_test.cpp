@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/input_files.h"
+#include "interlock/io/input_files.h"
 #include "support/cli.h"
 
 namespace interlock {

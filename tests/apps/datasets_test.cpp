@@ -4,7 +4,7 @@
 
 #include <numeric>
 
-#include "interlock/apps/puz_reader.h"
+#include "interlock/io/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"

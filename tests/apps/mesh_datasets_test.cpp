@@ -5,8 +5,8 @@
 
 #include <algorithm>
 
-#include "interlock/apps/assembly_input.h"
-#include "interlock/apps/puz_reader.h"
+#include "interlock/io/assembly_input.h"
+#include "interlock/io/puz_reader.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "interlock/apps/input_files.h"
+#include "interlock/io/input_files.h"
 #include "support/assemblies.h"
 
 namespace interlock {

@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "interlock/apps/assembly_input.h"
+#include "interlock/io/assembly_input.h"
 #include "interlock/apps/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"

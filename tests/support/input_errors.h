@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 
 namespace interlock::testing {
 

@@ -12,7 +12,7 @@ namespace interlock {
 //   cells[x + nx * (y + ny * z)]      (x fastest, then y, then z)
 // with 0 = empty and k > 0 = the part named ids[k - 1].
 //
-// `ids` are the names of the parts. The .puz reader (apps/puz_reader.h) fills
+// `ids` are the names of the parts. The .puz reader (io/puz_reader.h) fills
 // them with the distinct nonzero part numbers of the file as written ("007"
 // stays "007"; one number written two ways is an error), sorted numerically,
 // so part index k - 1 is the k-th smallest number and the order does not

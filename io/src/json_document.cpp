@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 #include "interlock/kernel/parse_number.h"
 
 namespace interlock {

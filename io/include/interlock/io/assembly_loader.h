@@ -88,7 +88,7 @@
 
 #include <string>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 #include "interlock/model/mesh.h"
 
 namespace interlock {

@@ -1,7 +1,7 @@
 // The mesh readers (OFF, OBJ, STL, PLY): exact values, the structure of the
 // parts, one precise InputError per kind of problem, mutation fuzzing, and the
 // mesh files of the data sets, if any are copied into tests/data.
-#include "interlock/apps/mesh_readers.h"
+#include "interlock/io/mesh_readers.h"
 
 #include <gtest/gtest.h>
 

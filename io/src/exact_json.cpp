@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 
 namespace interlock {
 namespace {

@@ -1,11 +1,11 @@
-#include "interlock/apps/assembly_input.h"
+#include "interlock/io/assembly_input.h"
 
 #include <filesystem>
 #include <memory>
 
-#include "interlock/apps/assembly_loader.h"
-#include "interlock/apps/input_error.h"
-#include "interlock/apps/puz_reader.h"
+#include "interlock/io/assembly_loader.h"
+#include "interlock/io/input_error.h"
+#include "interlock/io/puz_reader.h"
 #include "interlock/contact/planar_contacts.h"
 #include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/contact/tolerance.h"

@@ -1,4 +1,4 @@
-#include "interlock/apps/puz_reader.h"
+#include "interlock/io/puz_reader.h"
 #include "text_words.h"
 
 #include <algorithm>

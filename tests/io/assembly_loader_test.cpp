@@ -1,6 +1,6 @@
 // load_assembly and parse_assembly_json: every input kind, exact values, one
 // precise InputError per problem, and mutation fuzzing of the JSON formats.
-#include "interlock/apps/assembly_loader.h"
+#include "interlock/io/assembly_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/mesh_readers.h"
+#include "interlock/io/mesh_readers.h"
 #include "support/input_errors.h"
 
 namespace interlock {
 namespace {
 
 const std::string kSource = "in.json";
-const std::string kData = std::string(INTERLOCK_SOURCE_DIR) + "/tests/apps/data/assemblies";
+const std::string kData = std::string(INTERLOCK_SOURCE_DIR) + "/tests/io/data/assemblies";
 
 std::string data_path(const std::string& name) { return kData + "/" + name; }
 

@@ -1,4 +1,4 @@
-#include "interlock/apps/input_files.h"
+#include "interlock/io/input_files.h"
 
 #include <cstddef>
 #include <initializer_list>

@@ -1,7 +1,7 @@
 // The .puz reader: layout, ids, one precise InputError per problem, mutation
 // fuzzing, and the real data sets (DESIA, TopoLite) through the contact
 // analysis.
-#include "interlock/apps/puz_reader.h"
+#include "interlock/io/puz_reader.h"
 
 #include <gtest/gtest.h>
 

@@ -31,7 +31,7 @@
 #include <cstddef>
 #include <string>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 #include "interlock/model/voxel_grid.h"
 
 namespace interlock {

@@ -1,4 +1,4 @@
-// Internals of the mesh readers (interlock/apps/mesh_readers.h): one parse
+// Internals of the mesh readers (interlock/io/mesh_readers.h): one parse
 // function per format, and the pieces they share (mesh_readers.cpp).
 #pragma once
 

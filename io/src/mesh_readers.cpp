@@ -1,4 +1,4 @@
-#include "interlock/apps/mesh_readers.h"
+#include "interlock/io/mesh_readers.h"
 
 #include <algorithm>
 #include <cctype>

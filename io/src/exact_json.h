@@ -21,7 +21,7 @@
 // later recursive code). Every problem is an InputError; syntax errors read
 //   "SOURCE: invalid JSON at line L, column C: <what nlohmann says>"
 // with the same location and explanation nlohmann gives for the unmasked
-// text (tests/apps/fuzz_readers_test.cpp checks this).
+// text (tests/io/fuzz_readers_test.cpp checks this).
 #pragma once
 
 #include <cstddef>

@@ -1,12 +1,12 @@
 // The JSON readers: exact numbers, and one precise InputError per problem.
-#include "interlock/apps/input_files.h"
+#include "interlock/io/input_files.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "../../apps/src/exact_json.h"
+#include "../../io/src/exact_json.h"
 #include "support/input_errors.h"
 
 namespace interlock {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "assembly_formats.h"
-#include "interlock/apps/input_error.h"
-#include "interlock/apps/mesh_readers.h"
+#include "interlock/io/input_error.h"
+#include "interlock/io/mesh_readers.h"
 #include "interlock/kernel/linear_algebra.h"
 
 namespace interlock {

@@ -1,6 +1,6 @@
 // load_assembly: which reader a path goes to, the directory and single-file
 // mesh inputs, and the JSON checks that the JSON readers share.
-#include "interlock/apps/assembly_loader.h"
+#include "interlock/io/assembly_loader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "assembly_formats.h"
-#include "interlock/apps/mesh_readers.h"
+#include "interlock/io/mesh_readers.h"
 #include "interlock/kernel/parse_number.h"
 
 namespace interlock {

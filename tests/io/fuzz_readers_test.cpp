@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "../../apps/src/exact_json.h"
-#include "interlock/apps/input_files.h"
+#include "../../io/src/exact_json.h"
+#include "interlock/io/input_files.h"
 #include "interlock/kernel/parse_number.h"
 
 namespace interlock {

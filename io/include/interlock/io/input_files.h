@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/model/contact_set.h"
 

@@ -92,7 +92,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/input_error.h"
+#include "interlock/io/input_error.h"
 #include "interlock/model/mesh.h"
 
 namespace interlock {
