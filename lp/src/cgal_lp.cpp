@@ -8,10 +8,11 @@
 //
 //     (D)  min b.y  s.t.  A^T y = -c,  y >= 0      (m variables, d equalities).
 //
-// /work/shared/notes/lp.md measured the dual 20-40x faster than the primal for
-// m >= 500 (CGAL's simplex cost grows with the number of constraints, and the
-// dual has only d of them). Every answer is read back from CGAL's certificates
-// of (D) and verified exactly against the original rows before it is returned:
+// The dual was measured 20-40x faster than the primal for m >= 500
+// (docs/method.md §5): CGAL's simplex cost grows with the number of
+// constraints, and the dual has only d of them. Every answer is read back
+// from CGAL's certificates of (D) and verified exactly against the original
+// rows before it is returned:
 //
 //   * (D) optimal: CGAL's optimality certificate lambda (one number per
 //     equality row) satisfies b_i + a_i.lambda >= 0, so x = -lambda is primal
