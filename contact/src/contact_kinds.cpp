@@ -98,26 +98,30 @@ struct Segment {
   SegmentKind kind = SegmentKind::other;
 };
 
-}  // namespace
+// The contact set's segments between its points, with the planes of the
+// face-face areas beside them.
+struct ContactGraph {
+  std::vector<Segment> segments;
+  std::vector<std::vector<std::size_t>> incident;  // segments at each point
+  std::set<std::pair<Vec3, Rational>, PlaneLess> area_planes;
+};
 
-ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryIntersection& set,
+ContactGraph contact_graph(const Solid& a, const Solid& b, const BoundaryIntersection& set,
                            const std::vector<std::vector<std::size_t>>& faces_a,
-                           const std::vector<std::vector<std::size_t>>& faces_b) {
+                           const std::vector<std::vector<std::size_t>>& faces_b, ContactKinds& out) {
   const std::size_t point_count = set.points.size();
   const auto point_index = [&](const Vec3& p) {
     return static_cast<std::size_t>(std::lower_bound(set.points.begin(), set.points.end(), p, Vec3Less{}) -
                                     set.points.begin());
   };
-  ContactKinds out;
   // Segment ends are always among the points (boundary_intersection.h); a
   // segment without them could not be placed in a region.
   const auto is_point = [&](const Vec3& p) {
     const std::size_t i = point_index(p);
     return i < point_count && !lex_less(p, set.points[i]);
   };
-  std::vector<Segment> segments;
-  std::vector<std::vector<std::size_t>> incident(point_count);  // segments at each point
-  std::set<std::pair<Vec3, Rational>, PlaneLess> area_planes;
+  ContactGraph graph;
+  graph.incident.resize(point_count);
   for (std::size_t k = 0; k < set.segments.size(); ++k) {
     const std::array<Vec3, 2>& s = set.segments[k];
     if (!is_point(s[0]) || !is_point(s[1])) {
@@ -129,59 +133,79 @@ ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryInterse
     const Vec3 middle = Rational(1, 2) * (s[0] + s[1]);
     if (const std::optional<std::size_t> f = area_beside(a, b, middle, segment.direction, faces_a[q], faces_b[q])) {
       segment.area = true;
-      area_planes.insert({a.faces[*f].normal, a.faces[*f].offset});
+      graph.area_planes.insert({a.faces[*f].normal, a.faces[*f].offset});
     }
     segment.kind = segment_kind(feature_at(a, faces_a[q]), feature_at(b, faces_b[q]));
-    for (std::size_t end : segment.ends) incident[end].push_back(segments.size());
-    segments.push_back(segment);
+    for (std::size_t end : segment.ends) graph.incident[end].push_back(graph.segments.size());
+    graph.segments.push_back(segment);
   }
+  return graph;
+}
 
-  // Regions: the points, joined by the segments and by the convex pieces of
-  // the areas, which also join an area's outer boundary to its holes'.
+// Joins the points of each convex piece of the area on `plane` in
+// `regions`, and the pieces that meet (an area's outer boundary to its
+// holes'); returns one point of each piece.
+std::vector<std::size_t> join_area(const Solid& a, const Solid& b, const BoundaryIntersection& set,
+                                   const std::pair<Vec3, Rational>& plane, DisjointSets& regions) {
+  const auto& [normal, offset] = plane;
+  const std::vector<AreaPiece> pieces = contact_area_pieces(a, b, normal, offset);
+  std::vector<std::size_t> in_plane;
+  for (std::size_t p = 0; p < set.points.size(); ++p)
+    if (dot(normal, set.points[p]) == offset) in_plane.push_back(p);
+  // Each piece as the first of the points it contains (the area's
+  // boundary is among the points, so every piece contains some).
+  std::vector<std::optional<std::size_t>> representative(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t p : in_plane)
+      if (piece_contains(pieces[i], set.points[p])) {
+        if (representative[i]) regions.unite(*representative[i], p);
+        representative[i] = p;
+      }
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t j = i + 1; j < pieces.size(); ++j)
+      if (representative[i] && representative[j] && regions.find(*representative[i]) != regions.find(*representative[j]) &&
+          pieces_meet(pieces[i], pieces[j]))
+        regions.unite(*representative[i], *representative[j]);
+  std::vector<std::size_t> out;
+  for (const std::optional<std::size_t>& r : representative)
+    if (r) out.push_back(*r);
+  return out;
+}
+
+// Regions: the points, joined by the segments and by the convex pieces of
+// the areas; those with an area are face-face polygons.
+void count_regions(const Solid& a, const Solid& b, const BoundaryIntersection& set, const ContactGraph& graph,
+                   ContactKinds& out) {
+  const std::size_t point_count = set.points.size();
   DisjointSets regions(point_count);
-  for (const Segment& segment : segments) regions.unite(segment.ends[0], segment.ends[1]);
+  for (const Segment& segment : graph.segments) regions.unite(segment.ends[0], segment.ends[1]);
   std::set<std::size_t> area_roots;
-  for (const auto& [normal, offset] : area_planes) {
-    const std::vector<AreaPiece> pieces = contact_area_pieces(a, b, normal, offset);
-    std::vector<std::size_t> in_plane;
-    for (std::size_t p = 0; p < point_count; ++p)
-      if (dot(normal, set.points[p]) == offset) in_plane.push_back(p);
-    // Each piece as the first of the points it contains (the area's
-    // boundary is among the points, so every piece contains some).
-    std::vector<std::optional<std::size_t>> representative(pieces.size());
-    for (std::size_t i = 0; i < pieces.size(); ++i)
-      for (std::size_t p : in_plane)
-        if (piece_contains(pieces[i], set.points[p])) {
-          if (representative[i]) regions.unite(*representative[i], p);
-          representative[i] = p;
-        }
-    for (std::size_t i = 0; i < pieces.size(); ++i)
-      for (std::size_t j = i + 1; j < pieces.size(); ++j)
-        if (representative[i] && representative[j] && regions.find(*representative[i]) != regions.find(*representative[j]) &&
-            pieces_meet(pieces[i], pieces[j]))
-          regions.unite(*representative[i], *representative[j]);
-    for (const std::optional<std::size_t>& r : representative)
-      if (r) area_roots.insert(*r);
-  }
+  for (const auto& plane : graph.area_planes)
+    for (std::size_t r : join_area(a, b, set, plane, regions)) area_roots.insert(r);
   std::set<std::size_t> roots, polygon_roots;
   for (std::size_t p = 0; p < point_count; ++p) roots.insert(regions.find(p));
   for (std::size_t r : area_roots) polygon_roots.insert(regions.find(r));
   out.regions = roots.size();
   out.face_face_polygons = polygon_roots.size();
+}
 
-  // A polygon's corners: where its boundary (the segments beside the area)
-  // turns. Runs: other segments of one kind meeting in a straight line are
-  // one contact, also when they hang on a polygon.
+// A polygon's corners: where its boundary (the segments beside the area)
+// turns. Runs: other segments of one kind meeting in a straight line are
+// one contact, also when they hang on a polygon. Isolated points by kind.
+void count_corners_runs_and_points(const Solid& a, const Solid& b, const ContactGraph& graph,
+                                   const std::vector<std::vector<std::size_t>>& faces_a,
+                                   const std::vector<std::vector<std::size_t>>& faces_b, ContactKinds& out) {
+  const std::vector<Segment>& segments = graph.segments;
   DisjointSets runs(segments.size());
-  for (std::size_t p = 0; p < point_count; ++p) {
+  for (std::size_t p = 0; p < graph.incident.size(); ++p) {
     std::vector<std::size_t> boundary, others;
-    for (std::size_t k : incident[p]) (segments[k].area ? boundary : others).push_back(k);
+    for (std::size_t k : graph.incident[p]) (segments[k].area ? boundary : others).push_back(k);
     if (!boundary.empty()) {
       const bool straight_through =
           boundary.size() == 2 && is_zero(cross(segments[boundary[0]].direction, segments[boundary[1]].direction));
       if (!straight_through) ++out.face_face_vertices;
     }
-    if (incident[p].empty()) count_isolated_point(feature_at(a, faces_a[p]), feature_at(b, faces_b[p]), out);
+    if (graph.incident[p].empty()) count_isolated_point(feature_at(a, faces_a[p]), feature_at(b, faces_b[p]), out);
     for (std::size_t i = 0; i < others.size(); ++i)
       for (std::size_t j = i + 1; j < others.size(); ++j)
         if (segments[others[i]].kind == segments[others[j]].kind &&
@@ -202,6 +226,17 @@ ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryInterse
         break;
     }
   }
+}
+
+}  // namespace
+
+ContactKinds contact_kinds(const Solid& a, const Solid& b, const BoundaryIntersection& set,
+                           const std::vector<std::vector<std::size_t>>& faces_a,
+                           const std::vector<std::vector<std::size_t>>& faces_b) {
+  ContactKinds out;
+  const ContactGraph graph = contact_graph(a, b, set, faces_a, faces_b, out);
+  count_regions(a, b, set, graph, out);
+  count_corners_runs_and_points(a, b, graph, faces_a, faces_b, out);
   return out;
 }
 
