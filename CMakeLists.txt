@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(interlock VERSION 0.1.0 LANGUAGES CXX)
+project(interlock VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,8 +39,21 @@ add_subdirectory(arrangement)
 add_subdirectory(blocking)
 add_subdirectory(contact)
 add_subdirectory(io)
+add_subdirectory(pipeline)
+add_subdirectory(interlock)
 add_subdirectory(apps)
 add_subdirectory(examples)
+
+# The package: find_package(interlock 0.2 CONFIG) and interlock::interlock.
+include(CMakePackageConfigHelpers)
+set(INTERLOCK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/interlock)
+install(EXPORT interlockTargets NAMESPACE interlock:: DESTINATION ${INTERLOCK_CMAKE_DIR})
+configure_package_config_file(cmake/interlockConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/interlockConfig.cmake
+                              INSTALL_DESTINATION ${INTERLOCK_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/interlockConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/interlockConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/interlockConfigVersion.cmake
+        DESTINATION ${INTERLOCK_CMAKE_DIR})
 
 if(INTERLOCK_BUILD_TESTS)
   enable_testing()

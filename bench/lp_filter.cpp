@@ -25,6 +25,7 @@
 
 #include "charts.h"
 #include "interlock/io/assembly_input.h"
+#include "interlock/pipeline/contacts.h"
 #include "interlock/io/input_files.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
@@ -224,7 +225,7 @@ int main(int argc, char** argv) {
     for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) report(name + " " + to_string(motion), assembly, motion);
   }
   for (const std::string& path : assemblies) {
-    const ContactSet assembly = open_assembly(path).analyse(ContactBound::outer).assembly;
+    const ContactSet assembly = analyse_contacts(read_assembly_file(path), ContactBound::outer).assembly;
     report(path.substr(path.find_last_of('/') + 1) + " translation", assembly, MotionKind::translation);
   }
   return agree ? 0 : 1;

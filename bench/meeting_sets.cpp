@@ -29,6 +29,7 @@
 
 #include "charts.h"
 #include "interlock/io/assembly_input.h"
+#include "interlock/pipeline/contacts.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
 #include "interlock/lp/filtered_lexmin.h"
@@ -125,7 +126,7 @@ int main(int argc, char** argv) {
                  argv[0]);
     return 2;
   }
-  const ContactSet assembly = open_assembly(assembly_path).analyse(ContactBound::outer).assembly;
+  const ContactSet assembly = analyse_contacts(read_assembly_file(assembly_path), ContactBound::outer).assembly;
   MotionSpace space;
   space.ambient = assembly.ambient;
   space.kind = motion_name == "rigid" ? MotionKind::rigid : MotionKind::translation;

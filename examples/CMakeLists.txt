@@ -17,4 +17,4 @@ add_executable(make_examples
   generator/engine.cpp
   generator/burr6.cpp
   generator/ti_plate.cpp)
-target_link_libraries(make_examples PRIVATE interlock::contact nlohmann_json::nlohmann_json)
+target_link_libraries(make_examples PRIVATE interlock::contact interlock::io)

@@ -1,6 +1,7 @@
 # Readers (and writers) of every input format; InputError.
 interlock_module(io
   SOURCES
+    src/input_error.cpp
     src/exact_json.cpp
     src/json_document.cpp
     src/input_files.cpp
@@ -16,5 +17,7 @@ interlock_module(io
     src/manifest_reader.cpp
     src/compas_reader.cpp
     src/polygon_reader.cpp
-  PUBLIC interlock::model interlock::arrangement interlock::contact
+    src/mesh_writers.cpp
+    src/file_writers.cpp
+  PUBLIC interlock::model interlock::arrangement
   PRIVATE nlohmann_json::nlohmann_json)

@@ -14,9 +14,11 @@ interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
 interlock_module_test(contact interlock::contact interlock::blocking)
-interlock_module_test(io interlock::io nlohmann_json::nlohmann_json)
+interlock_module_test(io interlock::io interlock::contact nlohmann_json::nlohmann_json)
 target_compile_definitions(io_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                             INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+interlock_module_test(pipeline interlock::pipeline)
+target_compile_definitions(pipeline_tests PRIVATE INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.
@@ -31,3 +33,13 @@ add_dependencies(examples_tests interlock make_examples)
 target_compile_definitions(examples_tests PRIVATE INTERLOCK_CLI="$<TARGET_FILE:interlock>"
                                                   INTERLOCK_MAKE_EXAMPLES="$<TARGET_FILE:make_examples>"
                                                   INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The facade, used as a program outside the tree would.
+interlock_module_test(interlock interlock::interlock)
+target_compile_definitions(interlock_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The installed package from outside the tree (examples/embedding).
+add_test(NAME Package.ConsumerProject
+         COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${CMAKE_BINARY_DIR} -D SOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+set_tests_properties(Package.ConsumerProject PROPERTIES LABELS package TIMEOUT 600)

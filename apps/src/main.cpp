@@ -11,14 +11,17 @@
 #include <iostream>
 #include <optional>
 
-#include "interlock/io/assembly_input.h"
 #include "interlock/apps/chart_svg.h"
 #include "interlock/apps/dot_output.h"
-#include "interlock/io/input_files.h"
 #include "interlock/apps/report.h"
+#include "interlock/apps/solve_report.h"
+#include "interlock/blocking/partition_internal.h"
 #include "interlock/contact/tolerance.h"
-#include "interlock/apps/solve.h"
+#include "interlock/io/assembly_input.h"
+#include "interlock/io/input_files.h"
 #include "interlock/kernel/parse_number.h"
+#include "interlock/pipeline/contacts.h"
+#include "interlock/pipeline/solve.h"
 
 namespace interlock {
 namespace {
@@ -50,7 +53,7 @@ std::size_t resolve_part(const ContactSet& assembly, const std::string& token, c
     const std::size_t index = std::stoul(token);
     if (index < assembly.parts.size()) return index;
   }
-  throw InputError(option + ": unknown part \"" + token + "\"");
+  throw InputError(option, "", "unknown part \"" + token + "\"");
 }
 
 std::vector<std::size_t> resolve_parts(const ContactSet& assembly, const std::string& list, const std::string& option) {
@@ -64,6 +67,12 @@ std::vector<std::size_t> resolve_parts(const ContactSet& assembly, const std::st
 
 // The test suite's way to show that a failed certificate is exit status 1.
 bool corrupt_answers_for_testing() { return std::getenv("INTERLOCK_TEST_CORRUPT_LP_ANSWERS") != nullptr; }
+
+PartitionTuning tuning() {
+  PartitionTuning out;
+  out.corrupt_answers_for_testing = corrupt_answers_for_testing();
+  return out;
+}
 
 MotionKind parse_motion(const std::string& text) {
   return text == "rigid" ? MotionKind::rigid : MotionKind::translation;
@@ -134,11 +143,11 @@ Vector parse_twist(const std::string& text, const std::string& option, const Mot
     try {
       twist.push_back(parse_number(tokens[i]));
     } catch (const NumberSyntaxError& e) {
-      throw InputError(option + ": component " + std::to_string(i) + ": " + e.what());
+      throw InputError(option, "component " + std::to_string(i), e.what());
     }
   }
   if (twist.size() != static_cast<std::size_t>(space.dimension()))
-    throw InputError(option + ": " + std::to_string(twist.size()) + " components given, " +
+    throw InputError(option, "", std::to_string(twist.size()) + " components given, " +
                      std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
                      std::to_string(space.ambient) + "-D");
   return twist;
@@ -157,18 +166,18 @@ void write_dot(const Arguments& args, const ContactSet& assembly, const Partitio
     twist = result.separations.front().twist;
     moving = result.separations.front().subset;
   } else {
-    throw InputError("--dot: no proper subset moves, so there is no separating twist; choose one with --dot-twist");
+    throw InputError("--dot", "", "no proper subset moves, so there is no separating twist; choose one with --dot-twist");
   }
   std::ofstream file(args.dot);
   file << blocking_graph_dot(assembly, space, options.groups, twist, moving);
-  if (!file) throw InputError("--dot: cannot write " + args.dot);
+  if (!file) throw InputError("--dot", "", "cannot write " + args.dot);
 }
 
 // --svg draws a 2-D chart: only motion spaces of dimension 3 have them.
 void require_svg_motion_space(const Arguments& args, const MotionSpace& space) {
   if (args.svg.empty()) return;
   if (space.dimension() != 3)
-    throw InputError("--svg: charts can be drawn only when twists have 3 components (spatial translation, planar "
+    throw InputError("--svg", "", "charts can be drawn only when twists have 3 components (spatial translation, planar "
                      "rigid); " + std::string(to_string(space.kind)) + " motion in " + std::to_string(space.ambient) +
                      "-D has " + std::to_string(space.dimension()));
 }
@@ -190,11 +199,11 @@ void write_svg(const Arguments& args, const ContactSet& assembly, const Partitio
   try {
     view = chart_view(assembly, options, chart);
   } catch (const std::invalid_argument& e) {
-    throw InputError(args.file + ": " + e.what());
+    throw InputError(args.file, "", e.what());
   }
   std::ofstream file(args.svg);
   file << chart_svg(view, assembly.parts, title);
-  if (!file) throw InputError("--svg: cannot write " + args.svg);
+  if (!file) throw InputError("--svg", "", "cannot write " + args.svg);
 }
 
 // --tolerance EPS (exact, positive) and --angle, or nothing.
@@ -204,10 +213,10 @@ std::optional<ToleranceOptions> tolerance_options(const Arguments& args) {
   try {
     options.distance = parse_number(args.tolerance);
   } catch (const NumberSyntaxError& e) {
-    throw InputError(std::string("--tolerance: ") + e.what());
+    throw InputError("--tolerance", "", e.what());
   }
-  if (options.distance.sign() <= 0) throw InputError("--tolerance: must be positive");
-  if (!(args.angle > 0 && args.angle < 0.5)) throw InputError("--angle: must be in (0, 0.5) radians");
+  if (options.distance.sign() <= 0) throw InputError("--tolerance", "", "must be positive");
+  if (!(args.angle > 0 && args.angle < 0.5)) throw InputError("--angle", "", "must be in (0, 0.5) radians");
   options.max_angle = args.angle;
   return options;
 }
@@ -220,7 +229,6 @@ PartitionOptions partition_options(const Arguments& args, const ContactSet& asse
   options.all = args.all;
   options.threads = args.threads;
   options.check_certificates = args.check;
-  options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   if (!args.fixed.empty()) {
     options.stationary = resolve_parts(assembly, args.fixed, "--fixed");
@@ -231,21 +239,11 @@ PartitionOptions partition_options(const Arguments& args, const ContactSet& asse
 
 // The same for an assembly file, whose own groups and ground come first
 // (--fixed replaces the file's ground).
-PartitionOptions partition_options(const Arguments& args, const AssemblyInput& input) {
+PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
   ContactSet names;
-  names.parts = input.parts;
+  names.parts = part_names(assembly);
   PartitionOptions options = partition_options(args, names);
-  for (const std::vector<std::string>& group : input.groups) {
-    std::string list;
-    for (const std::string& name : group) list += (list.empty() ? "" : ",") + name;
-    options.groups.push_back(resolve_parts(names, list, args.file + ": groups"));
-  }
-  if (args.fixed.empty() && !input.fixed.empty()) {
-    std::string list;
-    for (const std::string& name : input.fixed) list += (list.empty() ? "" : ",") + name;
-    options.stationary = resolve_parts(names, list, args.file + ": fixed");
-    options.groups.push_back(options.stationary);
-  }
+  add_assembly_bodies(assembly, names.parts, options);
   return options;
 }
 
@@ -258,9 +256,9 @@ int run_partition(const Arguments& args) {
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
   try {
-    result = partition(assembly, options);
+    result = partition(assembly, PartitionSettings{options, tuning()});
   } catch (const std::invalid_argument& e) {
-    throw InputError(args.file + ": " + e.what());
+    throw InputError(args.file, "", e.what());
   }
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
@@ -272,8 +270,8 @@ int run_verify(const Arguments& args) {
   const ContactSet assembly = read_contacts_file(args.file);
   const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
   const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
-  if (subset.empty()) throw InputError("--subset: the subset is empty");
-  if (subset.size() == assembly.parts.size()) throw InputError("--subset: the subset contains every part");
+  if (subset.empty()) throw InputError("--subset", "", "the subset is empty");
+  if (subset.size() == assembly.parts.size()) throw InputError("--subset", "", "the subset contains every part");
   const Vector twist = parse_twist(args.twist, "--twist", space);
   const VerifyResult result = verify_separation(assembly, space, subset, twist);
   std::cout << (args.json ? verify_json(result) : verify_text(result));
@@ -290,27 +288,33 @@ int run_cells(const Arguments& args) {
   try {
     result = maximal_covering_sets(input.problem, options);
   } catch (const std::invalid_argument& e) {
-    throw InputError(args.file + ": " + e.what());
+    throw InputError(args.file, "", e.what());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << (args.json ? cells_json(input.names, result, seconds) : cells_text(input.names, result));
   return kExitAnswer;
 }
 
-// The command line's assembly, with --tolerance, reporting the contact
-// analysis' progress.
-AssemblyInput open_assembly(const Arguments& args, Progress& progress) {
-  const std::optional<ToleranceOptions> tolerance = tolerance_options(args);
-  return open_assembly(
-      args.file, [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); },
-      tolerance ? &*tolerance : nullptr);
+// The command line's assembly, with --tolerance.
+Assembly open_assembly(const Arguments& args) {
+  Assembly assembly = read_assembly_file(args.file);
+  if (const std::optional<ToleranceOptions> tolerance = tolerance_options(args)) apply_tolerance(assembly, *tolerance);
+  return assembly;
+}
+
+// The contact analysis reporting its progress.
+std::function<ContactAnalysis(ContactBound)> analysis_of(const Assembly& assembly, Progress& progress) {
+  return [&assembly, &progress](ContactBound bound) {
+    return analyse_contacts(assembly, bound,
+                            [&progress](std::size_t done, std::size_t total) { progress.contacts(done, total); });
+  };
 }
 
 int run_contacts(const Arguments& args) {
   Progress progress(args.quiet);
-  const AssemblyInput input = open_assembly(args, progress);
+  const Assembly assembly = open_assembly(args);
   const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
-  const ContactAnalysis contacts = input.analyse(bound);
+  const ContactAnalysis contacts = analysis_of(assembly, progress)(bound);
   progress.clear();
   if (args.summary) {
     std::cout << args.file << ": " << analysis_text(contacts);
@@ -323,19 +327,19 @@ int run_contacts(const Arguments& args) {
 
 int run_solve(const Arguments& args) {
   Progress progress(args.quiet);
-  const AssemblyInput input = open_assembly(args, progress);
-  PartitionOptions options = partition_options(args, input);
+  const Assembly assembly = open_assembly(args);
+  PartitionOptions options = partition_options(args, assembly);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
-    result = solve(input.analyse, options);
+    result = solve(analysis_of(assembly, progress), options, tuning());
   } catch (const std::invalid_argument& e) {
-    throw InputError(args.file + ": " + e.what());
+    throw InputError(args.file, "", e.what());
   }
   progress.clear();
-  if (result.answer != Answer::undecided) write_dot(args, result.contacts.assembly, options, result.partition);
+  if (result.result != Result::undecided) write_dot(args, result.contacts.assembly, options, result.partition);
   write_svg(args, result.contacts.assembly, options, result.partition,
-            args.file + ", " + to_string(options.motion) + ", " + result.bound + " contacts");
+            args.file + ", " + to_string(options.motion) + ", " + to_string(result.bound) + " contacts");
   std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
   return kExitAnswer;
 }
@@ -371,74 +375,86 @@ void add_tolerance_options(CLI::App* command, Arguments& args) {
   command->add_option("--angle", args.angle, "With --tolerance: largest angle between snapped faces, radians (0.01)");
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"interlock: exact infinitesimal partitioning of assemblies (maximally covered cells)"};
-  app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
-  app.require_subcommand(1);
-  Arguments args;
-  const std::vector<std::string> motions = {"translation", "rigid"};
+// The subcommands, each with its options bound to `args`.
+struct Commands {
+  CLI::App* partition;
+  CLI::App* verify;
+  CLI::App* cells;
+  CLI::App* contacts;
+  CLI::App* solve;
+};
 
-  CLI::App* partition_cmd = app.add_subcommand("partition", "Find a subset that can move, or report INTERLOCKED");
-  partition_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
-  partition_cmd->add_option("--motion", args.motion, "translation (default) or rigid")
-      ->check(CLI::IsMember(motions));
-  add_method_option(partition_cmd, args);
-  partition_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
-  partition_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
-  partition_cmd->add_flag("--json", args.json, "JSON output");
-  partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
-  partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
-  add_dot_options(partition_cmd, args);
-  add_svg_options(partition_cmd, args);
+const std::vector<std::string> kMotions = {"translation", "rigid"};
 
-  CLI::App* verify_cmd = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
-  verify_cmd->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
-  verify_cmd->add_option("--motion", args.motion, "translation or rigid")->check(CLI::IsMember(motions))->required();
-  verify_cmd->add_option("--subset", args.subset, "Parts that move, A,B,...")->required();
-  verify_cmd->add_option("--twist", args.twist, "Twist components t1,...,tD (exact numbers)")->required();
-  verify_cmd->add_flag("--json", args.json, "JSON output");
+CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("partition", "Find a subset that can move, or report INTERLOCKED");
+  command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
+  command->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(kMotions));
+  add_method_option(command, args);
+  command->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  command->add_flag("--all", args.all, "Report every distinct movable subset found");
+  command->add_flag("--json", args.json, "JSON output");
+  command->add_flag("--quiet", args.quiet, "No progress display");
+  command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_dot_options(command, args);
+  add_svg_options(command, args);
+  return command;
+}
 
-  CLI::App* cells_cmd = app.add_subcommand("cells", "Maximal covering sets of polytopes in a domain");
-  cells_cmd->add_option("FILE", args.file, "interlock-polytopes/1 JSON file")->required();
-  cells_cmd->add_flag("--json", args.json, "JSON output");
-  cells_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+CLI::App* add_verify_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
+  command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
+  command->add_option("--motion", args.motion, "translation or rigid")->check(CLI::IsMember(kMotions))->required();
+  command->add_option("--subset", args.subset, "Parts that move, A,B,...")->required();
+  command->add_option("--twist", args.twist, "Twist components t1,...,tD (exact numbers)")->required();
+  command->add_flag("--json", args.json, "JSON output");
+  return command;
+}
 
-  CLI::App* contacts_cmd = app.add_subcommand("contacts", "Exact contacts of an assembly, as interlock-contacts/1");
-  contacts_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
-  contacts_cmd->add_option("--bound", args.bound, "outer (default) or inner bound for edge contacts under rotation")
+CLI::App* add_cells_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("cells", "Maximal covering sets of polytopes in a domain");
+  command->add_option("FILE", args.file, "interlock-polytopes/1 JSON file")->required();
+  command->add_flag("--json", args.json, "JSON output");
+  command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  return command;
+}
+
+CLI::App* add_contacts_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("contacts", "Exact contacts of an assembly, as interlock-contacts/1");
+  command->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
+  command->add_option("--bound", args.bound, "outer (default) or inner bound for edge contacts under rotation")
       ->check(CLI::IsMember({"outer", "inner"}));
-  contacts_cmd->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
-  contacts_cmd->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
-  contacts_cmd->add_flag("--quiet", args.quiet, "No progress display");
-  add_tolerance_options(contacts_cmd, args);
+  command->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
+  command->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
+  command->add_flag("--quiet", args.quiet, "No progress display");
+  add_tolerance_options(command, args);
+  return command;
+}
 
-  CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
-  solve_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
-  solve_cmd->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(motions));
-  add_method_option(solve_cmd, args);
-  solve_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
-  solve_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
-  solve_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
-  solve_cmd->add_flag("--json", args.json, "JSON output");
-  solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
-  solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
-  add_dot_options(solve_cmd, args);
-  add_svg_options(solve_cmd, args);
-  add_tolerance_options(solve_cmd, args);
+CLI::App* add_solve_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
+  command->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
+  command->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(kMotions));
+  add_method_option(command, args);
+  command->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
+  command->add_flag("--all", args.all, "Report every distinct movable subset found");
+  command->add_flag("--json", args.json, "JSON output");
+  command->add_flag("--quiet", args.quiet, "No progress display");
+  command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_dot_options(command, args);
+  add_svg_options(command, args);
+  add_tolerance_options(command, args);
+  return command;
+}
 
+// The parsed subcommand, run; input errors are exit status 2, others 1.
+int run_command(const Commands& commands, const Arguments& args) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitInput;
-  }
-  try {
-    if (partition_cmd->parsed()) return run_partition(args);
-    if (verify_cmd->parsed()) return run_verify(args);
-    if (contacts_cmd->parsed()) return run_contacts(args);
-    if (solve_cmd->parsed()) return run_solve(args);
+    if (commands.partition->parsed()) return run_partition(args);
+    if (commands.verify->parsed()) return run_verify(args);
+    if (commands.contacts->parsed()) return run_contacts(args);
+    if (commands.solve->parsed()) return run_solve(args);
     return run_cells(args);
   } catch (const InputError& e) {
     std::cerr << "interlock: error: " << e.what() << "\n";
@@ -447,6 +463,25 @@ int run(int argc, char** argv) {
     std::cerr << "interlock: internal error: " << e.what() << "\n";
     return kExitInternal;
   }
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"interlock: exact infinitesimal partitioning of assemblies (maximally covered cells)"};
+  app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
+  app.require_subcommand(1);
+  Arguments args;
+  const Commands commands{add_partition_command(app, args), add_verify_command(app, args),
+                          add_cells_command(app, args), add_contacts_command(app, args),
+                          add_solve_command(app, args)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInput;
+  }
+  return run_command(commands, args);
 }
 
 }  // namespace

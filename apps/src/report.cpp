@@ -134,35 +134,6 @@ std::string partition_json(const ContactSet& assembly, const MotionSpace& space,
   return out.dump(2) + "\n";
 }
 
-std::string contacts_json(const ContactSet& assembly, const std::string& description) {
-  const auto point_plane = [](const Vector& point, const Vector& normal) {
-    return nlohmann::json{{"point", exact_strings(point)}, {"normal", exact_strings(normal)}};
-  };
-  nlohmann::json contacts = nlohmann::json::array();
-  for (const Contact& c : assembly.contacts) {
-    nlohmann::json entry = point_plane(c.point, c.normal);
-    entry["moving"] = assembly.parts[c.moving];
-    entry["fixed"] = assembly.parts[c.fixed];
-    contacts.push_back(entry);
-  }
-  nlohmann::json out = {{"format", "interlock-contacts/1"}, {"parts", assembly.parts}, {"contacts", contacts}};
-  if (!description.empty()) out["description"] = description;
-  if (!assembly.union_contacts.empty()) {
-    nlohmann::json unions = nlohmann::json::array();
-    for (const UnionContact& u : assembly.union_contacts) {
-      nlohmann::json any_of = nlohmann::json::array();
-      for (const std::vector<PointPlane>& alternative : u.alternatives) {
-        nlohmann::json all_of = nlohmann::json::array();
-        for (const PointPlane& c : alternative) all_of.push_back(point_plane(c.point, c.normal));
-        any_of.push_back(all_of);
-      }
-      unions.push_back({{"moving", assembly.parts[u.moving]}, {"fixed", assembly.parts[u.fixed]}, {"any_of", any_of}});
-    }
-    out["union_contacts"] = unions;
-  }
-  return out.dump(1) + "\n";
-}
-
 std::string verify_text(const VerifyResult& result) {
   std::ostringstream out;
   out << (result.valid ? "VALID" : "INVALID");

@@ -1,4 +1,5 @@
 #include "interlock/blocking/partition.h"
+#include "interlock/blocking/partition_internal.h"
 
 #include <algorithm>
 #include <atomic>
@@ -44,7 +45,7 @@ class DbgTimer {
 // with one method, as often as auto needs.
 class Engine {
  public:
-  Engine(const ContactSet& assembly, const PartitionOptions& options)
+  Engine(const ContactSet& assembly, const PartitionSettings& options)
       : assembly_(assembly), options_(options), start_(std::chrono::steady_clock::now()) {
     space_.ambient = assembly.ambient;
     space_.kind = options.motion;
@@ -133,7 +134,7 @@ class Engine {
   // later runs (auto calls it before copying the engine).
   void decide_translation() {
     if (translation_ || !has_translation_shortcut()) return;
-    PartitionOptions translation = options_;
+    PartitionSettings translation = options_;
     translation.motion = MotionKind::translation;
     if (prepared_.method == PartitionMethod::automatic) {
       translation.method = PartitionMethod::automatic;
@@ -351,7 +352,7 @@ class Engine {
   }
 
   const ContactSet& assembly_;
-  PartitionOptions options_;
+  PartitionSettings options_;
   std::chrono::steady_clock::time_point start_;
   MotionSpace space_;
   Bodies bodies_;
@@ -462,6 +463,10 @@ std::size_t auto_threads(std::size_t requested) {
 }  // namespace
 
 PartitionResult partition(const ContactSet& assembly, const PartitionOptions& options) {
+  return partition(assembly, PartitionSettings{options, PartitionTuning{}});
+}
+
+PartitionResult partition(const ContactSet& assembly, const PartitionSettings& options) {
   Engine engine(assembly, options);
   if (options.method == PartitionMethod::automatic) return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1), auto_threads(options.threads)).run();
   return engine.run(options.method, options.lp_budget);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "json_document.h"
-#include "interlock/model/mesh.h"
+#include "interlock/model/assembly.h"
 #include "interlock/kernel/rational.h"
 
 namespace interlock {
@@ -26,14 +26,14 @@ using PartPointers = std::map<std::string, std::string>;
 std::string read_part_name(const JsonDocument& doc, const nlohmann::json& part, const std::string& pointer,
                            PartPointers& parts);
 // The optional top-level "groups" and "fixed", naming parts in `parts`.
-void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, MeshAssembly& out);
+void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, Assembly& out);
 
 // "a, b, c" with at most `cap` items, then "and N more".
 std::string capped_list(const std::vector<std::string>& items, std::size_t cap = 10);
 
 // The formats: the document's "format" (or COMPAS shape) is already known.
-MeshAssembly read_manifest(const JsonDocument& doc, const std::string& base_directory);
-MeshAssembly read_polygons(const JsonDocument& doc);
-MeshAssembly read_compas(const JsonDocument& doc);
+Assembly read_manifest(const JsonDocument& doc, const std::string& base_directory);
+Assembly read_polygons(const JsonDocument& doc);
+Assembly read_compas(const JsonDocument& doc);
 
 }  // namespace interlock

@@ -1,15 +1,9 @@
 #include "interlock/io/assembly_input.h"
 
 #include <filesystem>
-#include <memory>
 
 #include "interlock/io/assembly_loader.h"
-#include "interlock/io/input_error.h"
 #include "interlock/io/puz_reader.h"
-#include "interlock/contact/planar_contacts.h"
-#include "interlock/contact/polyhedral_contacts.h"
-#include "interlock/contact/tolerance.h"
-#include "interlock/contact/voxel_contacts.h"
 
 namespace interlock {
 namespace {
@@ -27,51 +21,15 @@ bool is_voxel_puzzle(const std::string& path) {
 
 }  // namespace
 
-AssemblyInput open_assembly(const std::string& path, std::function<void(std::size_t, std::size_t)> progress,
-                            const ToleranceOptions* tolerance) {
-  AssemblyInput input;
+Assembly read_assembly_file(const std::string& path) {
+  Assembly out;
   if (is_voxel_puzzle(path)) {
-    if (tolerance) throw InputError(path + ": --tolerance applies to meshes; voxel puzzles are exact");
-    auto grid = std::make_shared<VoxelGrid>(read_puz_file(path));
-    input.parts = grid->ids;
-    input.analyse = [grid](ContactBound bound) { return voxel_analysis(*grid, bound); };
-    return input;
-  }
-  auto assembly = std::make_shared<MeshAssembly>(load_assembly(path));
-  auto snapped = std::make_shared<std::vector<std::string>>();
-  if (tolerance) {
-    if (assembly->ambient == 2) throw InputError(path + ": --tolerance applies to meshes; polygons are read exactly");
-    ToleranceReport report;
-    try {
-      assembly->parts = snap_to_tolerance(assembly->parts, *tolerance, report);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(path + ": --tolerance: " + e.what());
-    }
-    *snapped = std::move(report.lines);
-  }
-  if (assembly->ambient == 2) {
-    for (const PolygonPart& p : assembly->polygons) input.parts.push_back(p.name);
+    out.voxels = read_puz_file(path);
   } else {
-    for (const PartMesh& p : assembly->parts) input.parts.push_back(p.name);
+    out = load_assembly(path);
   }
-  input.groups = assembly->groups;
-  input.fixed = assembly->fixed;
-  input.notes = assembly->notes;
-  input.analyse = [assembly, snapped, path, progress](ContactBound bound) {
-    PolyhedralContactOptions options;
-    options.bound = bound;
-    options.progress = progress;
-    try {
-      ContactAnalysis out = assembly->ambient == 2 ? planar_contacts(assembly->polygons, options)
-                                                   : polyhedral_contacts(assembly->parts, options);
-      out.notes.insert(out.notes.begin(), assembly->notes.begin(), assembly->notes.end());
-      out.tolerance = *snapped;
-      return out;
-    } catch (const ContactError& e) {
-      throw InputError(path + ": " + e.what());
-    }
-  };
-  return input;
+  out.source = path;
+  return out;
 }
 
 }  // namespace interlock

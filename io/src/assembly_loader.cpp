@@ -30,7 +30,7 @@ std::string read_part_name(const JsonDocument& doc, const json& part, const std:
   return name;
 }
 
-void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, MeshAssembly& out) {
+void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, Assembly& out) {
   const auto part_name = [&](const json& value, const std::string& pointer) -> const std::string& {
     const std::string& name = doc.require_text(value, pointer, "a part name");
     if (parts.count(name) == 0) doc.fail(pointer, "unknown part " + in_quotes(name) + " (not a part in /parts)");
@@ -98,21 +98,21 @@ void check_distinct_names(const std::vector<PartMesh>& parts, const std::string&
   for (const PartMesh& part : parts) {
     const auto [it, inserted] = seen.emplace(part.name, &part);
     if (!inserted)
-      throw InputError(where + ": duplicate part name " + in_quotes(part.name) + " (from " +
+      throw InputError(where, "", "duplicate part name " + in_quotes(part.name) + " (from " +
                        printable(it->second->source, 200) + " and " + printable(part.source, 200) + ")");
   }
 }
 
-MeshAssembly read_mesh_directory(const std::string& path) {
+Assembly read_mesh_directory(const std::string& path) {
   const std::string where = printable(path, 1000);
   std::vector<std::string> names;
   std::error_code error;
   for (auto it = fs::directory_iterator(path, error); !error && it != fs::directory_iterator(); it.increment(error))
     if (it->is_regular_file(error)) names.push_back(it->path().filename().string());
-  if (error) throw InputError(where + ": cannot read directory: " + error.message());
+  if (error) throw InputError(where, "", "cannot read directory: " + error.message());
   std::sort(names.begin(), names.end());  // byte order: the same parts in the same order everywhere
 
-  MeshAssembly out;
+  Assembly out;
   std::vector<std::string> ignored;
   for (const std::string& name : names) {
     if (!mesh_format_of(name)) {
@@ -124,15 +124,15 @@ MeshAssembly read_mesh_directory(const std::string& path) {
   const std::string ignored_text = std::to_string(ignored.size()) + (ignored.size() == 1 ? " file" : " files") +
                                    " without a mesh extension: " + capped_list(ignored);
   if (out.parts.empty())
-    throw InputError(where + ": no mesh files (.off, .obj, .stl, .ply) in the directory" +
+    throw InputError(where, "", "no mesh files (.off, .obj, .stl, .ply) in the directory" +
                      (ignored.empty() ? "" : " (" + ignored_text + ")"));
   if (!ignored.empty()) out.notes.push_back("ignored " + ignored_text);
   check_distinct_names(out.parts, where);
   return out;
 }
 
-MeshAssembly read_single_mesh(const std::string& path) {
-  MeshAssembly out;
+Assembly read_single_mesh(const std::string& path) {
+  Assembly out;
   out.parts = read_mesh_file(path);
   check_distinct_names(out.parts, printable(path, 1000));
   return out;
@@ -146,7 +146,7 @@ std::string format_hint(const std::string& format) {
 
 }  // namespace
 
-MeshAssembly parse_assembly_json(const std::string& text, const std::string& source,
+Assembly parse_assembly_json(const std::string& text, const std::string& source,
                                  const std::string& base_directory) {
   const JsonDocument doc(parse_exact_json(text, source), source);
   const json& root = doc.root();
@@ -165,7 +165,7 @@ MeshAssembly parse_assembly_json(const std::string& text, const std::string& sou
   doc.fail("", std::string("not an assembly: no \"format\", \"dtype\" or \"node\" key; ") + kSupportedJson);
 }
 
-MeshAssembly load_assembly(const std::string& path) {
+Assembly load_assembly(const std::string& path) {
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
   if (fs::is_directory(status)) {
@@ -173,7 +173,7 @@ MeshAssembly load_assembly(const std::string& path) {
     // are usually placed by transforms, not where they lie in the files).
     const fs::path manifest = fs::path(path) / kDirectoryManifest;
     if (!fs::is_regular_file(manifest, error)) return read_mesh_directory(path);
-    MeshAssembly out = load_assembly(manifest.string());
+    Assembly out = load_assembly(manifest.string());
     out.notes.insert(out.notes.begin(), "read the directory's manifest " + printable(manifest.string(), 1000));
     return out;
   }
@@ -182,11 +182,11 @@ MeshAssembly load_assembly(const std::string& path) {
     return parse_assembly_json(read_text_file(path), path, fs::path(path).parent_path().string());
   const std::string where = printable(path, 1000);
   if (extension == ".puz")
-    throw InputError(where + ": a voxel puzzle; .puz files are read by the voxel reader (`interlock solve`), " +
+    throw InputError(where, "", "a voxel puzzle; .puz files are read by the voxel reader (`interlock solve`), "
                      "not as a mesh assembly");
   if (mesh_format_of(path)) return read_single_mesh(path);
-  if (!fs::exists(status)) throw InputError(where + ": no such file or directory");
-  throw InputError(where + ": unsupported input; " + kSupportedInputs);
+  if (!fs::exists(status)) throw InputError(where, "", "no such file or directory");
+  throw InputError(where, "", std::string("unsupported input; ") + kSupportedInputs);
 }
 
 }  // namespace interlock

@@ -145,7 +145,7 @@ Located graph_data(const JsonDocument& doc) {
 
 }  // namespace
 
-MeshAssembly read_compas(const JsonDocument& doc) {
+Assembly read_compas(const JsonDocument& doc) {
   const Located graph = graph_data(doc);
   bool support_by_default = false;
   if (const std::optional<Located> defaults = optional_object(graph, {"default_node_attributes", "dna"})) {
@@ -154,7 +154,7 @@ MeshAssembly read_compas(const JsonDocument& doc) {
   }
 
   const Located nodes = object_member(doc, graph, "node", "the assembly's blocks by node key");
-  MeshAssembly out;
+  Assembly out;
   std::vector<std::string> supports, skipped;
   for (const auto& it : in_key_order(nodes.value)) {
     const Located node{it.value(), json_pointer_child(nodes.pointer, it.key())};

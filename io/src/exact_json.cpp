@@ -427,7 +427,7 @@ std::string json_pointer_child(const std::string& parent, std::size_t index) {
 ExactJson parse_exact_json(const std::string& text, const std::string& source) {
   const std::string where = printable(source, 1000);
   const auto invalid = [&](std::size_t offset, const std::string& reason) {
-    return InputError(where + ": invalid JSON at " + location(text, offset) + ": " + reason);
+    return InputError(where, "", "invalid JSON at " + location(text, offset) + ": " + reason);
   };
 
   // nlohmann treats a NUL byte as the end of the input.
@@ -448,7 +448,7 @@ ExactJson parse_exact_json(const std::string& text, const std::string& source) {
       throw invalid(masked.too_deep_at,
                     "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     case DomBuilder::Failure::duplicate_key:
-      throw InputError(where + ": " + display_pointer(builder.failure_pointer()) + ": duplicate key " +
+      throw InputError(where, display_pointer(builder.failure_pointer()), "duplicate key " +
                        in_quotes(builder.failure_text()));
     case DomBuilder::Failure::syntax: {
       // position counts the bytes read, the offending one included.
@@ -479,18 +479,18 @@ std::string read_text_file(const std::string& path) {
   const std::string where = printable(path, 1000);
   errno = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw InputError(where + ": cannot read file: " + std::strerror(errno));
+  if (!file) throw InputError(where, "", std::string("cannot read file: ") + std::strerror(errno));
   std::string data;
   char buffer[1 << 16];
   std::size_t count = 0;
   while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
     data.append(buffer, count);
     if (data.size() > kMaxInputBytes)
-      throw InputError(where + ": cannot read file: larger than " + std::to_string(kMaxInputBytes >> 30) + " GiB");
+      throw InputError(where, "", "cannot read file: larger than " + std::to_string(kMaxInputBytes >> 30) + " GiB");
   }
   if (std::ferror(file.get())) {
     const int error = errno;
-    throw InputError(where + ": cannot read file: " + (error != 0 ? std::strerror(error) : "read error"));
+    throw InputError(where, "", std::string("cannot read file: ") + (error != 0 ? std::strerror(error) : "read error"));
   }
   return data;
 }

@@ -13,7 +13,7 @@ JsonDocument::JsonDocument(ExactJson doc, const std::string& source)
     : doc_(std::move(doc)), source_(source), where_(printable(source, 1000)) {}
 
 void JsonDocument::fail(const std::string& pointer, const std::string& problem) const {
-  throw InputError(where_ + ": " + display_pointer(pointer) + ": " + problem);
+  throw InputError(where_, display_pointer(pointer), problem);
 }
 
 // A JSON string that was written as a string (not a number literal).

@@ -107,7 +107,7 @@ PartMesh read_entry_mesh(const JsonDocument& doc, const json& part, const std::s
 
 }  // namespace
 
-MeshAssembly read_manifest(const JsonDocument& doc, const std::string& base_directory) {
+Assembly read_manifest(const JsonDocument& doc, const std::string& base_directory) {
   const json& root = doc.root();
   doc.check_keys(root, "", {"format", "description", "parts", "groups", "fixed"}, "an interlock-assembly/1 file");
   if (const auto it = root.find("description"); it != root.end())
@@ -116,7 +116,7 @@ MeshAssembly read_manifest(const JsonDocument& doc, const std::string& base_dire
   const json& parts = doc.require_array(doc.require_key(root, "", "parts", "the list of parts"), "/parts",
                                         "an array of parts {\"name\", \"file\"}");
   if (parts.empty()) doc.fail("/parts", "no parts; at least one part is needed");
-  MeshAssembly out;
+  Assembly out;
   PartPointers pointers;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string pointer = json_pointer_child("/parts", i);

@@ -15,11 +15,11 @@ namespace interlock {
 namespace mesh_reading {
 
 void fail_at_line(const std::string& source, std::size_t line, const std::string& problem) {
-  throw InputError(printable(source, 1000) + ":" + std::to_string(line) + ": " + problem);
+  throw InputError::at_line(printable(source, 1000), line, problem);
 }
 
 void fail_at_byte(const std::string& source, std::size_t offset, const std::string& problem) {
-  throw InputError(printable(source, 1000) + ": byte " + std::to_string(offset) + ": " + problem);
+  throw InputError(printable(source, 1000), "byte " + std::to_string(offset), problem);
 }
 
 namespace {
@@ -115,14 +115,14 @@ std::vector<PartMesh> parse_mesh(const std::string& bytes, MeshFormat format, co
     case MeshFormat::ply:
       return mesh_reading::parse_ply(bytes, source, stem);
   }
-  throw InputError(printable(source, 1000) + ": unknown mesh format");
+  throw InputError(printable(source, 1000), "", "unknown mesh format");
 }
 
 std::vector<PartMesh> read_mesh_file(const std::string& path) {
   const std::optional<MeshFormat> format = mesh_format_of(path);
   if (!format)
-    throw InputError(printable(path, 1000) +
-                     ": not a mesh file: the extension must be .off, .obj, .stl or .ply (any case)");
+    throw InputError(printable(path, 1000), "",
+                     "not a mesh file: the extension must be .off, .obj, .stl or .ply (any case)");
   return parse_mesh(read_text_file(path), *format, path, std::filesystem::path(path).stem().string());
 }
 

@@ -135,7 +135,7 @@ PolygonPart read_polygon(const JsonDocument& doc, const json& part, const std::s
 
 }  // namespace
 
-MeshAssembly read_polygons(const JsonDocument& doc) {
+Assembly read_polygons(const JsonDocument& doc) {
   const json& root = doc.root();
   doc.check_keys(root, "", {"format", "description", "parts", "groups", "fixed"}, "an interlock-polygons/1 file");
   if (const auto it = root.find("description"); it != root.end())
@@ -144,7 +144,7 @@ MeshAssembly read_polygons(const JsonDocument& doc) {
   const json& parts = doc.require_array(doc.require_key(root, "", "parts", "the list of parts"), "/parts",
                                         "an array of parts {\"name\", \"polygon\"}");
   if (parts.empty()) doc.fail("/parts", "no parts; at least one part is needed");
-  MeshAssembly out;
+  Assembly out;
   out.ambient = 2;
   PartPointers pointers;
   for (std::size_t i = 0; i < parts.size(); ++i) {

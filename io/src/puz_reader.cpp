@@ -23,7 +23,7 @@ class PuzParser {
   }
 
   [[noreturn]] void fail(std::size_t line, const std::string& problem) const {
-    throw InputError(where_ + ":" + std::to_string(line) + ": " + problem);
+    throw InputError::at_line(where_, line, problem);
   }
 
   VoxelGrid parse() {

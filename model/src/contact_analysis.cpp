@@ -1,11 +1,18 @@
 #include "interlock/model/contact_analysis.h"
 
 #include <map>
+#include <memory>
 #include <set>
 
 namespace interlock {
 
 const char* to_string(ContactBound bound) { return bound == ContactBound::outer ? "outer" : "inner"; }
+
+ContactSet explained(ContactAnalysis&& analysis) {
+  ContactSet out = std::move(analysis.assembly);
+  out.explanation = std::make_shared<const ContactExplanation>(std::move(static_cast<ContactExplanation&>(analysis)));
+  return out;
+}
 
 std::vector<PairSummary> pair_summaries(const ContactSet& assembly) {
   std::vector<PairSummary> out;

@@ -229,7 +229,9 @@ TEST(Cli, BadAssembliesExitWithTwo) {
 }
 
 TEST(Cli, VersionAndHelp) {
-  EXPECT_EQ(run_cli("--version").status, 0);
+  const CliRun version = run_cli("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out, "interlock 0.2.0\n");
   for (const char* cmd : {"--help", "partition --help", "verify --help", "cells --help", "contacts --help",
                           "solve --help"}) {
     const CliRun r = run_cli(cmd);

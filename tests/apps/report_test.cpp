@@ -5,6 +5,7 @@
 #include <random>
 
 #include "interlock/io/input_files.h"
+#include "interlock/io/writers.h"
 #include "support/assemblies.h"
 
 namespace interlock {

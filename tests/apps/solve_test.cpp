@@ -1,7 +1,7 @@
 // The bound logic of `solve` (apps/solve.h) on hand-made contact sets: the
 // analysis is injected, so each case says exactly what the bounds contain
 // (and, as real bounds do, the two agree on translations).
-#include "interlock/apps/solve.h"
+#include "interlock/apps/solve_report.h"
 
 #include <gtest/gtest.h>
 
@@ -68,20 +68,23 @@ PartitionOptions rigid() {
 
 TEST(Solve, BoundsThatDisagreeGiveUndecidedWithTheResponsibleContacts) {
   const SolveResult r = solve([](ContactBound bound) { return analysis(bound); }, rigid());
-  EXPECT_EQ(r.answer, Answer::undecided);
-  EXPECT_EQ(r.bound, "outer");
+  EXPECT_EQ(r.result, Result::undecided);
+  EXPECT_EQ(r.bound, SolveBound::outer);
   // The outer separation breaks the inner bound's segment union, nothing else.
-  ASSERT_EQ(r.reasons.size(), 1u);
-  EXPECT_NE(r.reasons[0].find("inner bound"), std::string::npos) << r.reasons[0];
+  EXPECT_TRUE(r.violated_contacts.empty());
+  ASSERT_EQ(r.violated_unions.size(), 1u);
+  const UnionContactNote& reason = r.inner.union_notes.at(r.violated_unions[0]);
+  EXPECT_TRUE(reason.from_segment);
+  EXPECT_NE(reason.description.find("inner bound"), std::string::npos) << reason.description;
   ASSERT_EQ(r.segment_contacts.size(), 2u);  // the outer bound's two endpoint unions
-  EXPECT_NE(r.segment_contacts[0].find("outer bound"), std::string::npos);
+  EXPECT_NE(r.contacts.union_notes.at(r.segment_contacts[0]).description.find("outer bound"), std::string::npos);
   const std::string text = solve_text(r, MotionKind::rigid);
   EXPECT_NE(text.find("UNDECIDED"), std::string::npos) << text;
   EXPECT_NE(text.find("outer bound's separation: {"), std::string::npos) << text;
   EXPECT_NE(text.find("segment (1, 0)-(1, 1), inner bound"), std::string::npos) << text;
   const nlohmann::json json = nlohmann::json::parse(solve_json(r, MotionKind::rigid));
   EXPECT_EQ(json["result"], "undecided");
-  EXPECT_EQ(json["reasons"], nlohmann::json::array({r.reasons[0]}));
+  EXPECT_EQ(json["reasons"], nlohmann::json::array({reason.description}));
   EXPECT_EQ(json["tried"]["twist"].size(), 3u);
   EXPECT_FALSE(json.contains("subset"));
 }
@@ -92,27 +95,31 @@ TEST(Solve, ResponsibleContactsAreTheInnerOnesTheTriedSeparationViolates) {
   const SolveResult r = solve(
       [](ContactBound bound) { return analysis(bound, bound == ContactBound::inner ? Variant::locked : Variant::plain); },
       rigid());
-  ASSERT_EQ(r.answer, Answer::undecided);
-  ASSERT_FALSE(r.reasons.empty());
-  for (const std::string& reason : r.reasons) EXPECT_NE(reason.find("normal (-1, 0)"), std::string::npos) << reason;
+  ASSERT_EQ(r.result, Result::undecided);
+  ASSERT_FALSE(r.violated_contacts.empty());
+  EXPECT_TRUE(r.violated_unions.empty());
+  for (std::size_t row : r.violated_contacts) {
+    const Vector& normal = r.inner.assembly.contacts.at(row).normal;
+    EXPECT_EQ(normal[0].to_string() + " " + normal[1].to_string(), "-1 0");
+  }
 }
 
 TEST(Solve, InnerSeparableIsSeparableAndOuterInterlockedIsInterlocked) {
   // Both bounds as permissive as the outer one: the inner one decides.
   SolveResult r = solve([](ContactBound) { return analysis(ContactBound::outer); }, rigid());
-  EXPECT_EQ(r.answer, Answer::separable);
-  EXPECT_EQ(r.bound, "inner");
+  EXPECT_EQ(r.result, Result::separable);
+  EXPECT_EQ(r.bound, SolveBound::inner);
   ASSERT_EQ(r.partition.separations.size(), 1u);
   EXPECT_FALSE(r.partition.separations[0].twist[2].is_zero());  // it turns
   // No segment union between the bodies: no bounds, interlocked.
   r = solve([](ContactBound bound) { return analysis(bound, Variant::locked); }, rigid());
-  EXPECT_EQ(r.answer, Answer::interlocked);
-  EXPECT_EQ(r.bound, "exact");
+  EXPECT_EQ(r.result, Result::interlocked);
+  EXPECT_EQ(r.bound, SolveBound::exact);
   // Translations never need bounds.
   PartitionOptions translation;
   r = solve([](ContactBound bound) { return analysis(bound); }, translation);
-  EXPECT_EQ(r.bound, "exact");
-  EXPECT_EQ(r.answer, Answer::interlocked);
+  EXPECT_EQ(r.bound, SolveBound::exact);
+  EXPECT_EQ(r.result, Result::interlocked);
 }
 
 TEST(Solve, AnOuterSeparationByTranslationNeedsNoInnerBound) {
@@ -125,8 +132,8 @@ TEST(Solve, AnOuterSeparationByTranslationNeedsNoInnerBound) {
         return analysis(bound, Variant::lift);
       },
       rigid());
-  EXPECT_EQ(r.answer, Answer::separable);
-  EXPECT_EQ(r.bound, "outer");
+  EXPECT_EQ(r.result, Result::separable);
+  EXPECT_EQ(r.bound, SolveBound::outer);
   EXPECT_EQ(inner_calls, 0);
   ASSERT_FALSE(r.partition.separations.empty());
   EXPECT_TRUE(r.partition.separations[0].twist[2].is_zero());

@@ -1,4 +1,5 @@
 #include "interlock/blocking/partition.h"
+#include "interlock/blocking/partition_internal.h"
 
 #include <gtest/gtest.h>
 
@@ -163,7 +164,7 @@ TEST(Partition, LpBudgetStopsTheSearch) {
   const ContactSet a = testing::rotation_only_planar();
   for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::sides}) {
     SCOPED_TRACE(to_string(method));
-    PartitionOptions options;
+    PartitionSettings options;
     options.motion = MotionKind::rigid;
     options.method = method;
     options.all = true;
@@ -203,7 +204,7 @@ TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
   for (int i = 0; i < 40; ++i) {
     const ContactSet a = testing::random_assembly(rng, gen);
     for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
-      PartitionOptions options;
+      PartitionSettings options;
       options.motion = motion;
       options.method = PartitionMethod::automatic;
       options.first_auto_budget = 1 + static_cast<std::size_t>(i % 7);

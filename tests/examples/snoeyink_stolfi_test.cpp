@@ -8,7 +8,8 @@
 #include <string>
 
 #include "interlock/io/assembly_input.h"
-#include "interlock/apps/solve.h"
+#include "interlock/pipeline/contacts.h"
+#include "interlock/pipeline/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"
 
@@ -18,7 +19,7 @@ namespace {
 std::string example(const std::string& name) { return std::string(INTERLOCK_SOURCE_DIR) + "/examples/" + name; }
 
 SolveResult solve_example(const std::string& name, MotionKind motion, PartitionMethod method) {
-  const ContactAnalysis contacts = open_assembly(example(name + "/assembly.json")).analyse(ContactBound::outer);
+  const ContactAnalysis contacts = analyse_contacts(read_assembly_file(example(name + "/assembly.json")), ContactBound::outer);
   PartitionOptions options;
   options.motion = motion;
   options.method = method;
@@ -39,7 +40,7 @@ void expect_quadrilateral_contacts(const ContactAnalysis& contacts) {
 
 TEST(SnoeyinkStolfi, SixTetrahedraTouchInTwelveQuadrilaterals) {
   const ContactAnalysis contacts =
-      open_assembly(example("six_tetrahedra/assembly.json")).analyse(ContactBound::outer);
+      analyse_contacts(read_assembly_file(example("six_tetrahedra/assembly.json")), ContactBound::outer);
   ASSERT_EQ(contacts.assembly.parts.size(), 6u);
   EXPECT_EQ(contacts.pairs.size(), 12u);  // K = 24 ordered pairs
   expect_quadrilateral_contacts(contacts);
@@ -56,7 +57,7 @@ TEST(SnoeyinkStolfi, SixTetrahedraAreInterlockedUnderTranslation) {
   for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
     SCOPED_TRACE(to_string(method));
     const SolveResult r = solve_example("six_tetrahedra", MotionKind::translation, method);
-    EXPECT_EQ(r.answer, Answer::interlocked);
+    EXPECT_EQ(r.result, Result::interlocked);
     EXPECT_EQ(r.partition.stats.pairs, 24u);
   }
 }
@@ -66,7 +67,7 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
   for (PartitionMethod method : {PartitionMethod::mcc, PartitionMethod::subsets}) {
     SCOPED_TRACE(to_string(method));
     const SolveResult r = solve_example("six_tetrahedra", MotionKind::rigid, method);
-    ASSERT_EQ(r.answer, Answer::separable);
+    ASSERT_EQ(r.result, Result::separable);
     ASSERT_FALSE(r.partition.separations.empty());
     const Separation& s = r.partition.separations.front();
     const VerifyResult check = verify_separation(r.contacts.assembly, space, s.subset, s.twist);
@@ -77,7 +78,7 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
   }
   // As in the paper, one tetrahedron alone can be taken out; by the
   // symmetry any of them, and each only with a rotation.
-  const ContactSet assembly = open_assembly(example("six_tetrahedra/assembly.json")).analyse(ContactBound::outer).assembly;
+  const ContactSet assembly = analyse_contacts(read_assembly_file(example("six_tetrahedra/assembly.json")), ContactBound::outer).assembly;
   for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
     SCOPED_TRACE(assembly.parts[p]);
     EXPECT_TRUE(testing::single_part_moves(assembly, p, MotionKind::rigid));
@@ -86,7 +87,7 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
 }
 
 TEST(SnoeyinkStolfi, ThirtyPartsTouchTenEachInQuadrilaterals) {
-  const ContactAnalysis contacts = open_assembly(example("thirty_parts/assembly.json")).analyse(ContactBound::outer);
+  const ContactAnalysis contacts = analyse_contacts(read_assembly_file(example("thirty_parts/assembly.json")), ContactBound::outer);
   ASSERT_EQ(contacts.assembly.parts.size(), 30u);
   EXPECT_EQ(contacts.pairs.size(), 150u);  // K = 300 ordered pairs
   expect_quadrilateral_contacts(contacts);
@@ -102,7 +103,7 @@ TEST(SnoeyinkStolfi, ThirtyPartsAreInterlockedUnderTranslation) {
   const auto start = std::chrono::steady_clock::now();
   const SolveResult r = solve_example("thirty_parts", MotionKind::translation, PartitionMethod::mcc);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(r.answer, Answer::interlocked);
+  EXPECT_EQ(r.result, Result::interlocked);
   EXPECT_EQ(r.partition.stats.pairs, 300u);
   // No tube alone slides along its axis: the taper blocks it.
   for (std::size_t p = 0; p < r.contacts.assembly.parts.size(); ++p)
@@ -110,17 +111,17 @@ TEST(SnoeyinkStolfi, ThirtyPartsAreInterlockedUnderTranslation) {
         << r.contacts.assembly.parts[p];
   RecordProperty("seconds", std::to_string(seconds));
   // The side search agrees.
-  EXPECT_EQ(solve_example("thirty_parts", MotionKind::translation, PartitionMethod::sides).answer,
-            Answer::interlocked);
+  EXPECT_EQ(solve_example("thirty_parts", MotionKind::translation, PartitionMethod::sides).result,
+            Result::interlocked);
 }
 
 // auto starts with the side search, which needs less than its first budget here.
 TEST(SnoeyinkStolfi, AutoDecidesThirtyPartsWithinTheFirstBudget) {
   const SolveResult r = solve_example("thirty_parts", MotionKind::translation, PartitionMethod::automatic);
-  EXPECT_EQ(r.answer, Answer::interlocked);
+  EXPECT_EQ(r.result, Result::interlocked);
   EXPECT_EQ(r.partition.method, PartitionMethod::sides);
   EXPECT_EQ(r.partition.stats.abandoned_attempts, 0u);
-  EXPECT_LE(work(r.partition.stats), PartitionOptions().first_auto_budget);
+  EXPECT_LE(work(r.partition.stats), PartitionTuning().first_auto_budget);
 }
 
 // The case the paper could not run: d = 5 over 300 pair polytopes. Their
@@ -131,10 +132,10 @@ TEST(SnoeyinkStolfi, AutoDecidesThirtyPartsWithinTheFirstBudget) {
 // run-tests leaves it out of the sanitizer pass.
 TEST(SnoeyinkStolfi, ThirtyPartsRigidIsInterlocked) {
   const SolveResult r = solve_example("thirty_parts", MotionKind::rigid, PartitionMethod::automatic);
-  EXPECT_EQ(r.answer, Answer::interlocked);
+  EXPECT_EQ(r.result, Result::interlocked);
   EXPECT_EQ(r.partition.method, PartitionMethod::sides);
   EXPECT_GE(r.partition.stats.abandoned_attempts, 2u);
-  EXPECT_EQ(r.bound, "exact");
+  EXPECT_EQ(r.bound, SolveBound::exact);
   EXPECT_EQ(r.partition.stats.bodies, 30u);
 }
 

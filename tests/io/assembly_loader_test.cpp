@@ -39,7 +39,7 @@ void expect_json_error(const std::string& text, const std::string& pointer, cons
   EXPECT_NE(message.find(phrase), std::string::npos) << message << "\nexpected phrase: " << phrase;
 }
 
-bool has_note(const MeshAssembly& a, const std::string& phrase) {
+bool has_note(const Assembly& a, const std::string& phrase) {
   for (const std::string& note : a.notes)
     if (note.find(phrase) != std::string::npos) return true;
   return false;
@@ -66,7 +66,7 @@ Rational six_volume(const PartMesh& mesh) {
 // ---------------------------------------------------------------- COMPAS
 
 TEST(AssemblyLoaderCompas, NewerLayoutInKeyOrderWithSupports) {
-  const MeshAssembly a = load_assembly(data_path("compas_blocks.json"));
+  const Assembly a = load_assembly(data_path("compas_blocks.json"));
   EXPECT_EQ(a.ambient, 3);
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "2");  // numeric order of node keys, not byte order
@@ -90,7 +90,7 @@ TEST(AssemblyLoaderCompas, NewerLayoutInKeyOrderWithSupports) {
 }
 
 TEST(AssemblyLoaderCompas, OlderLayoutWithDefaultAttributes) {
-  const MeshAssembly a = load_assembly(data_path("compas_network.json"));
+  const Assembly a = load_assembly(data_path("compas_network.json"));
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "0");
   // Node 0 has no "is_support": the network default (dna) says true; node 1 says false.
@@ -145,7 +145,7 @@ TEST(AssemblyLoaderCompas, Errors) {
 // ---------------------------------------------------------------- polygons
 
 TEST(AssemblyLoaderPolygons, FileWithRepeatsAndClockwiseReversed) {
-  const MeshAssembly a = load_assembly(data_path("polygons.json"));
+  const Assembly a = load_assembly(data_path("polygons.json"));
   EXPECT_EQ(a.ambient, 2);
   EXPECT_TRUE(a.parts.empty());
   ASSERT_EQ(a.polygons.size(), 2u);
@@ -169,7 +169,7 @@ std::string one_polygon(const std::string& points) {
 }
 
 TEST(AssemblyLoaderPolygons, GroupsAndCollinearCorners) {
-  const MeshAssembly a =
+  const Assembly a =
       parse_assembly_json(polygons_doc(R"([{"name": "a", "polygon": [[0, 0], [1, 0], [2, 0], [2, 1]]},
                         {"name": "b", "polygon": [[3, 0], [4, 0], [4, 1]]},
                         {"name": "c", "polygon": [[5, 0], [6, 0], [6, 1]]}])",
@@ -230,7 +230,7 @@ const std::string kTwoCubes = "[" + cube_part("a") + ", " + cube_part("b") + "]"
 std::vector<Vector> cube_vertices() { return read_mesh_file(data_path("dir_blocks/a.off")).at(0).vertices; }
 
 TEST(AssemblyLoaderManifest, RationalTransformAppliedExactly) {
-  const MeshAssembly a = parse_assembly_json(
+  const Assembly a = parse_assembly_json(
       manifest("[" + cube_part("box", R"(, "transform": [[1, 0, 0, "1/3"], [0, "2", 0, 0], [0, 0, 1, -0.5]])") + "]"),
       kSource, kData);
   ASSERT_EQ(a.parts.size(), 1u);
@@ -246,8 +246,8 @@ TEST(AssemblyLoaderManifest, RationalTransformAppliedExactly) {
 }
 
 TEST(AssemblyLoaderManifest, ReflectionReversesFaces) {
-  const MeshAssembly plain = parse_assembly_json(manifest("[" + cube_part("box") + "]"), kSource, kData);
-  const MeshAssembly a = parse_assembly_json(
+  const Assembly plain = parse_assembly_json(manifest("[" + cube_part("box") + "]"), kSource, kData);
+  const Assembly a = parse_assembly_json(
       manifest("[" + cube_part("box", R"(, "transform": [[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])") + "]"), kSource,
       kData);
   const PartMesh& mirrored = a.parts.at(0);
@@ -268,7 +268,7 @@ TEST(AssemblyLoaderManifest, ReflectionReversesFaces) {
 }
 
 TEST(AssemblyLoaderManifest, FourByFourTransformAndObjectSelection) {
-  const MeshAssembly a = parse_assembly_json(manifest(R"([{"name": "p", "file": "dir_blocks/c.obj", "object": "peg",
+  const Assembly a = parse_assembly_json(manifest(R"([{"name": "p", "file": "dir_blocks/c.obj", "object": "peg",
                     "transform": [[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 5], ["0", "0", "0", "1"]]}])"),
                                              kSource, kData);
   ASSERT_EQ(a.parts.size(), 1u);
@@ -281,14 +281,14 @@ TEST(AssemblyLoaderManifest, FourByFourTransformAndObjectSelection) {
 }
 
 TEST(AssemblyLoaderManifest, FileRelativeToManifestWithGroupsAndFixed) {
-  const MeshAssembly a = load_assembly(data_path("manifest.json"));
+  const Assembly a = load_assembly(data_path("manifest.json"));
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "box");
   EXPECT_EQ(a.parts[1].name, "cap");
   EXPECT_EQ(six_volume(a.parts[1]), Rational(1));
   EXPECT_EQ(a.fixed, std::vector<std::string>{"box"});
 
-  const MeshAssembly g =
+  const Assembly g =
       parse_assembly_json(manifest("[" + cube_part("a") + ", " + cube_part("b") + ", " + cube_part("c") + "]",
                                    R"(, "groups": [["a", "b"], ["c"]], "fixed": ["c", "a"])"),
                           kSource, kData);
@@ -380,7 +380,7 @@ TEST(AssemblyLoaderDispatch, PathKinds) {
 // ------------------------------------------------- directories, mesh files
 
 TEST(AssemblyLoaderDirectory, MeshFilesInByteOrder) {
-  const MeshAssembly a = load_assembly(data_path("dir_blocks"));
+  const Assembly a = load_assembly(data_path("dir_blocks"));
   ASSERT_EQ(a.parts.size(), 4u);
   // "B.OFF" < "a.off" < "c.obj" in byte order; c.obj has two objects.
   EXPECT_EQ(a.parts[0].name, "B");
@@ -411,8 +411,8 @@ TEST(AssemblyLoaderDirectory, ADirectoryWithItsManifestIsReadAsTheManifest) {
   // The stack's unit cube is placed twice by transforms: read as loose
   // files, the directory would put it inside the base.
   const std::string directory = std::string(INTERLOCK_SOURCE_DIR) + "/examples/meshes/stack";
-  const MeshAssembly from_directory = load_assembly(directory);
-  const MeshAssembly from_manifest = load_assembly(directory + "/assembly.json");
+  const Assembly from_directory = load_assembly(directory);
+  const Assembly from_manifest = load_assembly(directory + "/assembly.json");
   ASSERT_EQ(from_directory.parts.size(), from_manifest.parts.size());
   for (std::size_t i = 0; i < from_manifest.parts.size(); ++i) {
     EXPECT_EQ(from_directory.parts[i].name, from_manifest.parts[i].name);
@@ -423,7 +423,7 @@ TEST(AssemblyLoaderDirectory, ADirectoryWithItsManifestIsReadAsTheManifest) {
 }
 
 TEST(AssemblyLoaderMeshFile, EachObjectAPart) {
-  const MeshAssembly a = load_assembly(data_path("dir_blocks/c.obj"));
+  const Assembly a = load_assembly(data_path("dir_blocks/c.obj"));
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "lid");
   EXPECT_EQ(a.parts[1].name, "peg");
@@ -557,7 +557,7 @@ Tally fuzz(const std::string& seed, std::uint32_t rng_seed) {
   for (int i = 0; i < 1000; ++i) {
     const std::string input = mutator.mutate(seed);
     try {
-      const MeshAssembly a = parse_assembly_json(input, kSource, kData);
+      const Assembly a = parse_assembly_json(input, kSource, kData);
       EXPECT_FALSE(a.parts.empty() && a.polygons.empty()) << input;
       for (const PolygonPart& p : a.polygons) EXPECT_GE(p.boundary.size(), 3u) << input;
       ++tally.accepted;

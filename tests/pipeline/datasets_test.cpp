@@ -5,7 +5,8 @@
 #include <numeric>
 
 #include "interlock/io/puz_reader.h"
-#include "interlock/apps/solve.h"
+#include "interlock/pipeline/contacts.h"
+#include "interlock/pipeline/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"
 #include "interlock/contact/voxel_contacts.h"
@@ -42,7 +43,7 @@ TEST(VoxelDataSets, WholePuzzlesSeparateBothMotions) {
       PartitionOptions options;
       options.motion = motion;
       const SolveResult r = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
-      ASSERT_EQ(r.answer, Answer::separable);
+      ASSERT_EQ(r.result, Result::separable);
       const Separation& s = r.partition.separations.front();
       EXPECT_TRUE(verify_separation(r.contacts.assembly, {3, motion}, s.subset, s.twist).valid);
     }
@@ -58,12 +59,12 @@ TEST(VoxelDataSets, BunnyWithPartsOneAndTwoFixedIsInterlockedUnderTranslation) {
   ASSERT_EQ(grid.ids[0], "1");
   ASSERT_EQ(grid.ids[1], "2");
   const SolveResult r = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
-  EXPECT_EQ(r.answer, Answer::interlocked);
+  EXPECT_EQ(r.result, Result::interlocked);
   // With only part 1 fixed the key part still moves: the two-handed answer.
   options.groups = {};
   options.stationary = {0};
   const SolveResult one = solve([&](ContactBound b) { return voxel_analysis(grid, b); }, options);
-  ASSERT_EQ(one.answer, Answer::separable);
+  ASSERT_EQ(one.result, Result::separable);
   EXPECT_EQ(one.partition.separations.front().subset.size(), 79u);  // everything but part 1 moves
 }
 

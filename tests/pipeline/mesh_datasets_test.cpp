@@ -6,8 +6,9 @@
 #include <algorithm>
 
 #include "interlock/io/assembly_input.h"
+#include "interlock/pipeline/contacts.h"
 #include "interlock/io/puz_reader.h"
-#include "interlock/apps/solve.h"
+#include "interlock/pipeline/solve.h"
 #include "interlock/blocking/verify.h"
 #include "support/decisions.h"
 #include "interlock/contact/tolerance.h"
@@ -18,17 +19,18 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/" + name; }
 
-std::size_t index_of(const AssemblyInput& input, const std::string& name) {
-  const auto it = std::find(input.parts.begin(), input.parts.end(), name);
-  EXPECT_NE(it, input.parts.end()) << name;
-  return static_cast<std::size_t>(it - input.parts.begin());
+std::size_t index_of(const Assembly& input, const std::string& name) {
+  const std::vector<std::string> names = part_names(input);
+  const auto it = std::find(names.begin(), names.end(), name);
+  EXPECT_NE(it, names.end()) << name;
+  return static_cast<std::size_t>(it - names.begin());
 }
 
 
 TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
-  const AssemblyInput input = open_assembly(data("topolite/cube4x4x4_K9"));
+  const Assembly input = read_assembly_file(data("topolite/cube4x4x4_K9"));
   ASSERT_EQ(input.parts.size(), 9u);
-  const ContactAnalysis mesh = input.analyse(ContactBound::outer);
+  const ContactAnalysis mesh = analyse_contacts(input, ContactBound::outer);
   const ContactAnalysis voxel = voxel_analysis(read_puz_file(data("topolite/Cube_4x4x4_K9.puz")), ContactBound::outer);
   // The meshes are a rigid image of the voxels: the same numbers of rows.
   EXPECT_EQ(mesh.assembly.contacts.size(), voxel.assembly.contacts.size());
@@ -41,9 +43,9 @@ TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
 }
 
 TEST(MeshDataSets, BunnyObjParts) {
-  const AssemblyInput input = open_assembly(data("topolite/bunny"));
+  const Assembly input = read_assembly_file(data("topolite/bunny"));
   ASSERT_EQ(input.parts.size(), 80u);
-  const ContactAnalysis outer = input.analyse(ContactBound::outer);
+  const ContactAnalysis outer = analyse_contacts(input, ContactBound::outer);
   const ContactAnalysis voxel =
       voxel_analysis(read_puz_file(data("topolite/bunny_15x14x11_K80.puz")), ContactBound::outer);
   EXPECT_EQ(outer.assembly.contacts.size(), voxel.assembly.contacts.size());
@@ -56,9 +58,9 @@ TEST(MeshDataSets, BunnyObjParts) {
   std::sort(options.stationary.begin(), options.stationary.end());
   options.groups = {options.stationary};
   const SolveResult glued = solve([&](ContactBound) { return outer; }, options);
-  EXPECT_EQ(glued.answer, Answer::interlocked);
+  EXPECT_EQ(glued.result, Result::interlocked);
   options.method = PartitionMethod::sides;
-  EXPECT_EQ(solve([&](ContactBound) { return outer; }, options).answer, Answer::interlocked);
+  EXPECT_EQ(solve([&](ContactBound) { return outer; }, options).result, Result::interlocked);
 
   options.method = PartitionMethod::mcc;
 
@@ -67,7 +69,7 @@ TEST(MeshDataSets, BunnyObjParts) {
   options.stationary = {index_of(input, "part_1")};
   options.groups = {options.stationary};
   const SolveResult one = solve([&](ContactBound) { return outer; }, options);
-  ASSERT_EQ(one.answer, Answer::separable);
+  ASSERT_EQ(one.result, Result::separable);
   const Separation& s = one.partition.separations.front();
   EXPECT_EQ(s.subset.size(), 79u);
   EXPECT_TRUE(verify_separation(outer.assembly, {3, MotionKind::translation}, s.subset, s.twist).valid);
@@ -80,16 +82,16 @@ TEST(MeshDataSets, BunnyObjParts) {
 // (docs/results.md); the side search decides it. Release only: run-tests
 // leaves it out of the sanitizer pass (about a minute there).
 TEST(MeshDataSets, BunnyRigidGluedBaseIsInterlocked) {
-  const AssemblyInput input = open_assembly(data("topolite/bunny"));
+  const Assembly input = read_assembly_file(data("topolite/bunny"));
   PartitionOptions options;
   options.motion = MotionKind::rigid;
   options.method = PartitionMethod::sides;
   options.stationary = {index_of(input, "part_1"), index_of(input, "part_2")};
   std::sort(options.stationary.begin(), options.stationary.end());
   options.groups = {options.stationary};
-  const SolveResult rigid = solve(input.analyse, options);
-  EXPECT_EQ(rigid.answer, Answer::interlocked);
-  EXPECT_EQ(rigid.bound, "outer");
+  const SolveResult rigid = solve([&](ContactBound b) { return analyse_contacts(input, b); }, options);
+  EXPECT_EQ(rigid.result, Result::interlocked);
+  EXPECT_EQ(rigid.bound, SolveBound::outer);
   EXPECT_EQ(rigid.partition.stats.bodies, 79u);
 }
 
@@ -97,8 +99,8 @@ TEST(MeshDataSets, CompasBlocksLiftOff) {
   for (const char* name : {"compas_assembly/stack_assembly.json", "compas_assembly/two-blocks_assembly.json",
                            "compas_assembly/arch_assembly.json", "compas_assembly/wall.json"}) {
     SCOPED_TRACE(name);
-    const AssemblyInput input = open_assembly(data(name));
-    const ContactAnalysis contacts = input.analyse(ContactBound::outer);
+    const Assembly input = read_assembly_file(data(name));
+    const ContactAnalysis contacts = analyse_contacts(input, ContactBound::outer);
     EXPECT_TRUE(contacts.assembly.union_contacts.empty());  // face-face contacts only
     EXPECT_FALSE(contacts.assembly.contacts.empty());
     // The highest block (largest contact-free top) moves alone: find the
@@ -122,7 +124,7 @@ TEST(MeshDataSets, CompasBlocksLiftOff) {
 TEST(MeshDataSets, FloatMeshesAreRefusedInExactMode) {
   // Ania_200417_multihand has faces that are planar only up to float noise.
   try {
-    open_assembly(data("topolite/Ania_200417_multihand")).analyse(ContactBound::outer);
+    analyse_contacts(read_assembly_file(data("topolite/Ania_200417_multihand")), ContactBound::outer);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not planar"), std::string::npos) << e.what();
@@ -145,10 +147,11 @@ TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
   // SOURCES.md: with every part fixed except piece4_tri it is not
   // interlocking (TopoLite's 6-DOF model): piece4_tri moves.
   const std::string dir = data("topolite/Ania_200127_betweenbars");
-  EXPECT_THROW(open_assembly(dir).analyse(ContactBound::outer), InputError);  // exact: overlapping floats
+  EXPECT_THROW(analyse_contacts(read_assembly_file(dir), ContactBound::outer), InputError);  // exact: overlapping floats
   const ToleranceOptions options = tolerance(1, 100000);
-  const AssemblyInput input = open_assembly(dir, {}, &options);
-  const ContactAnalysis contacts = input.analyse(ContactBound::outer);
+  Assembly input = read_assembly_file(dir);
+  apply_tolerance(input, options);
+  const ContactAnalysis contacts = analyse_contacts(input, ContactBound::outer);
   ASSERT_FALSE(contacts.tolerance.empty());
   EXPECT_NE(contacts.tolerance.front().find("largest overlap"), std::string::npos);
   PartitionOptions p;
@@ -157,11 +160,11 @@ TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
   p.groups = {p.stationary};
   p.motion = MotionKind::rigid;
   const SolveResult rigid = solve([&](ContactBound) { return contacts; }, p);
-  ASSERT_EQ(rigid.answer, Answer::separable);
+  ASSERT_EQ(rigid.result, Result::separable);
   EXPECT_EQ(rigid.partition.separations.front().subset, std::vector<std::size_t>{index_of(input, "piece4_tri")});
   // It has to turn: no translation frees it.
   p.motion = MotionKind::translation;
-  EXPECT_EQ(solve([&](ContactBound) { return contacts; }, p).answer, Answer::interlocked);
+  EXPECT_EQ(solve([&](ContactBound) { return contacts; }, p).result, Result::interlocked);
 }
 
 TEST(MeshDataSets, MultihandInToleranceModeIsInterlocked) {
@@ -169,11 +172,12 @@ TEST(MeshDataSets, MultihandInToleranceModeIsInterlocked) {
   // coordinates are rounded to about 5e-5) no proper subset moves, by
   // translation or rigid motion.
   const ToleranceOptions options = tolerance(1, 10000);
-  const AssemblyInput input = open_assembly(data("topolite/Ania_200417_multihand"), {}, &options);
+  Assembly input = read_assembly_file(data("topolite/Ania_200417_multihand"));
+  apply_tolerance(input, options);
   for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
     PartitionOptions p;
     p.motion = motion;
-    EXPECT_EQ(solve(input.analyse, p).answer, Answer::interlocked);
+    EXPECT_EQ(solve([&](ContactBound b) { return analyse_contacts(input, b); }, p).result, Result::interlocked);
   }
 }
 

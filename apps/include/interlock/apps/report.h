@@ -19,9 +19,6 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist);
 std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result);
 std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result);
 
-// The assembly as an interlock-contacts/1 document (exact numbers as strings).
-std::string contacts_json(const ContactSet& assembly, const std::string& description = "");
-
 std::string verify_text(const VerifyResult& result);
 std::string verify_json(const VerifyResult& result);
 

@@ -3,7 +3,6 @@
 // colliding (to first order) with the rest?
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -55,19 +54,11 @@ struct PartitionOptions {
   // without them. Otherwise the smaller side is reported.
   std::vector<std::size_t> stationary;
   bool check_certificates = false;               // re-verify every LP answer
-  // mcc and sides: throw LpBudgetExhausted (covered_cells.h) rather than
-  // let work(stats) pass this; none: no limit. (auto sets it for its runs.)
-  std::optional<std::size_t> lp_budget;
   // auto: with 2 threads, each round runs sides and mcc side by side and
   // keeps what one-after-the-other would (sides if it decided, else mcc), so
   // the answer, the separation and the counts do not depend on it. 0: 2 if
   // the machine has two cores; 1: one after the other.
   std::size_t threads = 0;
-  std::size_t first_auto_budget = 2000;  // auto's first budget per method (then 4x, 16x, ...)
-  // mcc and sides: another thread sets it to stop the search (which then
-  // throws LpBudgetExhausted).
-  const std::atomic<bool>* cancelled = nullptr;
-  bool corrupt_answers_for_testing = false;      // see CoveredCellsOptions
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
 };
@@ -86,13 +77,14 @@ struct PartitionResult {
   PartitionStats stats;
 };
 
+// (Work budgets and test hooks: partition_internal.h.)
 // Throws std::invalid_argument for fewer than two bodies, and for
 // `subsets` with more than kMaxSubsetBodies bodies. Every reported
 // separation is checked with verify_separation; a failure throws
 // std::logic_error (an internal error, which the tests show cannot happen).
 PartitionResult partition(const ContactSet& assembly, const PartitionOptions& options);
 
-// Work in LP equivalents, what lp_budget limits: LPs plus one per
+// Work in LP equivalents, what PartitionTuning::lp_budget limits: LPs plus one per
 // kChecksPerLp point-in-polytope tests (covered_cells.h).
 inline std::size_t work(const PartitionStats& stats) {
   return stats.lps + stats.containment_checks / kChecksPerLp;

@@ -1,5 +1,5 @@
 // Loading assemblies of polyhedral (or planar polygonal) parts into a
-// MeshAssembly, from any of these inputs:
+// Assembly, from any of these inputs:
 //
 // 1. A directory of mesh files. Every regular file in it whose extension is a
 //    mesh format (.off, .obj, .stl, .ply, any case) is read, in byte order of
@@ -47,7 +47,7 @@
 //    Nodes with "is_support": true (or, without the key, the graph's default
 //    node attribute) are the `fixed` parts; a note lists them. COMPAS faces
 //    are counter-clockwise seen from outside (every block of the COMPAS
-//    example data sets has positive signed volume), as MeshAssembly wants,
+//    example data sets has positive signed volume), as Assembly wants,
 //    so they are kept as they are. Coordinates are the exact decimals
 //    written in the file. Other keys are ignored; missing or malformed
 //    structure that a part needs is an error.
@@ -89,15 +89,15 @@
 #include <string>
 
 #include "interlock/io/input_error.h"
-#include "interlock/model/mesh.h"
+#include "interlock/model/assembly.h"
 
 namespace interlock {
 
-MeshAssembly load_assembly(const std::string& path);
+Assembly load_assembly(const std::string& path);
 
 // The JSON inputs (2, 3, 4) from their text. `source` names the input in
 // messages; a manifest's relative file paths are taken relative to
 // `base_directory` (the current directory if empty).
-MeshAssembly parse_assembly_json(const std::string& text, const std::string& source, const std::string& base_directory);
+Assembly parse_assembly_json(const std::string& text, const std::string& source, const std::string& base_directory);
 
 }  // namespace interlock

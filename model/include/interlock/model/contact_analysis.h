@@ -1,5 +1,5 @@
 // The result of a contact analysis, whatever the input (voxels, meshes,
-// polygons): the engine's assembly plus what is needed to explain it.
+// polygons): the engine's contact set plus what is needed to explain it.
 #pragma once
 
 #include <cstddef>
@@ -60,9 +60,9 @@ struct PairSummary {
   ContactKinds kinds;
 };
 
-struct ContactAnalysis {
-  ContactSet assembly;
-  std::vector<UnionContactNote> union_notes;  // parallel to assembly.union_contacts
+// What a contact analysis tells about the contacts it found.
+struct ContactExplanation {
+  std::vector<UnionContactNote> union_notes;  // parallel to the union contacts
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
   std::vector<std::string> notes;                           // repairs and assumptions, one line each
@@ -70,6 +70,13 @@ struct ContactAnalysis {
   // line per snapped face pair and per contact plane, then repairs).
   std::vector<std::string> tolerance;
 };
+
+struct ContactAnalysis : ContactExplanation {
+  ContactSet assembly;  // the contacts (without an explanation: it is the rest of this)
+};
+
+// The contacts with the explanation attached (ContactSet::explanation).
+ContactSet explained(ContactAnalysis&& analysis);
 
 // contacts, union_contacts and planes of every pair with constraints (the
 // kind counts are left zero), in the order of first appearance.

@@ -1,7 +1,9 @@
-// An assembly as the engine sees it: named parts and point-plane contacts.
+// A contact set, what the engine decides on: named parts and the point-plane
+// and union contacts between them.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,11 +36,17 @@ struct UnionContact {
   std::vector<std::vector<PointPlane>> alternatives;  // nonempty, each nonempty
 };
 
+struct ContactExplanation;  // contact_analysis.h
+
 struct ContactSet {
   int ambient = 3;  // 2 = planar, 3 = spatial
   std::vector<std::string> parts;
   std::vector<Contact> contacts;
   std::vector<UnionContact> union_contacts;
+  // Where the contacts come from, when a contact analysis found them (null
+  // for contacts read from a file): what find_contacts knows and the engine
+  // does not need.
+  std::shared_ptr<const ContactExplanation> explanation;
 };
 
 }  // namespace interlock

@@ -28,15 +28,4 @@ struct PolygonPart {
   std::string source;
 };
 
-// What an assembly file describes, before contact analysis. `ambient` is 3
-// for meshes (parts), 2 for planar polygons (polygons).
-struct MeshAssembly {
-  int ambient = 3;
-  std::vector<PartMesh> parts;
-  std::vector<PolygonPart> polygons;
-  std::vector<std::vector<std::string>> groups;  // part names glued into one body each
-  std::vector<std::string> fixed;                // part names glued together as the ground
-  std::vector<std::string> notes;                // what loading changed or assumed, one line each
-};
-
 }  // namespace interlock

@@ -7,48 +7,53 @@
 // for the whole segment: fewer allowed). Outer interlocked means
 // interlocked; an outer separation by translation is exact (with no turn the
 // bounds agree); inner separable means separable; otherwise the answer is
-// undecided, with the responsible contacts named: those whose inner bound
-// the outer bound's separation violates. Translations need no bounds: the
-// velocity is the same at every point of a segment.
+// undecided, with the responsible contacts given: those of the inner bound
+// that the outer bound's separation violates. Translations need no bounds:
+// the velocity is the same at every point of a segment.
 #pragma once
 
+#include <cstddef>
 #include <functional>
-#include <string>
 #include <vector>
 
 #include "interlock/blocking/partition.h"
+#include "interlock/blocking/partition_internal.h"
 #include "interlock/model/contact_analysis.h"
 
 namespace interlock {
 
-enum class Answer { separable, interlocked, undecided };
+enum class Result { separable, interlocked, undecided };
 
-const char* to_string(Answer answer);
+const char* to_string(Result result);  // "separable", "interlocked", "undecided"
+
+// Which contacts decided: the exact ones (translation, or no segment
+// contacts between different bodies), or a bound of the segment contacts.
+enum class SolveBound { exact, outer, inner };
+
+const char* to_string(SolveBound bound);  // "exact", "outer", "inner"
 
 struct SolveResult {
-  Answer answer = Answer::interlocked;
+  Result result = Result::interlocked;
+  SolveBound bound = SolveBound::exact;
   ContactAnalysis contacts;   // the contacts the deciding run used
   PartitionResult partition;  // the deciding run (the outer bound's when undecided)
-  std::string bound;          // "exact", "inner" or "outer": which contacts decided
-  // Undecided: the responsible contacts, i.e. those of the inner bound that
-  // the outer bound's separation (partition.separations.front()) violates,
-  // checked exactly; each is one line naming the parts and the geometry.
-  std::vector<std::string> reasons;
-  std::vector<std::string> segment_contacts;  // undecided: every segment contact between different bodies
-  double contact_seconds = 0;        // time in contact analysis (all runs)
-  double partition_seconds = 0;      // time in the engine (all runs)
+  // Undecided only: the inner bound's contacts, and those of them that the
+  // outer bound's separation (partition.separations.front(), the tried
+  // separation) violates, checked exactly: indices into
+  // inner.assembly.contacts and inner.assembly.union_contacts.
+  ContactAnalysis inner;
+  std::vector<std::size_t> violated_contacts;
+  std::vector<std::size_t> violated_unions;
+  // Undecided only: every segment union contact between different bodies
+  // (indices into contacts.assembly.union_contacts).
+  std::vector<std::size_t> segment_contacts;
+  double contact_seconds = 0;    // time in contact analysis (all runs)
+  double partition_seconds = 0;  // time in the engine (all runs)
 };
 
 // `analyse(bound)` computes the contacts with the given bound for segment
 // union contacts (called once with outer, and once with inner if needed).
-SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options);
-
-std::string solve_text(const SolveResult& result, MotionKind motion);
-std::string solve_json(const SolveResult& result, MotionKind motion);
-// The contacts file (interlock-contacts/1) with an informational "analysis"
-// member: counts, per-pair summaries, notes and the union contacts' origins.
-std::string analysis_json(const ContactAnalysis& contacts, const std::string& description);
-// The same information for people.
-std::string analysis_text(const ContactAnalysis& contacts);
+SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options,
+                  const PartitionTuning& tuning = {});
 
 }  // namespace interlock

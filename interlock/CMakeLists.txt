@@ -1,0 +1,2 @@
+# The library's facade, interlock/interlock.h: everything a program needs.
+interlock_module(interlock SOURCES src/interlock.cpp PUBLIC interlock::pipeline PRIVATE interlock::io)

@@ -1,0 +1,4 @@
+# solve: contacts, then partitioning with the outer and inner bounds.
+interlock_module(pipeline
+  SOURCES src/contacts.cpp src/solve.cpp
+  PUBLIC interlock::io interlock::contact interlock::blocking)
