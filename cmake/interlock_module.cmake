@@ -10,6 +10,10 @@ function(interlock_module name)
   target_include_directories(interlock_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(interlock_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  if(INTERLOCK_SANITIZE)
+    # Sanitized static libraries need the sanitizers' runtime where they are linked.
+    target_link_options(interlock_${name} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS interlock_${name} EXPORT interlockTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
