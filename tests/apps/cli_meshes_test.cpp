@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "interlock/io/writers.h"
 #include "support/cli.h"
+#include "support/meshes.h"
 
 namespace {
 
@@ -75,12 +77,10 @@ TEST(CliMeshes, ContactsFileFeedsPartition) {
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);
-  const char* cube = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
-                     "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
-  std::ofstream(dir + "/a.off") << cube;
-  std::ofstream(dir + "/b.off") << "OFF\n8 6 0\n0.5 0.5 0.5\n1.5 0.5 0.5\n0.5 1.5 0.5\n1.5 1.5 0.5\n0.5 0.5 1.5\n"
-                                   "1.5 0.5 1.5\n0.5 1.5 1.5\n1.5 1.5 1.5\n"
-                                   "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  const interlock::Rational half(1, 2), three_halves(3, 2);
+  interlock::write_mesh_file({interlock::test::box_mesh("a", {0, 0, 0}, {1, 1, 1})}, dir + "/a.off");
+  interlock::write_mesh_file(
+      {interlock::test::box_mesh("b", {half, half, half}, {three_halves, three_halves, three_halves})}, dir + "/b.off");
   const CliRun r = run_cli("solve " + dir);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("\"a\" / \"b\" overlap"), std::string::npos) << r.out;
@@ -107,8 +107,9 @@ TEST(CliMeshes, DuplicatedVerticesAreMergedWithANote) {
 TEST(CliMeshes, OpenMeshIsAnInputError) {
   const std::string dir = ::testing::TempDir() + "open_box";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/a.off") << "OFF\n8 5 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
-                                   "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n";
+  interlock::PartMesh open = interlock::test::box_mesh("a", {0, 0, 0}, {1, 1, 1});
+  open.faces.pop_back();
+  interlock::write_mesh_file({open}, dir + "/a.off");
   const CliRun r = run_cli("contacts " + dir);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("not closed"), std::string::npos) << r.out;
