@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "interlock/blocking/verify.h"
 #include "interlock/io/assembly_input.h"
 #include "interlock/io/input_files.h"
 #include "interlock/io/writers.h"
@@ -96,9 +95,7 @@ Verification verify(const ContactSet& contacts, Motion motion, const std::vector
   }
   std::sort(parts.begin(), parts.end());
   parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
-  VerifyResult check = verify_separation(contacts, space, parts, twist);
-  return {check.valid, std::move(check.violated), std::move(check.violated_unions), check.zero_twist,
-          check.contacts_checked};
+  return verify_separation(contacts, space, parts, twist);
 }
 
 void write_contacts(const ContactSet& contacts, const std::filesystem::path& path) {

@@ -75,6 +75,24 @@ TEST(Interlock, BadInputThrowsInputErrorWithFilePlaceAndProblem) {
   std::filesystem::remove(file);
 }
 
+TEST(Interlock, ToleranceOnAVoxelPuzzleIsAnInputError) {
+  const std::filesystem::path puzzle =
+      std::filesystem::path(INTERLOCK_SOURCE_DIR) / "tests" / "data" / "datasets" / "desia" / "Cube_4x4x4_K9.puz";
+  interlock::ReadOptions options;
+  options.tolerance = interlock::ToleranceOptions{interlock::Rational(1, 1000)};
+  try {
+    interlock::read_assembly(puzzle, options);
+    ADD_FAILURE() << "no InputError";
+  } catch (const interlock::InputError& e) {
+    EXPECT_EQ(e.file(), puzzle.string());
+    EXPECT_NE(e.problem().find("voxel puzzles are exact"), std::string::npos) << e.what();
+  }
+  // Without it the puzzle is read and solved (it comes apart: DESIA's puzzles do).
+  const interlock::Partition p = interlock::solve(interlock::read_assembly(puzzle), interlock::Motion::translation);
+  EXPECT_EQ(p.result, interlock::Result::separable);
+  EXPECT_EQ(p.contacts.parts.size(), 9u);
+}
+
 TEST(Interlock, ReadsAndWritesExactNumbers) {
   EXPECT_EQ(interlock::parse_rational("2e-5"), interlock::Rational(1, 50000));
   EXPECT_EQ(interlock::to_string(interlock::parse_rational("0.5")), "1/2");

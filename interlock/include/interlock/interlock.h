@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "interlock/blocking/partition.h"
+#include "interlock/blocking/verify.h"
 #include "interlock/contact/tolerance.h"
 #include "interlock/io/input_error.h"
 #include "interlock/kernel/motion.h"
@@ -90,13 +91,9 @@ struct Partition {
   double partition_seconds = 0;
 };
 
-struct Verification {
-  bool valid = false;                        // no violated contact and a nonzero twist
-  std::vector<std::size_t> violated;         // indices into contacts, increasing
-  std::vector<std::size_t> violated_unions;  // indices into union_contacts
-  bool zero_twist = false;
-  std::size_t contacts_checked = 0;  // contacts (regular and union) between the subset and the rest
-};
+// valid (no violated contact and a nonzero twist), violated (indices into
+// contacts, increasing), violated_unions, zero_twist, contacts_checked.
+using Verification = VerifyResult;
 
 // An interlock-contacts/1 file.
 ContactSet read_contacts(const std::filesystem::path& path);
