@@ -69,7 +69,7 @@ struct SolveOptions {
 
 struct Partition {
   Result result = Result::interlocked;
-  std::vector<std::string> subset;  // separable: parts that move (the side without the ground, else the smaller)
+  std::vector<std::string> subset;  // separable: parts that move (the side without the ground, if any)
   std::vector<Rational> twist;      // separable: exact, D components (a primitive integer vector)
   SolveBound bound = SolveBound::exact;  // which contacts decided (partition: always exact)
   PartitionMethod method = PartitionMethod::mcc;  // the engine's method that decided
@@ -102,7 +102,8 @@ ContactSet read_contacts(const std::filesystem::path& path);
 Assembly read_assembly(const std::filesystem::path& path, const ReadOptions& options = {});
 // The exact contacts, with their explanation (ContactSet::explanation).
 ContactSet find_contacts(const Assembly& assembly, const ContactOptions& options = {});
-// Throws std::invalid_argument for fewer than two bodies (and for what
+// `motion` decides (options.motion is ignored). Throws
+// std::invalid_argument for fewer than two bodies (and for what
 // partition.h lists).
 Partition partition(const ContactSet& contacts, Motion motion,
                     const PartitionOptions& options = default_partition_options());
