@@ -103,23 +103,84 @@ void check_distinct_names(const std::vector<PartMesh>& parts, const std::string&
   }
 }
 
+// A mesh file of a directory that cannot be read as one: a dangling
+// symbolic link, a loop of links, or not a regular file. Never skipped.
+[[noreturn]] void fail_unreadable_entry(const fs::path& entry, const std::error_code& error) {
+  const std::string where = printable(entry.string(), 1000);
+  std::error_code link_error;
+  if (fs::is_symlink(fs::symlink_status(entry, link_error))) {
+    const std::string target = printable(fs::read_symlink(entry, link_error).string(), 200);
+    if (error == std::errc::too_many_symbolic_link_levels)
+      throw InputError(where + ": symbolic link loop (the link to " + target + " never reaches a file)");
+    if (error == std::errc::no_such_file_or_directory)
+      throw InputError(where + ": dangling symbolic link (its target " + target + " does not exist)");
+  }
+  throw InputError(where + ": cannot read file: " + (error ? error.message() : "not a regular file"));
+}
+
+// The parts of one mesh file; a note when an STL file holds several solids.
+std::vector<PartMesh> read_mesh_parts(const std::string& path, std::vector<std::string>& notes) {
+  std::vector<PartMesh> parts = read_mesh_file(path);
+  if (parts.size() > 1 && mesh_format_of(path) == MeshFormat::stl) {
+    std::vector<std::string> names;
+    for (const PartMesh& part : parts) names.push_back(in_quotes(part.name, 60));
+    notes.push_back(printable(path, 200) + ": " + std::to_string(parts.size()) + " solids, read as one part each: " +
+                    capped_list(names));
+  }
+  return parts;
+}
+
+// The connected pieces of a part's surface: faces are joined where they
+// share a vertex (equal coordinates, whatever their indices).
+std::size_t shell_count(const PartMesh& part) {
+  std::vector<std::size_t> parent(part.vertices.size());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  const auto root = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  const auto join = [&](std::size_t a, std::size_t b) { parent[root(a)] = root(b); };
+  std::map<Vector, std::size_t> at_point;
+  for (std::size_t v = 0; v < part.vertices.size(); ++v) {
+    const auto [it, inserted] = at_point.emplace(part.vertices[v], v);
+    if (!inserted) join(v, it->second);
+  }
+  for (const std::vector<std::size_t>& face : part.faces)
+    for (std::size_t k = 1; k < face.size(); ++k) join(face[0], face[k]);
+  std::size_t shells = 0;
+  for (std::size_t v = 0; v < parent.size(); ++v) shells += root(v) == v ? 1 : 0;
+  return shells;
+}
+
+void add_shell_notes(MeshAssembly& assembly) {
+  for (const PartMesh& part : assembly.parts)
+    if (const std::size_t shells = shell_count(part); shells > 1)
+      assembly.notes.push_back("part " + in_quotes(part.name, 60) + " has " + std::to_string(shells) +
+                               " disconnected shells (separate bodies, or walls of cavities); they move as one part");
+}
+
 MeshAssembly read_mesh_directory(const std::string& path) {
   const std::string where = printable(path, 1000);
   std::vector<std::string> names;
   std::error_code error;
   for (auto it = fs::directory_iterator(path, error); !error && it != fs::directory_iterator(); it.increment(error))
-    if (it->is_regular_file(error)) names.push_back(it->path().filename().string());
+    names.push_back(it->path().filename().string());
   if (error) throw InputError(where + ": cannot read directory: " + error.message());
   std::sort(names.begin(), names.end());  // byte order: the same parts in the same order everywhere
 
   MeshAssembly out;
   std::vector<std::string> ignored;
   for (const std::string& name : names) {
+    const fs::path entry = fs::path(path) / name;
+    std::error_code status_error;
+    const fs::file_status status = fs::status(entry, status_error);
+    if (fs::is_directory(status)) continue;  // subdirectories are not parts
     if (!mesh_format_of(name)) {
       ignored.push_back(printable(name, 80));
       continue;
     }
-    for (PartMesh& part : read_mesh_file((fs::path(path) / name).string())) out.parts.push_back(std::move(part));
+    if (status_error || !fs::is_regular_file(status)) fail_unreadable_entry(entry, status_error);
+    for (PartMesh& part : read_mesh_parts(entry.string(), out.notes)) out.parts.push_back(std::move(part));
   }
   const std::string ignored_text = std::to_string(ignored.size()) + (ignored.size() == 1 ? " file" : " files") +
                                    " without a mesh extension: " + capped_list(ignored);
@@ -133,7 +194,7 @@ MeshAssembly read_mesh_directory(const std::string& path) {
 
 MeshAssembly read_single_mesh(const std::string& path) {
   MeshAssembly out;
-  out.parts = read_mesh_file(path);
+  out.parts = read_mesh_parts(path, out.notes);
   check_distinct_names(out.parts, printable(path, 1000));
   return out;
 }
@@ -165,7 +226,9 @@ MeshAssembly parse_assembly_json(const std::string& text, const std::string& sou
   doc.fail("", std::string("not an assembly: no \"format\", \"dtype\" or \"node\" key; ") + kSupportedJson);
 }
 
-MeshAssembly load_assembly(const std::string& path) {
+namespace {
+
+MeshAssembly read_assembly_at(const std::string& path) {
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
   if (fs::is_directory(status)) {
@@ -173,7 +236,7 @@ MeshAssembly load_assembly(const std::string& path) {
     // are usually placed by transforms, not where they lie in the files).
     const fs::path manifest = fs::path(path) / kDirectoryManifest;
     if (!fs::is_regular_file(manifest, error)) return read_mesh_directory(path);
-    MeshAssembly out = load_assembly(manifest.string());
+    MeshAssembly out = read_assembly_at(manifest.string());
     out.notes.insert(out.notes.begin(), "read the directory's manifest " + printable(manifest.string(), 1000));
     return out;
   }
@@ -187,6 +250,14 @@ MeshAssembly load_assembly(const std::string& path) {
   if (mesh_format_of(path)) return read_single_mesh(path);
   if (!fs::exists(status)) throw InputError(where + ": no such file or directory");
   throw InputError(where + ": unsupported input; " + kSupportedInputs);
+}
+
+}  // namespace
+
+MeshAssembly load_assembly(const std::string& path) {
+  MeshAssembly out = read_assembly_at(path);
+  add_shell_notes(out);
+  return out;
 }
 
 }  // namespace interlock

@@ -96,7 +96,7 @@ PartMesh read_entry_mesh(const JsonDocument& doc, const json& part, const std::s
   }
   const std::string object_pointer = json_pointer_child(pointer, "object");
   const std::string& name = doc.require_text(*object, object_pointer, "an object name");
-  // The mesh reader already merged objects of the same name into one part.
+  // Names are unique within a file: the mesh readers refuse repeats.
   const auto found =
       std::find_if(meshes.begin(), meshes.end(), [&](const PartMesh& mesh) { return mesh.name == name; });
   if (found == meshes.end())

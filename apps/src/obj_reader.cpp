@@ -1,4 +1,5 @@
 // Wavefront OBJ: v, f, o and g statements (mesh_readers.h).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -57,6 +58,7 @@ struct ObjFace {
   std::vector<std::size_t> vertices;  // into all vertices of the file
   std::size_t object = kUnnamed;      // name ids
   std::size_t group = kUnnamed;
+  std::size_t object_line = 0;        // of the o statement naming it; 0: none
 };
 
 bool is_signed_integer(std::string_view word) {
@@ -81,6 +83,7 @@ class ObjParser {
       } else if (keyword == "o") {
         saw_object_ = true;
         object_ = name_id(words);
+        object_line_ = statements_.line();
       } else if (keyword == "g") {
         group_ = name_id(words);
       }
@@ -118,6 +121,7 @@ class ObjParser {
     ObjFace face;
     face.object = object_;
     face.group = group_;
+    face.object_line = object_line_;
     face.vertices.reserve(words.size() - 1);
     for (std::size_t k = 1; k < words.size(); ++k) face.vertices.push_back(vertex_of(words[k]));
     faces_.push_back(std::move(face));
@@ -168,21 +172,37 @@ class ObjParser {
     return it->second;
   }
 
+  // Two objects of one name would be merged into one part: an error naming
+  // both o statements (line 0: the faces before the first, named `stem`).
+  [[noreturn]] void fail_repeated_object(const std::string& name, std::size_t first, std::size_t again) const {
+    const auto place = [](std::size_t line) {
+      return line == 0 ? std::string("the faces before the first object") : "line " + std::to_string(line);
+    };
+    fail_at_line(source_, std::max(first, again),
+                 "object name " + in_quotes(name, 60) + " used twice (" + place(std::min(first, again)) + " and " +
+                     place(std::max(first, again)) + "); give each object its own name");
+  }
+
   // One part per distinct name, in the order of their first faces.
   std::vector<PartMesh> parts() {
     struct Collected {
       std::string name;
       std::string source;
+      std::size_t line;  // of the o statement that named it (0: none, or groups)
       std::vector<std::vector<std::size_t>> faces;
     };
     std::vector<Collected> collected;
     std::unordered_map<std::string, std::size_t> by_name;
     for (ObjFace& face : faces_) {
       const std::size_t id = saw_object_ ? face.object : face.group;
+      const std::size_t line = saw_object_ ? face.object_line : 0;  // groups may be reopened
       const std::string& name = id == kUnnamed ? stem_ : names_[id];
       const auto [it, inserted] = by_name.try_emplace(name, collected.size());
       if (inserted)
-        collected.push_back({name, id == kUnnamed ? source_ : source_ + " (object " + printable(name, 200) + ")", {}});
+        collected.push_back(
+            {name, id == kUnnamed ? source_ : source_ + " (object " + printable(name, 200) + ")", line, {}});
+      else if (collected[it->second].line != line)
+        fail_repeated_object(name, collected[it->second].line, line);
       collected[it->second].faces.push_back(std::move(face.vertices));
     }
     PartCompactor compactor(vertices_);
@@ -203,6 +223,7 @@ class ObjParser {
   bool saw_object_ = false;
   std::size_t object_ = kUnnamed;
   std::size_t group_ = kUnnamed;
+  std::size_t object_line_ = 0;
   std::uint64_t forward_reference_ = 0;  // the largest index beyond the vertices defined before its face
   std::size_t forward_reference_line_ = 0;
 };

@@ -40,31 +40,65 @@ class AsciiStlParser {
  public:
   AsciiStlParser(const std::string& bytes, const std::string& source) : words_(TextLines(bytes)), source_(source) {}
 
-  PartMesh parse(const std::string& stem) {
-    expect("solid");
-    words_.skip_rest_of_line();  // the solid's name
+  // One part per solid; a lone solid is named `stem`, several by their
+  // solid names (`stem`_K, K from 1, for a solid without a name).
+  std::vector<PartMesh> parse(const std::string& stem) {
+    std::vector<Solid> solids;
     std::string_view word;
+    expect("solid");
     for (;;) {
-      if (!words_.next(word)) fail("the file ends inside a solid; expected \"facet\" or \"endsolid\"");
-      if (equals_ignoring_case(word, "facet")) {
-        read_facet();
-      } else if (equals_ignoring_case(word, "endsolid")) {
-        words_.skip_rest_of_line();
-        if (!words_.next(word)) break;
-        if (!equals_ignoring_case(word, "solid"))
-          fail("expected \"solid\" or the end of the file after \"endsolid\", found " + in_quotes(word, 40));
-        words_.skip_rest_of_line();
-      } else {
-        fail("expected \"facet\" or \"endsolid\", found " + in_quotes(word, 40));
+      solids.push_back({words_.line(), read_solid_name(), {}});
+      index_.clear();
+      for (;;) {
+        if (!words_.next(word)) fail("the file ends inside a solid; expected \"facet\" or \"endsolid\"");
+        if (equals_ignoring_case(word, "endsolid")) break;
+        if (!equals_ignoring_case(word, "facet"))
+          fail("expected \"facet\" or \"endsolid\", found " + in_quotes(word, 40));
+        read_facet(solids.back().mesh);
       }
+      words_.skip_rest_of_line();
+      if (solids.back().mesh.faces.empty()) fail("no faces (no facet in the solid)");
+      if (!words_.next(word)) break;
+      if (!equals_ignoring_case(word, "solid"))
+        fail("expected \"solid\" or the end of the file after \"endsolid\", found " + in_quotes(word, 40));
     }
-    if (mesh_.faces.empty()) fail("no faces (no facet in the solid)");
-    mesh_.name = stem;
-    mesh_.source = source_;
-    return std::move(mesh_);
+    return name_solids(std::move(solids), stem);
   }
 
  private:
+  struct Solid {
+    std::size_t line;  // of its "solid" statement
+    std::string name;  // as written, blanks collapsed; may be empty
+    PartMesh mesh;
+  };
+
+  // The rest of the "solid" line, its words joined by one space.
+  std::string read_solid_name() {
+    std::string name;
+    std::string_view word;
+    while (words_.more_on_line() && words_.next(word)) (name += name.empty() ? "" : " ") += word;
+    return name;
+  }
+
+  std::vector<PartMesh> name_solids(std::vector<Solid> solids, const std::string& stem) const {
+    std::unordered_map<std::string, std::size_t> line_of;
+    std::vector<PartMesh> parts;
+    for (std::size_t k = 0; k < solids.size(); ++k) {
+      Solid& solid = solids[k];
+      const bool alone = solids.size() == 1;
+      std::string name = alone ? stem : solid.name.empty() ? stem + "_" + std::to_string(k + 1) : solid.name;
+      const auto [it, inserted] = line_of.emplace(name, solid.line);
+      if (!inserted)
+        fail_at_line(source_, solid.line,
+                     "solid name " + in_quotes(name, 60) + " used twice (lines " + std::to_string(it->second) +
+                         " and " + std::to_string(solid.line) + "); give each solid its own name");
+      solid.mesh.source = alone ? source_ : source_ + " (solid " + printable(name, 200) + ")";
+      solid.mesh.name = std::move(name);
+      parts.push_back(std::move(solid.mesh));
+    }
+    return parts;
+  }
+
   [[noreturn]] void fail(const std::string& problem) const { fail_at_line(source_, words_.line(), problem); }
 
   std::string_view next_word(const char* expected) {
@@ -79,7 +113,7 @@ class AsciiStlParser {
       fail(std::string("expected \"") + keyword + "\", found " + in_quotes(word, 40));
   }
 
-  void read_facet() {
+  void read_facet(PartMesh& mesh) {
     expect("normal");
     for (int k = 0; k < 3; ++k) next_word("a normal component");  // not read: see mesh_readers.h
     expect("outer");
@@ -92,19 +126,18 @@ class AsciiStlParser {
         const std::string_view word = next_word("a vertex coordinate");
         point.push_back(number_at_line(word, source_, words_.line()));
       }
-      const auto [it, inserted] = index_.try_emplace(point, mesh_.vertices.size());
-      if (inserted) mesh_.vertices.push_back(std::move(point));
+      const auto [it, inserted] = index_.try_emplace(point, mesh.vertices.size());
+      if (inserted) mesh.vertices.push_back(std::move(point));
       face.push_back(it->second);
     }
     expect("endloop");
     expect("endfacet");
-    mesh_.faces.push_back(std::move(face));
+    mesh.faces.push_back(std::move(face));
   }
 
   TextWords words_;
   const std::string& source_;
-  PartMesh mesh_;
-  std::unordered_map<Vector, std::size_t, VectorHash> index_;
+  std::unordered_map<Vector, std::size_t, VectorHash> index_;  // the current solid's vertices
 };
 
 struct FloatTripleHash {
@@ -182,7 +215,7 @@ std::vector<PartMesh> parse_stl(const std::string& bytes, const std::string& sou
                  "not STL: ASCII STL begins with \"solid\", binary STL has at least " +
                      std::to_string(kBinaryPrefixBytes) + " bytes (this file " + std::to_string(bytes.size()) + ")");
   }
-  return {AsciiStlParser(bytes, source).parse(stem)};
+  return AsciiStlParser(bytes, source).parse(stem);
 }
 
 }  // namespace interlock::mesh_reading

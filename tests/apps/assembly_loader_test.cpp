@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <filesystem>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -405,6 +409,91 @@ TEST(AssemblyLoaderDirectory, Errors) {
             empty +
                 ": no mesh files (.off, .obj, .stl, .ply) in the directory (1 file without a mesh extension: "
                 "notes.txt)");
+}
+
+// A fresh directory under the system's temporary one, removed at the end.
+class ScratchDirectory {
+ public:
+  explicit ScratchDirectory(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / ("interlock_loader_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() { std::filesystem::remove_all(path_); }
+  std::string path() const { return path_.string(); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  void copy(const std::string& from, const std::string& name) const { std::filesystem::copy_file(from, path_ / name); }
+  void link(const std::string& target, const std::string& name) const {
+    std::filesystem::create_symlink(target, path_ / name);
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A dangling lid.off used to be skipped without a word (another answer).
+TEST(AssemblyLoaderDirectory, DanglingSymlinkLidIsAnError) {
+  const ScratchDirectory dir("dangling");
+  dir.copy(data_path("dir_blocks/a.off"), "box.off");
+  dir.link("missing.off", "lid.off");
+  EXPECT_EQ(error_of([&] { load_assembly(dir.path()); }),
+            dir.file("lid.off") + ": dangling symbolic link (its target missing.off does not exist)");
+}
+
+TEST(AssemblyLoaderDirectory, SymlinkLoopIsAnError) {
+  const ScratchDirectory dir("loop");
+  dir.copy(data_path("dir_blocks/a.off"), "box.off");
+  dir.link("ring.obj", "ring.obj");
+  EXPECT_EQ(error_of([&] { load_assembly(dir.path()); }),
+            dir.file("ring.obj") + ": symbolic link loop (the link to ring.obj never reaches a file)");
+}
+
+TEST(AssemblyLoaderDirectory, LinksThatAreNotMeshesAreNotedAndGoodLinksRead) {
+  const ScratchDirectory dir("links");
+  dir.copy(data_path("dir_blocks/a.off"), "box.off");
+  dir.link("box.off", "copy.off");
+  dir.link("nowhere", "notes.txt");
+  const MeshAssembly a = load_assembly(dir.path());
+  ASSERT_EQ(a.parts.size(), 2u);
+  EXPECT_EQ(a.parts[1].name, "copy");
+  EXPECT_EQ(a.notes, std::vector<std::string>{"ignored 1 file without a mesh extension: notes.txt"});
+}
+
+TEST(AssemblyLoaderMeshFile, TwoSolidsInOneStlAreTwoPartsWithANote) {
+  const ScratchDirectory dir("solids");
+  const std::string facet = "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n";
+  std::FILE* file = std::fopen(dir.file("pair.stl").c_str(), "w");
+  ASSERT_NE(file, nullptr);
+  std::fputs(("solid a\n" + facet + "endsolid\nsolid b\n" + facet + "endsolid\n").c_str(), file);
+  std::fclose(file);
+  const MeshAssembly a = load_assembly(dir.file("pair.stl"));
+  ASSERT_EQ(a.parts.size(), 2u);
+  EXPECT_EQ(a.parts[0].name, "a");
+  EXPECT_EQ(a.parts[1].name, "b");
+  EXPECT_EQ(a.notes, std::vector<std::string>{dir.file("pair.stl") + ": 2 solids, read as one part each: \"a\", \"b\""});
+}
+
+// A part made of two cubes used to be taken as one body without a word.
+TEST(AssemblyLoaderMeshFile, TwoShellsInOnePartAreNoted) {
+  const ScratchDirectory dir("shells");
+  std::string off = "OFF\n16 12 0\n";
+  for (const int x0 : {0, 2})
+    for (const char* corner : {"0 0 0", "1 0 0", "1 1 0", "0 1 0", "0 0 1", "1 0 1", "1 1 1", "0 1 1"})
+      off += std::to_string(x0 + (corner[0] - '0')) + std::string(corner + 1) + "\n";
+  for (const int base : {0, 8})
+    for (const std::array<int, 4>& q : std::vector<std::array<int, 4>>{
+             {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 4, 7, 3}, {1, 2, 6, 5}})
+      off += "4 " + std::to_string(base + q[0]) + " " + std::to_string(base + q[1]) + " " +
+             std::to_string(base + q[2]) + " " + std::to_string(base + q[3]) + "\n";
+  std::FILE* file = std::fopen(dir.file("twins.off").c_str(), "w");
+  ASSERT_NE(file, nullptr);
+  std::fputs(off.c_str(), file);
+  std::fclose(file);
+  EXPECT_EQ(load_assembly(dir.file("twins.off")).notes,
+            std::vector<std::string>{"part \"twins\" has 2 disconnected shells (separate bodies, or walls of "
+                                     "cavities); they move as one part"});
+  // One cube is one shell.
+  EXPECT_TRUE(load_assembly(data_path("dir_blocks/a.off")).notes.empty());
 }
 
 TEST(AssemblyLoaderDirectory, ADirectoryWithItsManifestIsReadAsTheManifest) {

@@ -241,7 +241,7 @@ TEST(MeshReaderObj, RelativeAndForwardIndicesAndContinuation) {
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {0, 3, 4}, {3, 4, 0}}));
 }
 
-TEST(MeshReaderObj, ObjectsArePartsMergedByName) {
+TEST(MeshReaderObj, ObjectsAreParts) {
   const std::vector<PartMesh> parts = parse(
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
       "f 1 2 3\n"  // before any o: the part named "stem"
@@ -251,7 +251,6 @@ TEST(MeshReaderObj, ObjectsArePartsMergedByName) {
       "o empty\n"
       "o base  plate\n"
       "f 2 3 4\n"
-      "o lid\n"
       "f 1 2 4\n",
       MeshFormat::obj);
   ASSERT_EQ(parts.size(), 3u);
@@ -261,12 +260,26 @@ TEST(MeshReaderObj, ObjectsArePartsMergedByName) {
   EXPECT_EQ(parts[1].name, "lid");
   EXPECT_EQ(parts[1].source, "in.obj (object lid)");
   // Each part holds only its vertices, in first-use order: 4 3 2 1.
-  EXPECT_EQ(parts[1].faces, (Faces{{0, 1, 2}, {3, 2, 0}}));
-  EXPECT_EQ(parts[1].vertices, (std::vector<Vector>{point("0", "0", "1"), point("0", "1", "0"), point("1", "0", "0"),
-                                                    point("0", "0", "0")}));
+  EXPECT_EQ(parts[1].faces, (Faces{{0, 1, 2}}));
+  EXPECT_EQ(parts[1].vertices, (std::vector<Vector>{point("0", "0", "1"), point("0", "1", "0"), point("1", "0", "0")}));
   EXPECT_EQ(parts[2].name, "base plate");
   EXPECT_EQ(parts[2].source, "in.obj (object base plate)");
-  EXPECT_EQ(parts[2].vertices.size(), 3u);
+  // Each part holds only its vertices, in first-use order: 2 3 4 1.
+  EXPECT_EQ(parts[2].faces, (Faces{{0, 1, 2}, {3, 0, 2}}));
+  EXPECT_EQ(parts[2].vertices.size(), 4u);
+}
+
+// Two objects named A used to be merged into one part without a word.
+TEST(MeshReaderObj, TwoObjectsNamedAAreAnError) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(mesh_error(tri + "o A\nf 1 2 3\no B\nf 1 3 2\no A\nf 3 2 1\n", MeshFormat::obj),
+            "in.obj:8: object name \"A\" used twice (line 4 and line 8); give each object its own name");
+  // An object named like the faces before the first object (the stem).
+  EXPECT_EQ(mesh_error(tri + "f 1 2 3\no stem\nf 1 3 2\n", MeshFormat::obj),
+            "in.obj:5: object name \"stem\" used twice (the faces before the first object and line 5); give each "
+            "object its own name");
+  // Naming an object again before its first face is one object, not two.
+  EXPECT_EQ(parse(tri + "o A\no A\nf 1 2 3\n", MeshFormat::obj).size(), 1u);
 }
 
 TEST(MeshReaderObj, GroupsArePartsWithoutObjects) {
@@ -330,7 +343,7 @@ TEST(MeshReaderObj, Errors) {
 
 // ---- STL ----
 
-TEST(MeshReaderStl, AsciiMergesEqualVertices) {
+TEST(MeshReaderStl, AsciiMergesEqualVerticesOfASolid) {
   const PartMesh m = parse_one(
       "solid cube corner\n"
       "  facet normal 0 0 -1\n"
@@ -347,17 +360,33 @@ TEST(MeshReaderStl, AsciiMergesEqualVertices) {
       "      VERTEX 0 0 1/2\n"
       "    ENDLOOP\n"
       "  ENDFACET\n"
-      "endsolid cube corner\n"
-      "solid second\n"
       "  facet normal 0 0 0 outer loop vertex 0 0 0 vertex 0 0 0.5 vertex 0.10 1 0 endloop endfacet\n"
-      "endsolid\n",
+      "endsolid cube corner\n",
       MeshFormat::stl);
-  EXPECT_EQ(m.name, "stem");
+  EXPECT_EQ(m.name, "stem");  // a lone solid is named by the file
   EXPECT_EQ(m.source, "in.stl");
   ASSERT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.vertices[1], (Vector{Rational(1, 10), Rational(1), Rational(0)}));
   EXPECT_EQ(m.vertices[3], (Vector{Rational(0), Rational(0), Rational(1, 2)}));
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {0, 2, 3}, {0, 3, 1}}));
+}
+
+// Two solid blocks used to be read as one part.
+TEST(MeshReaderStl, TwoSolidsAreTwoParts) {
+  const std::string facet = "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n";
+  const std::vector<PartMesh> parts =
+      parse("solid lid  top\n" + facet + "endsolid lid top\nsolid\n" + facet + facet + "endsolid\n", MeshFormat::stl);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].name, "lid top");
+  EXPECT_EQ(parts[0].source, "in.stl (solid lid top)");
+  EXPECT_EQ(parts[1].name, "stem_2");  // no name: the stem and its place
+  EXPECT_EQ(parts[1].source, "in.stl (solid stem_2)");
+  // Vertices merge within a solid, not across solids.
+  EXPECT_EQ(parts[0].vertices.size(), 3u);
+  EXPECT_EQ(parts[1].vertices.size(), 3u);
+  EXPECT_EQ(parts[1].faces, (Faces{{0, 1, 2}, {0, 1, 2}}));
+  EXPECT_EQ(mesh_error("solid a\n" + facet + "endsolid\nsolid a\n" + facet + "endsolid\n", MeshFormat::stl),
+            "in.stl:4: solid name \"a\" used twice (lines 1 and 4); give each solid its own name");
 }
 
 TEST(MeshReaderStl, BinaryIsDecidedBySizeEvenAfterSolid) {

@@ -5,9 +5,12 @@
 //    mesh format (.off, .obj, .stl, .ply, any case) is read, in byte order of
 //    the file names; each is one part named by the file stem, except that an
 //    OBJ file with several objects gives one part per object, named by the
-//    object (read_mesh_file in mesh_readers.h). Other files are ignored and
-//    listed in a note; subdirectories are skipped. No mesh file, or two parts
-//    with the same name, is an error.
+//    object (read_mesh_file in mesh_readers.h), and an ASCII STL file with
+//    several solids one part per solid (with a note). Other files are
+//    ignored and listed in a note; subdirectories are skipped. A mesh file
+//    that cannot be read (a dangling symbolic link, a loop of links, not a
+//    regular file, no permission) is an error naming it, never skipped. No
+//    mesh file, or two parts with the same name, is an error.
 //
 // 2. A manifest, `interlock-assembly/1`:
 //
@@ -68,6 +71,9 @@
 //    the next one kept. A clockwise polygon is reversed, with a note.
 //
 // 5. A single mesh file: its parts as in 1.
+//
+// Every input: a part whose surface falls into several pieces (faces joined
+// where they share a point) gets a note naming it and the number of shells.
 //
 // load_assembly decides by the path: a directory is 1; a .json file is
 // dispatched on its content ("format" interlock-assembly/1 or

@@ -44,19 +44,24 @@
 // ignored; otherwise each group (`g`) is a part. Faces before the first
 // o (or g) statement, or after an `o`/`g` without a name, form the part named
 // `stem`. Parts come in the order of their first face; objects without faces
-// are skipped, and faces of objects with the same name (also an object named
-// like `stem`) form one part. The source of a named part is
+// are skipped. Two `o` statements with faces after them may not give one
+// name (also not `stem` when faces precede the first `o`): an error naming
+// both lines, not a merge. A group reopened by a later `g` of its name
+// takes its faces (OBJ's group semantics). The source of a named part is
 // "SOURCE (object NAME)".
 //
 // STL. ASCII: "solid [name]", facets "facet normal nx ny nz / outer loop /
 // vertex x y z (3 times) / endloop / endfacet", then "endsolid [name]";
-// keywords in any case; several solids in one file form one part. Binary: an
+// keywords in any case. A file with one solid is one part named `stem`; a
+// file with several gives one part per solid, named by the solid's name
+// (blanks collapsed) or, without one, `stem`_K (K from 1, its place), with
+// source "SOURCE (solid NAME)"; two solids of one name are an error. Binary: an
 // 80-byte header, a little-endian uint32 triangle count and 50 bytes per
 // triangle (normal, 3 vertices as little-endian float32, uint16 attribute).
 // A file is binary if its size is exactly 84 + 50 * count, even if it starts
 // with "solid" (many binary files do); otherwise it must be ASCII. STL lists
 // every triangle's vertices separately: vertices with exactly equal
-// coordinates are merged into one (-0 equals 0). The stored normals are not
+// coordinates are merged into one (-0 equals 0), within a solid. The stored normals are not
 // read (not even checked: they are often wrong or "nan"); orientation comes
 // from the vertex order, counter-clockwise seen from outside.
 //
