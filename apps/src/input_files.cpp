@@ -1,5 +1,6 @@
 #include "interlock/apps/input_files.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
 #include <string>
@@ -122,15 +123,58 @@ class ContactReader {
   std::string first_contact_;  // pointer of the contact that fixed the ambient dimension
 };
 
+// "fixed", "groups" and "bound": parts named as in the contacts.
+ContactsFileSettings read_settings(const JsonDocument& reader, const std::vector<std::string>& parts,
+                                   const std::unordered_map<std::string, std::size_t>& by_name) {
+  const json& root = reader.root();
+  ContactsFileSettings out;
+  std::unordered_map<std::size_t, std::string> placed_at;  // part -> where "groups" put it
+  const auto part_at = [&](const json& value, const std::string& pointer, const char* where_used) {
+    const std::size_t part = part_reference(reader, value, pointer, parts, by_name);
+    const auto [at, inserted] = placed_at.emplace(part, pointer);
+    if (!inserted)
+      reader.fail(pointer, "part " + in_quotes(parts[part]) + " is already " + where_used + " (at " + at->second + ")");
+    return part;
+  };
+  if (const auto it = root.find("groups"); it != root.end()) {
+    const json& groups = reader.require_array(*it, "/groups", "an array of groups (arrays of parts)");
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const std::string pointer = json_pointer_child("/groups", i);
+      const json& group = reader.require_array(groups[i], pointer, "a group (an array of parts)");
+      if (group.empty()) reader.fail(pointer, "empty group; a group needs at least one part");
+      std::vector<std::size_t> members;
+      for (std::size_t k = 0; k < group.size(); ++k)
+        members.push_back(part_at(group[k], json_pointer_child(pointer, k), "in a group"));
+      out.groups.push_back(std::move(members));
+    }
+  }
+  placed_at.clear();  // a fixed part may also be in a group
+  if (const auto it = root.find("fixed"); it != root.end()) {
+    const json& fixed = reader.require_array(*it, "/fixed", "an array of parts");
+    for (std::size_t i = 0; i < fixed.size(); ++i)
+      out.fixed.push_back(part_at(fixed[i], json_pointer_child("/fixed", i), "listed"));
+    std::sort(out.fixed.begin(), out.fixed.end());
+  }
+  if (const auto it = root.find("bound"); it != root.end()) {
+    const std::string& bound = reader.require_text(*it, "/bound", "\"outer\" or \"inner\"");
+    if (bound != "outer" && bound != "inner")
+      reader.fail("/bound", "unknown bound " + in_quotes(bound, 60) + "; expected \"outer\" or \"inner\"");
+    out.bound = bound == "outer" ? ContactBound::outer : ContactBound::inner;
+  }
+  return out;
+}
+
 }  // namespace
 
-Assembly parse_contacts(const std::string& text, const std::string& source) {
+Assembly parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings) {
   const JsonDocument reader(parse_exact_json(text, source), source);
   const json& root = reader.root();
   reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
   // "analysis" is what `interlock contacts` reports about how the contacts
   // were found: information for people, not read.
-  reader.check_keys(root, "", {"format", "description", "parts", "contacts", "union_contacts", "analysis"},
+  reader.check_keys(root, "",
+                    {"format", "description", "parts", "contacts", "union_contacts", "fixed", "groups", "bound",
+                     "analysis"},
                     "an interlock-contacts/1 file");
   reader.check_description();
 
@@ -198,10 +242,14 @@ Assembly parse_contacts(const std::string& text, const std::string& source) {
       out.union_contacts.push_back(std::move(contact));
     }
   }
+  const ContactsFileSettings read = read_settings(reader, out.parts, by_name);
+  if (settings) *settings = read;
   return out;
 }
 
-Assembly read_contacts_file(const std::string& path) { return parse_contacts(read_text_file(path), path); }
+Assembly read_contacts_file(const std::string& path, ContactsFileSettings* settings) {
+  return parse_contacts(read_text_file(path), path, settings);
+}
 
 PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {
   const JsonDocument reader(parse_exact_json(text, source), source);

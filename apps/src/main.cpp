@@ -229,6 +229,21 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
   return options;
 }
 
+// The same for a contacts file, whose groups and ground the command line adds to.
+PartitionOptions partition_options(const Arguments& args, const Assembly& assembly,
+                                   const ContactsFileSettings& file) {
+  PartitionOptions options = partition_options(args, assembly);
+  options.groups.insert(options.groups.end(), file.groups.begin(), file.groups.end());
+  if (!file.fixed.empty()) {
+    options.stationary.insert(options.stationary.end(), file.fixed.begin(), file.fixed.end());
+    std::sort(options.stationary.begin(), options.stationary.end());
+    options.stationary.erase(std::unique(options.stationary.begin(), options.stationary.end()),
+                             options.stationary.end());
+    options.groups.push_back(options.stationary);
+  }
+  return options;
+}
+
 // The same for an assembly file, whose own groups and ground come first
 // (--fixed replaces the file's ground).
 PartitionOptions partition_options(const Arguments& args, const AssemblyInput& input) {
@@ -250,8 +265,9 @@ PartitionOptions partition_options(const Arguments& args, const AssemblyInput& i
 }
 
 int run_partition(const Arguments& args) {
-  const Assembly assembly = read_contacts_file(args.file);
-  PartitionOptions options = partition_options(args, assembly);
+  ContactsFileSettings settings;
+  const Assembly assembly = read_contacts_file(args.file, &settings);
+  PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
   Progress progress(args.quiet);
@@ -264,7 +280,8 @@ int run_partition(const Arguments& args) {
   }
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
-  std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
+  std::cout << (args.json ? partition_json(assembly, space, result, settings.bound)
+                          : partition_text(assembly, space, result, settings.bound));
   return kExitAnswer;
 }
 
@@ -306,6 +323,24 @@ AssemblyInput open_assembly(const Arguments& args, Progress& progress) {
       tolerance ? &*tolerance : nullptr);
 }
 
+// What the contacts file keeps of the assembly besides the contacts: its
+// groups and ground, and the bound when segment contacts depend on it.
+ContactsFileSettings contacts_settings(const Arguments& args, const AssemblyInput& input,
+                                       const ContactAnalysis& contacts, ContactBound bound) {
+  ContactsFileSettings settings;
+  const auto indices = [&](const std::vector<std::string>& names, const std::string& where) {
+    std::string list;
+    for (const std::string& name : names) list += (list.empty() ? "" : ",") + name;
+    return resolve_parts(contacts.assembly, list, args.file + ": " + where);
+  };
+  for (const std::vector<std::string>& group : input.groups) settings.groups.push_back(indices(group, "groups"));
+  settings.fixed = indices(input.fixed, "fixed");
+  if (std::any_of(contacts.union_notes.begin(), contacts.union_notes.end(),
+                  [](const UnionContactNote& note) { return note.from_segment; }))
+    settings.bound = bound;
+  return settings;
+}
+
 int run_contacts(const Arguments& args) {
   Progress progress(args.quiet);
   const AssemblyInput input = open_assembly(args, progress);
@@ -317,7 +352,8 @@ int run_contacts(const Arguments& args) {
     for (const UnionContactNote& note : contacts.union_notes) std::cout << "  union: " << note.description << "\n";
     return kExitAnswer;
   }
-  std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)");
+  std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)",
+                             contacts_settings(args, input, contacts, bound));
   return kExitAnswer;
 }
 
@@ -383,7 +419,9 @@ int run(int argc, char** argv) {
   partition_cmd->add_option("--motion", args.motion, "translation (default) or rigid")
       ->check(CLI::IsMember(motions));
   add_method_option(partition_cmd, args);
-  partition_cmd->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  partition_cmd->add_option("--group", args.groups,
+                            "Glue parts A,B,... into one body (repeatable; adds to the file's groups)");
+  partition_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground (adds to the file's)");
   partition_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
   partition_cmd->add_flag("--json", args.json, "JSON output");
   partition_cmd->add_flag("--quiet", args.quiet, "No progress display");

@@ -1,5 +1,6 @@
 #include "interlock/apps/report.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -83,9 +84,59 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
   return "screw about axis " + join_exact(w) + " through " + join_exact(point) + ", pitch " + pitch.to_string();
 }
 
-std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
+bool is_translation(const MotionSpace& space, const Vector& twist) {
+  return std::all_of(twist.begin() + space.ambient, twist.end(), [](const Rational& x) { return x.is_zero(); });
+}
+
+namespace {
+
+// Contacts with one bound of segment unions decide only when the other
+// bound would answer the same: interlocked with the outer bound (it allows
+// the most), or a separation with the inner bound (it allows the least), or
+// a translation (both bounds are exact without a turn).
+std::optional<ContactBound> undecided_bound(std::optional<ContactBound> bound, const MotionSpace& space,
+                                            const PartitionResult& result) {
+  if (!bound || space.kind != MotionKind::rigid) return std::nullopt;
+  if (*bound == ContactBound::inner) return result.separable ? std::nullopt : bound;
+  const bool turns = std::any_of(result.separations.begin(), result.separations.end(),
+                                 [&](const Separation& s) { return !is_translation(space, s.twist); });
+  return turns ? bound : std::nullopt;
+}
+
+std::string subset_names(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+  std::string out;
+  for (std::size_t i = 0; i < subset.size(); ++i) out += (i ? ", " : "") + assembly.parts[subset[i]];
+  return "{" + out + "}";
+}
+
+// The two undecided answers of partition_text, first line and what was found.
+std::string undecided_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+                           ContactBound bound) {
   std::ostringstream out;
-  if (!result.separable) {
+  out << "UNDECIDED under infinitesimal rigid motion: ";
+  if (bound == ContactBound::outer) {
+    const Separation& tried = result.separations.front();
+    out << "separable with a turn, but the file holds the outer bound of its segment contacts (more motions than "
+           "the parts allow)\n";
+    out << "  outer bound's separation: " << subset_names(assembly, tried.subset) << " moves with twist "
+        << join_exact(tried.twist) << " (" << describe_twist(space, tried.twist) << ")\n";
+    out << "  `interlock solve` on the assembly decides with the inner bound as well\n";
+  } else {
+    out << "interlocked, but the file holds the inner bound of its segment contacts (fewer motions than the parts "
+           "allow)\n";
+    out << "  `interlock solve` on the assembly decides with the outer bound as well\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound) {
+  std::ostringstream out;
+  if (const std::optional<ContactBound> only = undecided_bound(bound, space, result)) {
+    out << undecided_text(assembly, space, result, *only);
+  } else if (!result.separable) {
     out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
     if (!result.shortcut.empty()) {
       out << "  evidence: " << result.shortcut << "\n";
@@ -93,7 +144,7 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
       out << "  evidence: " << interlocked_evidence(result) << "\n";
     }
   }
-  for (const Separation& s : result.separations) {
+  for (const Separation& s : undecided_bound(bound, space, result) ? std::vector<Separation>{} : result.separations) {
     out << "SEPARABLE: {";
     for (std::size_t i = 0; i < s.subset.size(); ++i) out << (i ? ", " : "") << assembly.parts[s.subset[i]];
     out << "} moves with twist " << join_exact(s.twist) << " while the rest stays\n";
@@ -114,9 +165,11 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
   return out.str();
 }
 
-std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result) {
+std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound) {
   nlohmann::json out;
   out["result"] = result.separable ? "separable" : "interlocked";
+  if (bound) out["bound"] = *bound == ContactBound::outer ? "outer" : "inner";
   out["motion"] = to_string(space.kind);
   out["method"] = to_string(result.method);
   out["twist_components"] = space.component_names();
@@ -129,12 +182,20 @@ std::string partition_json(const Assembly& assembly, const MotionSpace& space, c
       all.push_back({{"subset", part_names(assembly, s.subset)}, {"twist", exact_strings(s.twist)}});
     out["separations"] = all;
   }
+  if (undecided_bound(bound, space, result)) {
+    out["result"] = "undecided";
+    if (result.separable) {  // the outer bound's separation is not an answer, only what was tried
+      out["tried"] = {{"subset", out["subset"]}, {"twist", out["twist"]}, {"description", out["description"]}};
+      for (const char* key : {"subset", "twist", "description", "separations"}) out.erase(key);
+    }
+  }
   if (!result.shortcut.empty()) out["shortcut"] = result.shortcut;
   out["stats"] = stats_json(result.stats);
   return out.dump(2) + "\n";
 }
 
-std::string contacts_json(const Assembly& assembly, const std::string& description) {
+std::string contacts_json(const Assembly& assembly, const std::string& description,
+                          const ContactsFileSettings& settings) {
   const auto point_plane = [](const Vector& point, const Vector& normal) {
     return nlohmann::json{{"point", exact_strings(point)}, {"normal", exact_strings(normal)}};
   };
@@ -160,6 +221,13 @@ std::string contacts_json(const Assembly& assembly, const std::string& descripti
     }
     out["union_contacts"] = unions;
   }
+  if (!settings.fixed.empty()) out["fixed"] = part_names(assembly, settings.fixed);
+  if (!settings.groups.empty()) {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const std::vector<std::size_t>& group : settings.groups) groups.push_back(part_names(assembly, group));
+    out["groups"] = groups;
+  }
+  if (settings.bound) out["bound"] = *settings.bound == ContactBound::outer ? "outer" : "inner";
   return out.dump(1) + "\n";
 }
 

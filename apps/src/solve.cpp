@@ -25,12 +25,6 @@ std::vector<std::string> segment_contacts(const ContactAnalysis& contacts, const
   return out;
 }
 
-// A twist whose rotation part (the components after the first `ambient`) is zero.
-bool is_translation(const Vector& twist, std::size_t ambient) {
-  return std::all_of(twist.begin() + static_cast<std::ptrdiff_t>(ambient), twist.end(),
-                     [](const Rational& x) { return x.is_zero(); });
-}
-
 std::string row_description(const Assembly& a, std::size_t row) {
   const Contact& c = a.contacts[row];
   return "\"" + a.parts[c.moving] + "\" / \"" + a.parts[c.fixed] + "\": point contact " + join_exact(c.point) +
@@ -182,9 +176,9 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
   start = std::chrono::steady_clock::now();
   PartitionResult outer_result = partition(outer.assembly, options);
   result.partition_seconds = seconds_since(start);
-  const std::size_t ambient = static_cast<std::size_t>(outer.assembly.ambient);
+  const MotionSpace space{outer.assembly.ambient, options.motion};
   if (!outer_result.separable || std::all_of(outer_result.separations.begin(), outer_result.separations.end(),
-                                             [ambient](const Separation& s) { return is_translation(s.twist, ambient); })) {
+                                             [&](const Separation& s) { return is_translation(space, s.twist); })) {
     result.answer = outer_result.separable ? Answer::separable : Answer::interlocked;
     result.bound = "outer";
     result.partition = std::move(outer_result);
@@ -227,8 +221,9 @@ std::string analysis_text(const ContactAnalysis& contacts) {
   return out.str();
 }
 
-std::string analysis_json(const ContactAnalysis& contacts, const std::string& description) {
-  nlohmann::json out = nlohmann::json::parse(contacts_json(contacts.assembly, description));
+std::string analysis_json(const ContactAnalysis& contacts, const std::string& description,
+                          const ContactsFileSettings& settings) {
+  nlohmann::json out = nlohmann::json::parse(contacts_json(contacts.assembly, description, settings));
   out["analysis"] = analysis_member(contacts);
   return out.dump(1) + "\n";
 }

@@ -72,6 +72,58 @@ TEST(CliMeshes, ContactsFileFeedsPartition) {
   EXPECT_NE(summary.out.find("tail / socket"), std::string::npos) << summary.out;
 }
 
+// The contacts of an assembly, written to a file for `partition`.
+std::string contacts_file(const std::string& assembly, const std::string& name) {
+  const CliRun contacts = run_cli("contacts " + example(assembly) + " --quiet");
+  EXPECT_EQ(contacts.status, 0) << contacts.out;
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << contacts.out;
+  return path;
+}
+
+// `contacts` used to drop the manifest's ground, so that `partition` let the
+// ground move away from the pinwheel's block.
+TEST(CliMeshes, ContactsFileKeepsTheGroundAndGroups) {
+  const std::string path = contacts_file("meshes/pinwheel/assembly.json", "pinwheel_contacts.json");
+  std::ifstream in(path);
+  const nlohmann::json file = nlohmann::json::parse(in);
+  EXPECT_EQ(file["fixed"], nlohmann::json::parse(R"(["right", "top", "left", "bottom", "floor", "lid"])"));
+  EXPECT_FALSE(file.contains("groups"));
+  EXPECT_FALSE(file.contains("bound"));  // no segment contacts: the bound does not matter
+  const CliRun partition = run_cli("partition " + path + " --json");
+  ASSERT_EQ(partition.status, 0) << partition.out;
+  EXPECT_EQ(nlohmann::json::parse(partition.out)["result"], "interlocked") << partition.out;
+  // --fixed and --group add to the file's: the block joins the ground.
+  const CliRun glued = run_cli("partition " + path + " --group block,lid --json");
+  ASSERT_EQ(glued.status, 2) << glued.out;
+  EXPECT_NE(glued.out.find("fewer than two bodies"), std::string::npos) << glued.out;
+}
+
+// The ridge's contacts hold the outer bound of a segment contact: `partition`
+// used to call the turn it allows SEPARABLE, where `solve` says UNDECIDED.
+TEST(CliMeshes, OuterBoundContactsFileIsUndecidedWithATurn) {
+  const std::string path = contacts_file("meshes/ridge/assembly.json", "ridge_contacts.json");
+  std::ifstream in(path);
+  EXPECT_EQ(nlohmann::json::parse(in)["bound"], "outer");
+  const CliRun json = run_cli("partition " + path + " --motion rigid --json");
+  ASSERT_EQ(json.status, 0) << json.out;
+  const nlohmann::json rigid = nlohmann::json::parse(json.out);
+  EXPECT_EQ(rigid["result"], "undecided");
+  EXPECT_EQ(rigid["bound"], "outer");
+  EXPECT_FALSE(rigid.contains("subset"));
+  EXPECT_EQ(rigid["tried"]["subset"], nlohmann::json::array({"block"}));
+  const CliRun text = run_cli("partition " + path + " --motion rigid");
+  EXPECT_EQ(text.out.rfind("UNDECIDED under infinitesimal rigid motion: separable with a turn, but the file holds "
+                           "the outer bound",
+                           0),
+            0u)
+      << text.out;
+  EXPECT_EQ(text.out.find("SEPARABLE"), std::string::npos) << text.out;
+  // Under translation the bounds agree: the answer is exact.
+  const CliRun translation = run_cli("partition " + path + " --json");
+  EXPECT_NE(nlohmann::json::parse(translation.out)["result"], "undecided") << translation.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);

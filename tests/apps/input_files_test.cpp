@@ -295,6 +295,36 @@ TEST(ParseContacts, UnionContacts) {
   for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
 }
 
+// A contacts document with no contacts and the given extra members.
+std::string settings_doc(const std::string& members) {
+  return R"({"format": "interlock-contacts/1", "parts": ["A", "B", "C", "D"], "contacts": [], )" + members + "}";
+}
+
+// `contacts` used to drop the manifest's ground and groups, so `partition`
+// answered another question.
+TEST(ParseContacts, FixedGroupsAndBound) {
+  ContactsFileSettings settings;
+  parse_contacts(settings_doc(R"("fixed": ["D", 0], "groups": [["B", "C"], [3]], "bound": "outer")"), kSource,
+                 &settings);
+  EXPECT_EQ(settings.fixed, (std::vector<std::size_t>{0, 3}));
+  EXPECT_EQ(settings.groups, (std::vector<std::vector<std::size_t>>{{1, 2}, {3}}));
+  EXPECT_EQ(settings.bound, ContactBound::outer);
+  parse_contacts(contacts_doc("[]"), kSource, &settings);
+  EXPECT_TRUE(settings.fixed.empty() && settings.groups.empty() && !settings.bound);
+
+  const std::vector<ErrorCase> cases = {
+      {settings_doc(R"("fixed": "A")"), "/fixed", "expected an array of parts"},
+      {settings_doc(R"("fixed": ["E"])"), "/fixed/0", "unknown part \"E\""},
+      {settings_doc(R"("fixed": ["A", 0])"), "/fixed/1", "part \"A\" is already listed (at /fixed/0)"},
+      {settings_doc(R"("groups": [[]])"), "/groups/0", "empty group"},
+      {settings_doc(R"("groups": [["A"], ["B", "A"]])"), "/groups/1/1",
+       "part \"A\" is already in a group (at /groups/0/0)"},
+      {settings_doc(R"("bound": "middle")"), "/bound", "unknown bound \"middle\"; expected \"outer\" or \"inner\""},
+      {settings_doc(R"("bound": 1)"), "/bound", "expected \"outer\" or \"inner\""},
+  };
+  for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
 TEST(ParseContacts, TooDeep) {
   const std::string ok =
       contacts_doc(R"([{"moving": "A", "fixed": "B", "point": [0, 0, 0], "normal": [0, 0, 1], "x": )" +

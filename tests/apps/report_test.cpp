@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "interlock/apps/input_files.h"
@@ -11,6 +12,27 @@ namespace interlock {
 namespace {
 
 bool same(const PointPlane& a, const PointPlane& b) { return a.point == b.point && a.normal == b.normal; }
+
+TEST(ContactsJson, WritesFixedGroupsAndBoundByName) {
+  Assembly a;
+  a.parts = {"floor", "box", "lid"};
+  ContactsFileSettings settings;
+  settings.fixed = {0};
+  settings.groups = {{1, 2}};
+  settings.bound = ContactBound::inner;
+  const nlohmann::json doc = nlohmann::json::parse(contacts_json(a, "", settings));
+  EXPECT_EQ(doc["fixed"], nlohmann::json::array({"floor"}));
+  EXPECT_EQ(doc["groups"], nlohmann::json::parse(R"([["box", "lid"]])"));
+  EXPECT_EQ(doc["bound"], "inner");
+  ContactsFileSettings read;
+  parse_contacts(doc.dump(), "settings.json", &read);
+  EXPECT_EQ(read.fixed, settings.fixed);
+  EXPECT_EQ(read.groups, settings.groups);
+  EXPECT_EQ(read.bound, settings.bound);
+  // Without settings, none of the members.
+  const nlohmann::json plain = nlohmann::json::parse(contacts_json(a));
+  EXPECT_FALSE(plain.contains("fixed") || plain.contains("groups") || plain.contains("bound")) << plain.dump();
+}
 
 TEST(ContactsJson, RoundTripsExactly) {
   std::mt19937 rng(99);

@@ -5,18 +5,32 @@
 // is wrong.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "interlock/apps/input_error.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/assembly.h"
+#include "interlock/contact/contact_analysis.h"
 
 namespace interlock {
 
+// The optional members of a contacts file that say what to decide, not what
+// touches: what `interlock contacts` carries over from the assembly.
+struct ContactsFileSettings {
+  std::vector<std::vector<std::size_t>> groups;  // "groups": part indices glued into one body each
+  std::vector<std::size_t> fixed;                // "fixed": part indices of the ground, sorted
+  // "bound": the bound of the segment union contacts the file holds (only
+  // written when it has some); nullopt without the member.
+  std::optional<ContactBound> bound;
+};
+
 // "interlock-contacts/1". `source` names the input in error messages.
-Assembly parse_contacts(const std::string& text, const std::string& source);
-Assembly read_contacts_file(const std::string& path);
+// `settings`, if given, receives the members above.
+Assembly parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings = nullptr);
+Assembly read_contacts_file(const std::string& path, ContactsFileSettings* settings = nullptr);
 
 struct PolytopesFile {
   CoveredCellsProblem problem;

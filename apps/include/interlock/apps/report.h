@@ -1,8 +1,10 @@
 // Human-readable and JSON renderings of the engine's answers.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "interlock/apps/input_files.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/blocking/verify.h"
@@ -16,11 +18,22 @@ std::string join_exact(const Vector& v);
 // axis, a point on it and the pitch (exact rationals).
 std::string describe_twist(const MotionSpace& space, const Vector& twist);
 
-std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result);
-std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result);
+// Whether the twist turns nothing (its rotation components are zero).
+bool is_translation(const MotionSpace& space, const Vector& twist);
 
-// The assembly as an interlock-contacts/1 document (exact numbers as strings).
-std::string contacts_json(const Assembly& assembly, const std::string& description = "");
+// `bound`: the bound of segment union contacts the contacts hold
+// (ContactsFileSettings::bound). Under rigid motion an outer bound's
+// separation that turns, or an inner bound's interlocked, is only the
+// bound's answer: reported as undecided, with what was found.
+std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound = std::nullopt);
+std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound = std::nullopt);
+
+// The assembly as an interlock-contacts/1 document (exact numbers as strings),
+// with the settings' members where they are not empty.
+std::string contacts_json(const Assembly& assembly, const std::string& description = "",
+                          const ContactsFileSettings& settings = {});
 
 std::string verify_text(const VerifyResult& result);
 std::string verify_json(const VerifyResult& result);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/apps/input_files.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/contact/contact_analysis.h"
 
@@ -47,7 +48,9 @@ std::string solve_text(const SolveResult& result, MotionKind motion);
 std::string solve_json(const SolveResult& result, MotionKind motion);
 // The contacts file (interlock-contacts/1) with an informational "analysis"
 // member: counts, per-pair summaries, notes and the union contacts' origins.
-std::string analysis_json(const ContactAnalysis& contacts, const std::string& description);
+// `settings` as in contacts_json (report.h).
+std::string analysis_json(const ContactAnalysis& contacts, const std::string& description,
+                          const ContactsFileSettings& settings = {});
 // The same information for people.
 std::string analysis_text(const ContactAnalysis& contacts);
 
