@@ -16,6 +16,7 @@
 #include "interlock/blocking/verify.h"
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/cgal_lp.h"
+#include "central_twist.h"
 #include "charts.h"
 #include "cut_polytopes.h"
 #include "nonzero_cone.h"
@@ -58,6 +59,7 @@ class Engine {
     result_.stats.bodies = bodies_.members.size();
     result_.method = options.method;
     prepared_ = result_;
+    base_ = base_part(assembly);
   }
 
   // Decides with `method` (not automatic) within `budget`; throws
@@ -144,6 +146,16 @@ class Engine {
 
  private:
   std::size_t body_count() const { return bodies_.members.size(); }
+
+  // The one part with the most contacts, regular and union (none on a tie).
+  static std::optional<std::size_t> base_part(const Assembly& assembly) {
+    std::vector<std::size_t> contacts(assembly.parts.size(), 0);
+    for (const Contact& c : assembly.contacts) ++contacts[c.moving], ++contacts[c.fixed];
+    for (const UnionContact& c : assembly.union_contacts) ++contacts[c.moving], ++contacts[c.fixed];
+    const auto most = std::max_element(contacts.begin(), contacts.end());
+    if (most == contacts.end() || std::count(contacts.begin(), contacts.end(), *most) > 1) return std::nullopt;
+    return static_cast<std::size_t>(most - contacts.begin());
+  }
 
   bool has_translation_shortcut() const {
     return options_.motion == MotionKind::rigid && !options_.all && prepared_.method != PartitionMethod::subsets;
@@ -323,9 +335,64 @@ class Engine {
     }
   }
 
+  // Whether to report the complement of `in_subset` (moving with `twist`):
+  // the side without the stationary parts is reported, else the side
+  // without the base (the one part with the most contacts), else the
+  // smaller side, else the side that rises (see rises).
+  bool report_complement(const std::vector<bool>& in_subset, std::size_t subset_size, const Vector& twist) const {
+    if (!options_.stationary.empty())
+      return std::any_of(options_.stationary.begin(), options_.stationary.end(),
+                         [&](std::size_t p) { return in_subset[bodies_.body_of_part.at(p)]; });
+    if (base_) return in_subset[bodies_.body_of_part[*base_]];
+    if (2 * subset_size != body_count()) return 2 * subset_size > body_count();
+    return !rises(twist);
+  }
+
+  // The last nonzero translation component (z in space: up) is positive,
+  // or without translation the last nonzero rotation component.
+  bool rises(const Vector& twist) const {
+    const auto last_nonzero = [](auto begin, auto end) {
+      for (auto it = end; it != begin;)
+        if (!(--it)->is_zero()) return it->sign() > 0 ? 1 : -1;
+      return 0;
+    };
+    const auto rotation = twist.begin() + space_.ambient;
+    const int translation = last_nonzero(twist.begin(), rotation);
+    return (translation != 0 ? translation : last_nonzero(rotation, twist.end())) > 0;
+  }
+
+  // The twist to report for the bodies `moving` against the rest: central
+  // and simple (central_twist.h) over the rows of each pair across the cut,
+  // from the piece of its cone that holds `twist`. A translation stays one.
+  Vector central(const std::vector<bool>& moving, const Vector& twist) {
+    const std::size_t ambient = static_cast<std::size_t>(space_.ambient);
+    const bool translation = std::all_of(twist.begin() + space_.ambient, twist.end(),
+                                         [](const Rational& x) { return x.is_zero(); });
+    const std::size_t d = translation ? ambient : twist.size();
+    Matrix rows;
+    for (const PairCone& cone : cones_) {
+      if (moving[cone.first] == moving[cone.second]) continue;
+      const bool first_moves = moving[cone.first];
+      const auto holds = [&](const Matrix& piece) {
+        return std::all_of(piece.begin(), piece.end(),
+                           [&](const Vector& g) { return dot(g, twist).sign() * (first_moves ? 1 : -1) >= 0; });
+      };
+      const auto piece = std::find_if(cone.pieces.begin(), cone.pieces.end(), holds);
+      if (piece == cone.pieces.end()) throw std::logic_error("a separating twist outside a pair's cone");
+      for (const Vector& g : *piece) {
+        Vector row(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(d));
+        rows.push_back(first_moves ? row : -row);
+      }
+    }
+    Vector out = central_twist(rows, Vector(twist.begin(), twist.begin() + static_cast<std::ptrdiff_t>(d)),
+                               result_.stats.lps);
+    out.resize(twist.size());  // a translation's rotation stays zero
+    return out;
+  }
+
   // Records body set `subset` moving with `twist` after an exact check;
-  // false = stop searching. The side without stationary parts, or else the
-  // smaller side, is reported (the rest moves with the opposite twist).
+  // false = stop searching. The side report_complement chooses is
+  // reported, with its central twist.
   bool report(const std::vector<std::size_t>& subset, const Vector& twist) {
     std::vector<bool> in_subset(body_count(), false);
     for (std::size_t b : subset) in_subset[b] = true;
@@ -333,17 +400,14 @@ class Engine {
     for (std::size_t b = 0; b < body_count(); ++b)
       if (in_subset[b] != in_subset[0]) key.push_back(b);
     if (!seen_.insert(key).second) return options_.all;
-    bool flip = 2 * subset.size() > body_count();
-    if (!options_.stationary.empty()) {
-      flip = false;
-      for (std::size_t p : options_.stationary) flip = flip || in_subset[bodies_.body_of_part.at(p)];
-    }
+    const Vector simple = central(in_subset, twist);
+    const bool flip = report_complement(in_subset, subset.size(), simple);
     Separation separation;
     for (std::size_t b = 0; b < body_count(); ++b)
       if (in_subset[b] != flip)
         separation.subset.insert(separation.subset.end(), bodies_.members[b].begin(), bodies_.members[b].end());
     std::sort(separation.subset.begin(), separation.subset.end());
-    separation.twist = flip ? -twist : twist;
+    separation.twist = flip ? -simple : simple;
     const VerifyResult check = verify_separation(assembly_, space_, separation.subset, separation.twist);
     if (!check.valid) throw std::logic_error("a reported separation fails verification");
     result_.separations.push_back(std::move(separation));
@@ -358,6 +422,7 @@ class Engine {
   std::vector<PairCone> cones_;
   std::vector<ChartPolytopeOwner> polytope_owners_;  // of the current chart's polytopes
   std::set<std::vector<std::size_t>> seen_;
+  std::optional<std::size_t> base_;  // see report_complement
   PartitionResult prepared_;  // the counts of the preparation; method: as asked
   std::optional<PartitionResult> translation_;  // the translation shortcut's decision, once made
   PartitionResult result_;

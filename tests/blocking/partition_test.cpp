@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -100,6 +101,74 @@ TEST(Partition, BlockOnTable) {
     const PartitionResult r = run(a, motion);
     ASSERT_TRUE(r.separable);
     expect_valid(a, motion, r);
+  }
+}
+
+const std::vector<PartitionMethod> kMethods = {PartitionMethod::mcc, PartitionMethod::sides, PartitionMethod::subsets,
+                                               PartitionMethod::automatic};
+
+// The search ends at a corner of the separating cone (the table dropping
+// along (1, -1, -1), say); the answer is the block lifting straight up.
+TEST(Partition, BlockOnTableLiftsAlongZ) {
+  const Assembly a = testing::block_on_table();
+  for (PartitionMethod method : kMethods) {
+    SCOPED_TRACE(to_string(method));
+    const PartitionResult translation = run(a, MotionKind::translation, method);
+    ASSERT_TRUE(translation.separable);
+    EXPECT_EQ(translation.separations[0].subset, std::vector<std::size_t>{0});
+    EXPECT_EQ(translation.separations[0].twist, ints({0, 0, 1}));
+    const PartitionResult rigid = run(a, MotionKind::rigid, method);
+    ASSERT_TRUE(rigid.separable);
+    EXPECT_EQ(rigid.separations[0].subset, std::vector<std::size_t>{0});
+    EXPECT_EQ(rigid.separations[0].twist, ints({0, 0, 1, 0, 0, 0}));
+  }
+}
+
+// The peg comes out along its axis, also when rotations are allowed.
+TEST(Partition, PegComesOutAlongItsAxis) {
+  const Assembly a = testing::peg_in_hole();
+  for (PartitionMethod method : kMethods)
+    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+      SCOPED_TRACE(std::string(to_string(method)) + " " + to_string(motion));
+      const PartitionResult r = run(a, motion, method);
+      ASSERT_TRUE(r.separable);
+      EXPECT_EQ(r.separations[0].subset, std::vector<std::size_t>{0});
+      Vector up = ints({0, 0, 1});
+      up.resize(static_cast<std::size_t>(MotionSpace{3, motion}.dimension()));
+      EXPECT_EQ(r.separations[0].twist, up);
+    }
+}
+
+// Two blocks on a table: the table (the part with the most contacts) is
+// the base, so a block is reported lifting off, not the table and the other
+// block dropping. With a block ground, the side without it is reported.
+TEST(Partition, ReportsTheSideWithoutTheBase) {
+  Assembly a;
+  a.ambient = 3;
+  a.parts = {"table", "left", "right"};
+  for (std::size_t block : {1, 2})
+    for (auto [x, y] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      testing::add_contact(a, block, 0, ints({x + 3 * static_cast<long>(block), y, 0}), ints({0, 0, 1}));
+  for (PartitionMethod method : kMethods) {
+    SCOPED_TRACE(to_string(method));
+    for (const bool all : {false, true}) {
+      const PartitionResult r = run(a, MotionKind::translation, method, all);
+      ASSERT_TRUE(r.separable);
+      for (const Separation& s : r.separations) {
+        EXPECT_TRUE(s.subset == std::vector<std::size_t>{1} || s.subset == std::vector<std::size_t>{2} ||
+                    s.subset == (std::vector<std::size_t>{1, 2}));
+        EXPECT_EQ(s.twist, ints({0, 0, 1}));
+      }
+    }
+    PartitionOptions grounded;
+    grounded.method = method;
+    grounded.stationary = {1};
+    grounded.groups = {{1}};
+    const PartitionResult r = partition(a, grounded);
+    ASSERT_TRUE(r.separable);
+    const std::vector<std::size_t>& subset = r.separations[0].subset;
+    EXPECT_EQ(std::count(subset.begin(), subset.end(), 1u), 0);
+    EXPECT_EQ(r.separations[0].twist, subset == std::vector<std::size_t>{2} ? ints({0, 0, 1}) : ints({0, 0, -1}));
   }
 }
 

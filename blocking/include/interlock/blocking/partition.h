@@ -52,7 +52,9 @@ struct PartitionOptions {
   bool all = false;  // report every distinct movable subset found, not only the first
   std::vector<std::vector<std::size_t>> groups;  // parts glued into one body
   // Parts that stay (the ground): a separation is reported from the side
-  // without them. Otherwise the smaller side is reported.
+  // without them. Otherwise from the side without the base (the one part
+  // with the most contacts), else the smaller side, else the side whose
+  // twist rises (its last nonzero translation component is positive).
   std::vector<std::size_t> stationary;
   bool check_certificates = false;               // re-verify every LP answer
   // mcc and sides: throw LpBudgetExhausted (covered_cells.h) rather than
@@ -74,7 +76,10 @@ struct PartitionOptions {
 
 struct Separation {
   std::vector<std::size_t> subset;  // parts that move with the twist, sorted
-  Vector twist;                     // primitive integer vector, length D
+  // Primitive integer vector, length D: a central twist of the separating
+  // cone, made simple (blocking/src/central_twist.h); a translation when a
+  // translation separates.
+  Vector twist;
 };
 
 struct PartitionResult {
