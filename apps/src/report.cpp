@@ -43,15 +43,21 @@ std::string interlocked_evidence(const PartitionResult& result) {
   std::ostringstream out;
   switch (result.method) {
     case PartitionMethod::mcc:
-      out << st.covering_sets << " blocking graphs tested, all strongly connected";
+      if (st.covering_sets > 0)
+        out << counted(st.covering_sets, "blocking graph") << " tested, "
+            << (st.covering_sets == 1 ? "strongly connected" : "all strongly connected");
       if (st.pruned)
-        out << "; " << st.pruned
-            << " parts of the search excluded because their most permissive blocking graph is strongly connected";
+        out << (st.covering_sets > 0 ? "; " : "every part of the search excluded: ") << counted(st.pruned, "part")
+            << " of the search whose most permissive blocking graph is strongly connected";
+      if (st.covering_sets == 0 && st.pruned == 0) out << "no direction to test: every pair blocks every twist";
       break;
     case PartitionMethod::sides:
-      out << "every assignment of the bodies to two sides ruled out (" << st.candidates << " search nodes, " << st.pruned
-          << " of them cutting pairs whose cones meet only in the zero twist; " << st.covering_sets
-          << " witness blocking graphs, all strongly connected)";
+      out << "every assignment of the bodies to two sides ruled out (" << counted(st.candidates, "search node");
+      if (st.pruned) out << ", " << st.pruned << " of them cutting pairs whose cones meet only in the zero twist";
+      if (st.covering_sets)
+        out << "; " << counted(st.covering_sets, "witness blocking graph") << ", "
+            << (st.covering_sets == 1 ? "strongly connected" : "all strongly connected");
+      out << ")";
       break;
     case PartitionMethod::subsets:
       out << "every subset tried (" << st.candidates << "): none has a nonzero twist";
@@ -62,7 +68,41 @@ std::string interlocked_evidence(const PartitionResult& result) {
   return out.str();
 }
 
+// Whether `subset` touches no other part (no contact, regular or union).
+bool touches_nothing(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+  std::vector<bool> in(assembly.parts.size(), false);
+  for (std::size_t p : subset) in[p] = true;
+  const auto across = [&](std::size_t a, std::size_t b) { return in[a] != in[b]; };
+  return std::none_of(assembly.contacts.begin(), assembly.contacts.end(),
+                      [&](const Contact& c) { return across(c.moving, c.fixed); }) &&
+         std::none_of(assembly.union_contacts.begin(), assembly.union_contacts.end(),
+                      [&](const UnionContact& c) { return across(c.moving, c.fixed); });
+}
+
+// The parts that move, for people: "{a, b}", or "everything except {c}"
+// when the rest is the smaller list; long lists end in "and N more".
+std::string moving_parts_text(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+  constexpr std::size_t kShown = 20;
+  const auto braced = [&](const std::vector<std::size_t>& parts) {
+    std::string out;
+    for (std::size_t i = 0; i < parts.size() && i < kShown; ++i) out += (i ? ", " : "") + assembly.parts[parts[i]];
+    if (parts.size() > kShown) out += ", and " + std::to_string(parts.size() - kShown) + " more (see --json)";
+    return "{" + out + "}";
+  };
+  if (2 * subset.size() <= assembly.parts.size()) return braced(subset);
+  std::vector<std::size_t> rest;
+  for (std::size_t p = 0, i = 0; p < assembly.parts.size(); ++p) {
+    if (i < subset.size() && subset[i] == p) ++i;
+    else rest.push_back(p);
+  }
+  return "everything except " + braced(rest);
+}
+
 }  // namespace
+
+std::string counted(std::size_t count, const std::string& singular, const std::string& plural) {
+  return std::to_string(count) + " " + (count == 1 ? singular : plural.empty() ? singular + "s" : plural);
+}
 
 std::string describe_twist(const MotionSpace& space, const Vector& twist) {
   const std::size_t a = static_cast<std::size_t>(space.ambient);
@@ -145,10 +185,10 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
     }
   }
   for (const Separation& s : undecided_bound(bound, space, result) ? std::vector<Separation>{} : result.separations) {
-    out << "SEPARABLE: {";
-    for (std::size_t i = 0; i < s.subset.size(); ++i) out << (i ? ", " : "") << assembly.parts[s.subset[i]];
-    out << "} moves with twist " << join_exact(s.twist) << " while the rest stays\n";
+    out << "SEPARABLE: " << moving_parts_text(assembly, s.subset) << " moves with twist " << join_exact(s.twist)
+        << " while the rest stays\n";
     out << "  " << describe_twist(space, s.twist) << "\n";
+    if (touches_nothing(assembly, s.subset)) out << "  it moves because nothing touches it: no contact with the rest\n";
   }
   if (result.separable && !result.shortcut.empty()) out << "  (" << result.shortcut << ")\n";
   const PartitionStats& st = result.stats;

@@ -97,11 +97,12 @@ std::string kinds_text(const ContactKinds& k) {
 
 std::string pair_line(const Assembly& a, const PairSummary& s) {
   std::ostringstream out;
-  out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << s.contacts << " point contacts on "
-      << s.planes << " planes, " << s.union_contacts << " union contacts";
+  out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << counted(s.contacts, "point contact")
+      << " on " << counted(s.planes, "plane") << ", " << counted(s.union_contacts, "union contact");
   if (s.regular_points + s.regular_segments + s.degenerate_points + s.degenerate_segments > 0)
-    out << " (analysed: " << s.regular_points << " regular points, " << s.regular_segments << " regular segments, "
-        << s.degenerate_points << " degenerate points, " << s.degenerate_segments << " degenerate segments)";
+    out << " (analysed: " << counted(s.regular_points, "regular point") << ", "
+        << counted(s.regular_segments, "regular segment") << ", " << counted(s.degenerate_points, "degenerate point")
+        << ", " << counted(s.degenerate_segments, "degenerate segment") << ")";
   if (s.kinds_recorded) out << "; " << kinds_text(s.kinds);
   out << "\n";
   return out.str();
@@ -135,7 +136,7 @@ std::string undecided_text(const SolveResult& result, const MotionSpace& space) 
   out << "  outer bound's separation: {";
   for (std::size_t i = 0; i < tried.subset.size(); ++i) out << (i ? ", " : "") << a.parts[tried.subset[i]];
   out << "} moves with twist " << join_exact(tried.twist) << " (" << describe_twist(space, tried.twist) << ")\n";
-  out << "  responsible: the " << result.reasons.size() << " inner-bound contacts it violates:\n";
+  out << "  responsible: the " << counted(result.reasons.size(), "inner-bound contact") << " it violates:\n";
   list_lines(out, result.reasons);
   out << "  segment contacts between different bodies (outer bound): " << result.segment_contacts.size() << "\n";
   list_lines(out, result.segment_contacts);
@@ -213,8 +214,9 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
 std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
   const Assembly& a = contacts.assembly;
-  out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << contacts.pairs.size() << ", "
-      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
+  out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << contacts.pairs.size() << ", "
+      << counted(a.contacts.size(), "point contact") << ", " << counted(a.union_contacts.size(), "union contact")
+      << "\n";
   for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
   for (const std::string& line : contacts.tolerance) out << "snapped: " << line << "\n";
   for (const PairSummary& s : contacts.pairs) out << pair_line(a, s);
@@ -232,8 +234,9 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   const MotionSpace space{result.contacts.assembly.ambient, motion};
   std::ostringstream out;
   const Assembly& a = result.contacts.assembly;
-  out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << result.contacts.pairs.size() << ", "
-      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
+  out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << result.contacts.pairs.size()
+      << ", " << counted(a.contacts.size(), "point contact") << ", "
+      << counted(a.union_contacts.size(), "union contact") << " (" << result.bound
       << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
   if (!result.contacts.tolerance.empty())

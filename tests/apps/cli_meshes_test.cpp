@@ -124,6 +124,14 @@ TEST(CliMeshes, OuterBoundContactsFileIsUndecidedWithATurn) {
   EXPECT_NE(nlohmann::json::parse(translation.out)["result"], "undecided") << translation.out;
 }
 
+// "4 point contacts on 1 planes" read badly.
+TEST(CliMeshes, SummaryCountsAgreeWithTheirNouns) {
+  const CliRun summary = run_cli("contacts " + example("meshes/stack/assembly.json") + " --summary");
+  ASSERT_EQ(summary.status, 0) << summary.out;
+  EXPECT_NE(summary.out.find(" on 1 plane, 0 union contacts"), std::string::npos) << summary.out;
+  EXPECT_EQ(summary.out.find(" 1 planes"), std::string::npos) << summary.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);
@@ -263,7 +271,7 @@ TEST(CliMeshes, RidgeUnderTheCapIsUndecidedUnderRotation) {
   ASSERT_EQ(text.status, 0) << text.out;
   EXPECT_NE(text.out.find("UNDECIDED"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("outer bound's separation: {block}"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("responsible: the 1 inner-bound contacts"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("responsible: the 1 inner-bound contact it violates"), std::string::npos) << text.out;
 }
 
 // The kinds of contact per pair, in the contacts file's analysis and in

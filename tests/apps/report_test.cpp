@@ -62,6 +62,77 @@ TEST(ContactsJson, RoundTripsExactly) {
   }
 }
 
+TEST(PartitionText, NumbersAgreeWithTheirNouns) {
+  EXPECT_EQ(counted(1, "plane"), "1 plane");
+  EXPECT_EQ(counted(0, "plane"), "0 planes");
+  EXPECT_EQ(counted(2, "search node"), "2 search nodes");
+  EXPECT_EQ(counted(3, "body", "bodies"), "3 bodies");
+}
+
+// "0 witness blocking graphs, all strongly connected" and "0 blocking
+// graphs tested" said nothing a reader could use.
+TEST(PartitionText, InterlockedEvidenceWithoutEmptyCounts) {
+  Assembly a;
+  a.parts = {"A", "B"};
+  PartitionResult r;
+  r.method = PartitionMethod::mcc;
+  r.stats.pruned = 2;
+  const MotionSpace space{3, MotionKind::translation};
+  std::string text = partition_text(a, space, r);
+  EXPECT_NE(text.find("evidence: every part of the search excluded: 2 parts of the search whose most permissive "
+                      "blocking graph is strongly connected"),
+            std::string::npos)
+      << text;
+  r.stats.covering_sets = 1;
+  text = partition_text(a, space, r);
+  EXPECT_NE(text.find("evidence: 1 blocking graph tested, strongly connected; 2 parts"), std::string::npos) << text;
+  r.method = PartitionMethod::sides;
+  r.stats.candidates = 1;
+  r.stats.pruned = 0;
+  r.stats.covering_sets = 0;
+  text = partition_text(a, space, r);
+  EXPECT_NE(text.find("evidence: every assignment of the bodies to two sides ruled out (1 search node)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("witness"), std::string::npos) << text;
+}
+
+// With --fixed part_1 on 80 parts, the 79 others were listed by name.
+TEST(PartitionText, EverythingExceptTheFewThatStay) {
+  Assembly a;
+  for (int p = 0; p < 80; ++p) a.parts.push_back("part_" + std::to_string(p + 1));
+  PartitionResult r;
+  r.separable = true;
+  Separation s;
+  for (std::size_t p = 1; p < 80; ++p) s.subset.push_back(p);
+  s.twist = testing::ints({0, 0, 1});
+  r.separations.push_back(s);
+  const MotionSpace space{3, MotionKind::translation};
+  std::string text = partition_text(a, space, r);
+  EXPECT_EQ(text.rfind("SEPARABLE: everything except {part_1} moves with twist (0, 0, 1) while the rest stays\n", 0),
+            0u)
+      << text;
+  // A long list of movers is cut short; JSON has them all.
+  r.separations[0].subset.resize(30);
+  a.parts.resize(60);
+  text = partition_text(a, space, r);
+  EXPECT_NE(text.find("part_21, and 10 more (see --json)} moves"), std::string::npos) << text;
+  EXPECT_EQ(nlohmann::json::parse(partition_json(a, space, r))["subset"].size(), 30u);
+}
+
+// A body that touches nothing moves because of that: the answer says so.
+TEST(PartitionText, ABodyThatNothingTouchesIsSaidToMoveForThat) {
+  Assembly a = testing::block_on_table();
+  a.parts.push_back("floating");
+  const PartitionResult r = partition(a, PartitionOptions{});
+  const std::string text = partition_text(a, {3, MotionKind::translation}, r);
+  EXPECT_NE(text.find("SEPARABLE: {floating} moves"), std::string::npos) << text;
+  EXPECT_NE(text.find("it moves because nothing touches it: no contact with the rest\n"), std::string::npos) << text;
+  const std::string lifted = partition_text(testing::block_on_table(), {3, MotionKind::translation},
+                                            partition(testing::block_on_table(), PartitionOptions{}));
+  EXPECT_EQ(lifted.find("nothing touches"), std::string::npos) << lifted;
+}
+
 TEST(DescribeTwist, TranslationRotationAndScrew) {
   using testing::ints;
   EXPECT_EQ(describe_twist({3, MotionKind::translation}, ints({0, 0, 1})), "translation along (0, 0, 1)");

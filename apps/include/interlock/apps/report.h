@@ -11,6 +11,10 @@
 
 namespace interlock {
 
+// "1 plane", "2 planes": the count and the noun in its number (plural:
+// singular + "s" unless given).
+std::string counted(std::size_t count, const std::string& singular, const std::string& plural = "");
+
 // "(x1, x2, ...)", each coordinate exactly.
 std::string join_exact(const Vector& v);
 
