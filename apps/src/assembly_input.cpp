@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "interlock/apps/assembly_loader.h"
+#include "exact_json.h"
 #include "interlock/apps/input_error.h"
 #include "interlock/apps/puz_reader.h"
 #include "interlock/contact/planar_contacts.h"
@@ -14,30 +15,59 @@
 namespace interlock {
 namespace {
 
-bool is_voxel_puzzle(const std::string& path) {
+bool has_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return name.find_last_of('.') != std::string::npos;
+}
+
+bool is_puz_file(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   const std::size_t dot = name.find_last_of('.');
-  if (dot == std::string::npos) {
-    // DESIA ships puzzles without an extension; a directory is a mesh folder.
-    return std::filesystem::is_regular_file(path);
-  }
-  return name.substr(dot) == ".puz";
+  return dot != std::string::npos && name.substr(dot) == ".puz";
+}
+
+AssemblyInput voxel_input(VoxelGrid grid, const std::string& path, const ToleranceOptions* tolerance) {
+  if (tolerance) throw InputError(path + ": --tolerance applies to meshes; voxel puzzles are exact");
+  AssemblyInput input;
+  auto shared = std::make_shared<VoxelGrid>(std::move(grid));
+  input.parts = shared->ids;
+  input.analyse = [shared](ContactBound bound) { return voxel_analysis(*shared, bound); };
+  return input;
+}
+
+AssemblyInput mesh_input(std::shared_ptr<MeshAssembly> assembly, const std::string& path,
+                         std::function<void(std::size_t, std::size_t)> progress, const ToleranceOptions* tolerance);
+
+// A file without an extension (DESIA's puzzles, a pipe such as /dev/stdin),
+// read once: a puzzle if it begins with a digit (its "X Y Z" line), else a
+// JSON or mesh input by its content.
+AssemblyInput open_by_content(const std::string& path, std::function<void(std::size_t, std::size_t)> progress,
+                              const ToleranceOptions* tolerance) {
+  const std::string bytes = read_text_file(path);
+  const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  if (start != std::string::npos && bytes[start] >= '0' && bytes[start] <= '9')
+    return voxel_input(parse_puz(bytes, path), path, tolerance);
+  return mesh_input(std::make_shared<MeshAssembly>(parse_assembly_bytes(bytes, path)), path, progress, tolerance);
 }
 
 }  // namespace
 
 AssemblyInput open_assembly(const std::string& path, std::function<void(std::size_t, std::size_t)> progress,
                             const ToleranceOptions* tolerance) {
+  if (is_puz_file(path)) return voxel_input(read_puz_file(path), path, tolerance);
+  // A directory is a mesh folder, whatever its name.
+  if (!has_extension(path) && std::filesystem::exists(path) && !std::filesystem::is_directory(path))
+    return open_by_content(path, progress, tolerance);
+  return mesh_input(std::make_shared<MeshAssembly>(load_assembly(path)), path, progress, tolerance);
+}
+
+namespace {
+
+AssemblyInput mesh_input(std::shared_ptr<MeshAssembly> assembly, const std::string& path,
+                         std::function<void(std::size_t, std::size_t)> progress, const ToleranceOptions* tolerance) {
   AssemblyInput input;
-  if (is_voxel_puzzle(path)) {
-    if (tolerance) throw InputError(path + ": --tolerance applies to meshes; voxel puzzles are exact");
-    auto grid = std::make_shared<VoxelGrid>(read_puz_file(path));
-    input.parts = grid->ids;
-    input.analyse = [grid](ContactBound bound) { return voxel_analysis(*grid, bound); };
-    return input;
-  }
-  auto assembly = std::make_shared<MeshAssembly>(load_assembly(path));
   auto snapped = std::make_shared<std::vector<std::string>>();
   if (tolerance) {
     if (assembly->ambient == 2) throw InputError(path + ": --tolerance applies to meshes; polygons are read exactly");
@@ -57,7 +87,12 @@ AssemblyInput open_assembly(const std::string& path, std::function<void(std::siz
   input.groups = assembly->groups;
   input.fixed = assembly->fixed;
   input.notes = assembly->notes;
-  input.analyse = [assembly, snapped, path, progress](ContactBound bound) {
+  // Contact problems after snapping may come from the snap: say so.
+  const std::string snapping =
+      tolerance ? " (after snapping with --tolerance " + tolerance->distance.to_string() +
+                      "; a tolerance well below the parts' sizes keeps their shapes)"
+                : "";
+  input.analyse = [assembly, snapped, path, progress, snapping](ContactBound bound) {
     PolyhedralContactOptions options;
     options.bound = bound;
     options.progress = progress;
@@ -68,10 +103,11 @@ AssemblyInput open_assembly(const std::string& path, std::function<void(std::siz
       out.tolerance = *snapped;
       return out;
     } catch (const ContactError& e) {
-      throw InputError(path + ": " + e.what());
+      throw InputError(path + ": " + e.what() + snapping);
     }
   };
   return input;
 }
 
+}  // namespace
 }  // namespace interlock

@@ -252,10 +252,36 @@ MeshAssembly read_assembly_at(const std::string& path) {
   throw InputError(where + ": unsupported input; " + kSupportedInputs);
 }
 
+// The mesh format a file's first word names (OFF and its prefixed forms,
+// ply, solid, or the size of a binary STL); OBJ otherwise.
+MeshFormat sniff_mesh_format(const std::string& bytes) {
+  const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  const std::string word =
+      start == std::string::npos ? "" : bytes.substr(start, bytes.find_first_of(" \t\r\n", start) - start);
+  if (word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) return MeshFormat::off;
+  if (word == "ply") return MeshFormat::ply;
+  if (lowercase(word) == "solid") return MeshFormat::stl;
+  if (bytes.size() >= 84 && (bytes.size() - 84) % 50 == 0) return MeshFormat::stl;
+  return MeshFormat::obj;
+}
+
 }  // namespace
 
 MeshAssembly load_assembly(const std::string& path) {
   MeshAssembly out = read_assembly_at(path);
+  add_shell_notes(out);
+  return out;
+}
+
+MeshAssembly parse_assembly_bytes(const std::string& bytes, const std::string& source) {
+  const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  MeshAssembly out;
+  if (start != std::string::npos && bytes[start] == '{') {
+    out = parse_assembly_json(bytes, source, "");
+  } else {
+    out.parts = parse_mesh(bytes, sniff_mesh_format(bytes), source, fs::path(source).stem().string());
+    check_distinct_names(out.parts, printable(source, 1000));
+  }
   add_shell_notes(out);
   return out;
 }

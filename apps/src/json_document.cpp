@@ -123,8 +123,10 @@ Vector JsonDocument::numbers(const json& array, const std::string& pointer) cons
 
 Rational JsonDocument::integer_literal(const json& value, const std::string& pointer, const std::string& what) const {
   const Rational x = number(value, pointer);
-  if (!x.is_integer() || x.sign() < 0)
-    fail(pointer, what + " must be a nonnegative integer, got " + printable(value.get_ref<const std::string&>(), 60));
+  // Written as digits: 0.0 and 1e0 have integer values but are not indices.
+  const std::string& text = value.get_ref<const std::string&>();
+  if (!x.is_integer() || x.sign() < 0 || text.find_first_not_of("0123456789") != std::string::npos)
+    fail(pointer, what + " must be a nonnegative integer written with digits only, got " + printable(text, 60));
   return x;
 }
 

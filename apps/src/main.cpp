@@ -62,6 +62,28 @@ std::vector<std::size_t> resolve_parts(const Assembly& assembly, const std::stri
   return parts;
 }
 
+// A message on one line: control characters (a file name may hold a
+// newline) escaped; the readers escape what they quote already.
+std::string one_line(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += code;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // The test suite's way to show that a failed certificate is exit status 1.
 bool corrupt_answers_for_testing() { return std::getenv("INTERLOCK_TEST_CORRUPT_LP_ANSWERS") != nullptr; }
 
@@ -142,6 +164,29 @@ Vector parse_twist(const std::string& text, const std::string& option, const Mot
                      std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
                      std::to_string(space.ambient) + "-D");
   return twist;
+}
+
+// One part has nothing to separate from: said before any work.
+void require_two_parts(const std::string& file, const std::vector<std::string>& parts) {
+  if (parts.size() >= 2) return;
+  throw InputError(file + ": " +
+                   (parts.empty() ? std::string("no parts") : "only one part (\"" + parts.front() + "\")") +
+                   "; there is nothing to separate (an assembly needs at least two parts)");
+}
+
+// --dot-twist needs --dot, and a twist that moves (checked before any work).
+void check_dot_options(const Arguments& args) {
+  if (args.dot_twist.empty()) return;
+  if (args.dot.empty()) throw InputError("--dot-twist: needs --dot FILE, the file to draw the blocking graph in");
+  bool zero = true;
+  for (const std::string& token : split_commas(args.dot_twist)) {
+    try {
+      zero = zero && parse_number(token).is_zero();
+    } catch (const NumberSyntaxError&) {
+      return;  // parse_twist names the component
+    }
+  }
+  if (zero) throw InputError("--dot-twist: the zero twist moves nothing; give a nonzero twist");
 }
 
 // --dot FILE: the blocking graph at --dot-twist, or at the separating twist.
@@ -265,8 +310,10 @@ PartitionOptions partition_options(const Arguments& args, const AssemblyInput& i
 }
 
 int run_partition(const Arguments& args) {
+  check_dot_options(args);
   ContactsFileSettings settings;
   const Assembly assembly = read_contacts_file(args.file, &settings);
+  require_two_parts(args.file, assembly.parts);
   PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
@@ -358,8 +405,10 @@ int run_contacts(const Arguments& args) {
 }
 
 int run_solve(const Arguments& args) {
+  check_dot_options(args);
   Progress progress(args.quiet);
   const AssemblyInput input = open_assembly(args, progress);
+  require_two_parts(args.file, input.parts);
   PartitionOptions options = partition_options(args, input);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
@@ -479,10 +528,10 @@ int run(int argc, char** argv) {
     if (solve_cmd->parsed()) return run_solve(args);
     return run_cells(args);
   } catch (const InputError& e) {
-    std::cerr << "interlock: error: " << e.what() << "\n";
+    std::cerr << "interlock: error: " << one_line(e.what()) << "\n";
     return kExitInput;
   } catch (const std::exception& e) {
-    std::cerr << "interlock: internal error: " << e.what() << "\n";
+    std::cerr << "interlock: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
   }
 }

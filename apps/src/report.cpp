@@ -80,16 +80,17 @@ bool touches_nothing(const Assembly& assembly, const std::vector<std::size_t>& s
 }
 
 // The parts that move, for people: "{a, b}", or "everything except {c}"
-// when the rest is the smaller list; long lists end in "and N more".
+// when the list is long and the rest shorter; long lists end in "and N more".
 std::string moving_parts_text(const Assembly& assembly, const std::vector<std::size_t>& subset) {
   constexpr std::size_t kShown = 20;
+  constexpr std::size_t kShort = 10;
   const auto braced = [&](const std::vector<std::size_t>& parts) {
     std::string out;
     for (std::size_t i = 0; i < parts.size() && i < kShown; ++i) out += (i ? ", " : "") + assembly.parts[parts[i]];
     if (parts.size() > kShown) out += ", and " + std::to_string(parts.size() - kShown) + " more (see --json)";
     return "{" + out + "}";
   };
-  if (2 * subset.size() <= assembly.parts.size()) return braced(subset);
+  if (subset.size() <= kShort || 2 * subset.size() <= assembly.parts.size()) return braced(subset);
   std::vector<std::size_t> rest;
   for (std::size_t p = 0, i = 0; p < assembly.parts.size(); ++p) {
     if (i < subset.size() && subset[i] == p) ++i;

@@ -132,6 +132,13 @@ TEST(CliMeshes, SummaryCountsAgreeWithTheirNouns) {
   EXPECT_EQ(summary.out.find(" 1 planes"), std::string::npos) << summary.out;
 }
 
+// "encloses no volume" did not say that the snap made it so.
+TEST(CliMeshes, AHugeToleranceIsNamedInTheError) {
+  const CliRun r = run_cli("solve " + example("meshes/stack/assembly.json") + " --tolerance 1e9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("encloses no volume (after snapping with --tolerance 1000000000;"), std::string::npos) << r.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);

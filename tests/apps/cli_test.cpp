@@ -153,6 +153,51 @@ TEST(Cli, SinglePartIsAnInputError) {
   EXPECT_EQ(r.status, 2) << r.out;
 }
 
+// DESIA's Cube_4x4x4_origin.puz is one part: a clear refusal, not "fewer
+// than two bodies".
+TEST(Cli, OnePartPuzzleIsRefusedByName) {
+  const CliRun r = run_cli("solve " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_origin.puz");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("Cube_4x4x4_origin.puz: only one part (\"1\"); there is nothing to separate"),
+            std::string::npos)
+      << r.out;
+}
+
+// --dot-twist without --dot was ignored, and the zero twist drew an empty graph.
+TEST(Cli, DotTwistNeedsDotAndAMotion) {
+  CliRun r = run_cli("partition " + example("peg_in_hole.json") + " --dot-twist 0,0,1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--dot-twist: needs --dot FILE"), std::string::npos) << r.out;
+  r = run_cli("partition " + example("peg_in_hole.json") + " --dot " + ::testing::TempDir() + "zero.dot --dot-twist 0,0/1,0.0");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--dot-twist: the zero twist moves nothing"), std::string::npos) << r.out;
+}
+
+// A newline in a file name broke the one-line error.
+TEST(Cli, FileNameWithANewlineStaysOnOneLine) {
+  const std::string path =
+      write_temp("two\nlines.json", R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})");
+  const CliRun r = run_cli("partition '" + path + "'");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << r.out;
+  EXPECT_NE(r.out.find("two\\nlines.json: only one part"), std::string::npos) << r.out;
+}
+
+// Inputs from a pipe, whatever their kind.
+TEST(Cli, StandardInputIsAnInput) {
+  CliRun r = run_cli("partition /dev/stdin < " + example("peg_in_hole.json"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("SEPARABLE: {peg} moves with twist (0, 0, 1)"), std::string::npos) << r.out;
+  r = run_cli("solve /dev/stdin --quiet < " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_K9.puz");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("SEPARABLE: {1} moves"), std::string::npos) << r.out;
+  const std::string stack = std::string(INTERLOCK_SOURCE_DIR) + "/examples/meshes/stack";
+  r = run_cli("solve /dev/stdin --quiet < " + stack + "/base.off");  // a mesh: read, and one part
+  EXPECT_NE(r.out.find("/dev/stdin: only one part (\"stdin\")"), std::string::npos) << r.out;
+  r = run_cli("solve /dev/stdin --quiet < " + stack + "/assembly.json");  // a manifest; its files are relative
+  EXPECT_NE(r.out.find("base.off"), std::string::npos) << r.out;
+}
+
 TEST(Cli, CellsOnAPolytopeFile) {
   const std::string path = write_temp("squares.json", R"({"format": "interlock-polytopes/1", "dimension": 2,
     "domain": [{"a": ["1","0"], "b": "4"}, {"a": ["-1","0"], "b": "0"}, {"a": ["0","1"], "b": "4"}, {"a": ["0","-1"], "b": "0"}],

@@ -212,9 +212,9 @@ TEST(ParseContacts, Errors) {
       {one_contact(R"("moving": 3, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
        "part index 3 out of range (3 parts, indices 0 to 2)"},
       {one_contact(R"("moving": 1e400, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
-       "out of range"},
+       "written with digits only, got 1e400"},
       {one_contact(R"("moving": -1, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
-       "a part index must be a nonnegative integer, got -1"},
+       "a part index must be a nonnegative integer written with digits only, got -1"},
       {one_contact(R"("moving": 1.5, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
        "nonnegative integer"},
       {one_contact(R"("moving": "A", "fixed": null, )" + kPoint + ", " + kNormal), "/contacts/0/fixed",
@@ -323,6 +323,18 @@ TEST(ParseContacts, FixedGroupsAndBound) {
       {settings_doc(R"("bound": 1)"), "/bound", "expected \"outer\" or \"inner\""},
   };
   for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
+// "moving": 0.0 and 1e0 were taken as part 0 and part 1.
+TEST(ParseContacts, OnlyIntegerLiteralsAreIndices) {
+  for (const std::string index : {"0.0", "1e0", "0e5", "1.00"})
+    expect_error(contacts_error(one_contact(R"("moving": )" + index + R"(, "fixed": "B", )" + kPoint + ", " + kNormal)),
+                 {"", "/contacts/0/moving", "a part index must be a nonnegative integer written with digits only, got " +
+                                                index});
+  EXPECT_EQ(parse_contacts(one_contact(R"("moving": 0, "fixed": 1, )" + kPoint + ", " + kNormal), kSource)
+                .contacts[0]
+                .fixed,
+            1u);
 }
 
 TEST(ParseContacts, TooDeep) {

@@ -106,4 +106,11 @@ MeshAssembly load_assembly(const std::string& path);
 // `base_directory` (the current directory if empty).
 MeshAssembly parse_assembly_json(const std::string& text, const std::string& source, const std::string& base_directory);
 
+// An input without an extension (a pipe such as /dev/stdin) from its bytes:
+// a JSON input if its first character is '{', else a mesh file in the
+// format its first word names (OFF and its prefixed forms, ply, solid, or a
+// binary STL by its size; OBJ otherwise); manifest paths are relative to the
+// current directory.
+MeshAssembly parse_assembly_bytes(const std::string& bytes, const std::string& source);
+
 }  // namespace interlock
