@@ -1,5 +1,6 @@
 #include "interlock/apps/assembly_input.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -26,6 +27,18 @@ bool is_puz_file(const std::string& path) {
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   const std::size_t dot = name.find_last_of('.');
   return dot != std::string::npos && name.substr(dot) == ".puz";
+}
+
+// Coordinates a float export writes: more than four decimal digits (or
+// binary places) after the point, in a tenth of the vertices or more.
+bool looks_like_float_export(const std::vector<PartMesh>& parts) {
+  std::size_t vertices = 0, fine = 0;
+  for (const PartMesh& part : parts)
+    for (const Vector& v : part.vertices) {
+      ++vertices;
+      if (std::any_of(v.begin(), v.end(), [](const Rational& x) { return x.denominator() > Rational(10000); })) ++fine;
+    }
+  return vertices > 0 && 10 * fine >= vertices;
 }
 
 AssemblyInput voxel_input(VoxelGrid grid, const std::string& path, const ToleranceOptions* tolerance) {
@@ -87,11 +100,15 @@ AssemblyInput mesh_input(std::shared_ptr<MeshAssembly> assembly, const std::stri
   input.groups = assembly->groups;
   input.fixed = assembly->fixed;
   input.notes = assembly->notes;
-  // Contact problems after snapping may come from the snap: say so.
-  const std::string snapping =
-      tolerance ? " (after snapping with --tolerance " + tolerance->distance.to_string() +
-                      "; a tolerance well below the parts' sizes keeps their shapes)"
-                : "";
+  // Contact problems after snapping may come from the snap, and without it
+  // from the rounding of a float export: say so.
+  std::string snapping;
+  if (tolerance)
+    snapping = " (after snapping with --tolerance " + tolerance->distance.to_string() +
+               "; a tolerance well below the parts' sizes keeps their shapes)";
+  else if (looks_like_float_export(assembly->parts))
+    snapping = " (many vertices have coordinates with more than 4 decimal places, as float exports do: "
+               "--tolerance EPS snaps faces within EPS to common planes, e.g. --tolerance 1e-5)";
   input.analyse = [assembly, snapped, path, progress, snapping](ContactBound bound) {
     PolyhedralContactOptions options;
     options.bound = bound;

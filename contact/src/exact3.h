@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstdio>
 #include <string>
 
 #include "interlock/kernel/linear_algebra.h"
@@ -44,6 +45,21 @@ inline Vec3 primitive(const Vec3& a) {
 inline Vector to_vector(const Vec3& a) { return {a[0], a[1], a[2]}; }
 inline std::string to_text(const Vec3& a) {
   return "(" + a[0].to_string() + ", " + a[1].to_string() + ", " + a[2].to_string() + ")";
+}
+// For messages people read: each coordinate exactly when that is short,
+// else "~" and 7 significant decimal digits.
+inline std::string to_decimal_text(const Vec3& a) {
+  std::string out;
+  for (const Rational& x : a) {
+    std::string exact = x.to_string();
+    if (exact.size() > 12) {
+      char digits[32];
+      std::snprintf(digits, sizeof digits, "~%.7g", x.to_double());
+      exact = digits;
+    }
+    out += (out.empty() ? "" : ", ") + exact;
+  }
+  return "(" + out + ")";
 }
 
 }  // namespace interlock

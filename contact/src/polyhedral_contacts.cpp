@@ -284,9 +284,9 @@ class PairAnalysis {
     for (int halvings = 0; halvings < 200; ++halvings, step /= Rational(2)) {
       const Vec3 q = p + step * d;
       if (locate(a_, q) == Location::inside && locate(b_, q) == Location::inside)
-        return "parts " + names() + " overlap: the point " + to_text(q) + " is inside both";
+        return "parts " + names() + " overlap: the point " + to_decimal_text(q) + " is inside both";
     }
-    return "parts " + names() + " overlap near " + to_text(p) + " in direction " + to_text(d);
+    return "parts " + names() + " overlap near " + to_decimal_text(p) + " in direction " + to_decimal_text(d);
   }
 
   void add_segment_union(const std::array<Vec3, 2>& s, const std::vector<Vec3>& u) {
@@ -347,7 +347,7 @@ PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::si
       if (locate(solids[outer], solids[inner].vertices[0]) == Location::inside)
         throw ContactError("parts \"" + solids[inner].name + "\" and \"" + solids[outer].name + "\" overlap: \"" +
                            solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
-                           to_text(solids[inner].vertices[0]) + " is inside)");
+                           to_decimal_text(solids[inner].vertices[0]) + " is inside)");
     return out;
   }
   out.touching = true;

@@ -139,6 +139,23 @@ TEST(CliMeshes, AHugeToleranceIsNamedInTheError) {
   EXPECT_NE(r.out.find("encloses no volume (after snapping with --tolerance 1000000000;"), std::string::npos) << r.out;
 }
 
+// A float export's overlap was reported with a point of 750 characters and
+// no word about --tolerance.
+TEST(CliMeshes, FloatExportOverlapIsShortAndSuggestsATolerance) {
+  const std::string betweenbars = std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/topolite/Ania_200127_betweenbars";
+  if (!std::filesystem::exists(betweenbars)) GTEST_SKIP() << betweenbars << " is not there";
+  const CliRun r = run_cli("solve " + betweenbars + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("overlap: the point (~-0.1927623, ~0.02388195, ~0.01101868) is inside both"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("as float exports do: --tolerance EPS snaps faces"), std::string::npos) << r.out;
+  EXPECT_LT(r.out.size(), 500u) << r.out;
+  // Exact inputs get no such advice.
+  const CliRun exact = run_cli("solve " + example("meshes/stack/assembly.json") + " --tolerance 1e9");
+  EXPECT_EQ(exact.out.find("float exports"), std::string::npos) << exact.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);
