@@ -91,39 +91,70 @@ MotionKind parse_motion(const std::string& text) {
   return text == "rigid" ? MotionKind::rigid : MotionKind::translation;
 }
 
-// Progress on a terminal only: stderr must be a tty and --quiet not given.
+// Progress on stderr: on a terminal one line rewritten in place (at most
+// five updates a second), unless --quiet; with --progress also when stderr
+// is not a terminal, then one line per update (at most one a second).
 class Progress {
  public:
-  explicit Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
+  Progress(bool quiet, bool forced)
+      : terminal_(isatty(STDERR_FILENO) != 0), enabled_(!quiet && (forced || terminal_)) {}
   ~Progress() { clear(); }
   void clear() {
-    if (shown_) std::fputs("\r\033[K", stderr);
+    if (shown_ && terminal_) std::fputs("\r\033[K", stderr);
     shown_ = false;
   }
+  // The search the updates come from: its method's name, and for mcc the
+  // number of charts (the dimension of the twists; 0: not known yet).
+  void searching(const std::string& method, std::size_t charts) {
+    method_ = method;
+    charts_ = charts;
+  }
   void contacts(std::size_t done, std::size_t total) {
-    if (!due()) return;
-    std::fprintf(stderr, "\r\033[Kcontacts: %zu of %zu pairs of parts with overlapping boxes", done, total);
+    show("contacts: " + std::to_string(done) + " of " + std::to_string(total) +
+         " pairs of parts with overlapping boxes analysed");
   }
   void update(const PartitionStats& s) {
-    if (!due()) return;
-    std::fprintf(stderr, "\r\033[Kchart %zu, %zu candidates, %zu LPs, %zu covering sets", s.charts, s.candidates,
-                 s.lps, s.covering_sets);
+    // A run of auto starts from the preparation's counts again.
+    if (s.lps < last_lps_ || runs_ == 0) ++runs_;
+    last_lps_ = s.lps;
+    std::string line = method_;
+    if (method_ == "auto") line += " run " + std::to_string(runs_);
+    line += ": ";
+    if (method_ == "mcc")
+      line += "chart " + std::to_string(s.charts) + (charts_ ? " of " + std::to_string(charts_) : "") + ", ";
+    line += counted(s.candidates, "candidate") + ", " + counted(s.lps, "LP") + ", " +
+            counted(s.covering_sets, "covering set");
+    show(line);
   }
+  void cells(std::size_t covering_sets) { show("cells: " + counted(covering_sets, "covering set") + " found"); }
 
  private:
-  // At most five updates a second.
+  void show(const std::string& line) {
+    if (!due()) return;
+    if (terminal_) {
+      std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    shown_ = true;
+  }
+
   bool due() {
     if (!enabled_) return false;
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200)) return false;
+    if (shown_ && now - last_ < std::chrono::milliseconds(terminal_ ? 200 : 1000)) return false;
     last_ = now;
-    shown_ = true;
     return true;
   }
 
+  bool terminal_;
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point last_{};
+  std::string method_ = "search";
+  std::size_t charts_ = 0;
+  std::size_t runs_ = 0;
+  std::size_t last_lps_ = 0;
 };
 
 struct Arguments {
@@ -136,6 +167,7 @@ struct Arguments {
   bool json = false;
   bool all = false;
   bool quiet = false;
+  bool progress = false;
   bool check = false;
   bool summary = false;
   std::string bound = "outer";
@@ -317,7 +349,8 @@ int run_partition(const Arguments& args) {
   PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
-  Progress progress(args.quiet);
+  Progress progress(args.quiet, args.progress);
+  progress.searching(args.method, static_cast<std::size_t>(space.dimension()));
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
   try {
@@ -325,6 +358,7 @@ int run_partition(const Arguments& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file + ": " + e.what());
   }
+  progress.clear();
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
   std::cout << (args.json ? partition_json(assembly, space, result, settings.bound)
@@ -351,11 +385,22 @@ int run_cells(const Arguments& args) {
   options.check_certificates = args.check;
   options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   CoveredCellsResult result;
+  Progress progress(args.quiet, args.progress);
+  std::vector<CoveringSet> found;
   try {
-    result = maximal_covering_sets(input.problem, options);
+    result.stats = stream_covering_sets(
+        input.problem,
+        [&](const CoveringSet& set) {
+          found.push_back(set);
+          progress.cells(found.size());
+          return Visit::proceed;
+        },
+        options);
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file + ": " + e.what());
   }
+  progress.clear();
+  result.maximal = keep_maximal(std::move(found));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << (args.json ? cells_json(input.names, result, seconds) : cells_text(input.names, result));
   return kExitAnswer;
@@ -389,7 +434,7 @@ ContactsFileSettings contacts_settings(const Arguments& args, const AssemblyInpu
 }
 
 int run_contacts(const Arguments& args) {
-  Progress progress(args.quiet);
+  Progress progress(args.quiet, args.progress);
   const AssemblyInput input = open_assembly(args, progress);
   const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
   const ContactAnalysis contacts = input.analyse(bound);
@@ -406,10 +451,11 @@ int run_contacts(const Arguments& args) {
 
 int run_solve(const Arguments& args) {
   check_dot_options(args);
-  Progress progress(args.quiet);
+  Progress progress(args.quiet, args.progress);
   const AssemblyInput input = open_assembly(args, progress);
   require_two_parts(args.file, input.parts);
   PartitionOptions options = partition_options(args, input);
+  progress.searching(args.method, 0);  // 2-D or 3-D: known after the analysis
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
@@ -426,6 +472,12 @@ int run_solve(const Arguments& args) {
 }
 
 // Options shared by several commands.
+void add_progress_options(CLI::App* command, Arguments& args) {
+  CLI::Option* quiet = command->add_flag("--quiet", args.quiet, "No progress display");
+  command->add_flag("--progress", args.progress, "Progress on stderr also when it is not a terminal (one line per update)")
+      ->excludes(quiet);
+}
+
 void add_dot_options(CLI::App* command, Arguments& args) {
   command->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
   command->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
@@ -473,7 +525,7 @@ int run(int argc, char** argv) {
   partition_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground (adds to the file's)");
   partition_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
   partition_cmd->add_flag("--json", args.json, "JSON output");
-  partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(partition_cmd, args);
   partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_dot_options(partition_cmd, args);
   add_svg_options(partition_cmd, args);
@@ -489,6 +541,7 @@ int run(int argc, char** argv) {
   cells_cmd->add_option("FILE", args.file, "interlock-polytopes/1 JSON file")->required();
   cells_cmd->add_flag("--json", args.json, "JSON output");
   cells_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_progress_options(cells_cmd, args);
 
   CLI::App* contacts_cmd = app.add_subcommand("contacts", "Exact contacts of an assembly, as interlock-contacts/1");
   contacts_cmd->add_option("ASSEMBLY", args.file, kAssemblyHelp)->required();
@@ -496,7 +549,7 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"outer", "inner"}));
   contacts_cmd->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
   contacts_cmd->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
-  contacts_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(contacts_cmd, args);
   add_tolerance_options(contacts_cmd, args);
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Contacts and partition of an assembly in one go");
@@ -507,7 +560,7 @@ int run(int argc, char** argv) {
   solve_cmd->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
   solve_cmd->add_flag("--all", args.all, "Report every distinct movable subset found");
   solve_cmd->add_flag("--json", args.json, "JSON output");
-  solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(solve_cmd, args);
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_dot_options(solve_cmd, args);
   add_svg_options(solve_cmd, args);

@@ -198,6 +198,20 @@ TEST(Cli, StandardInputIsAnInput) {
   EXPECT_NE(r.out.find("base.off"), std::string::npos) << r.out;
 }
 
+// Progress used to show on a terminal only, so logs of long runs had none.
+TEST(Cli, ProgressForcedWhenStderrIsNotATerminal) {
+  // "2>&1 >/dev/null | cat": stderr alone, through a pipe (not a terminal).
+  CliRun r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc --progress 2>&1 >/dev/null | cat");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "mcc: chart 3 of 3, 2 candidates, 2 LPs, 1 covering set\n");
+  r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc 2>&1 >/dev/null | cat");
+  EXPECT_EQ(r.out, "");  // not a terminal, not asked
+  r = run_cli("cells " + std::string(INTERLOCK_SOURCE_DIR) + "/examples/polytopes/three_squares.json --progress 2>&1 >/dev/null | cat");
+  EXPECT_EQ(r.out.rfind("cells: 1 covering set found\n", 0), 0u) << r.out;
+  r = run_cli("partition " + example("peg_in_hole.json") + " --progress --quiet");
+  EXPECT_EQ(r.status, 2) << r.out;  // they contradict each other
+}
+
 TEST(Cli, CellsOnAPolytopeFile) {
   const std::string path = write_temp("squares.json", R"({"format": "interlock-polytopes/1", "dimension": 2,
     "domain": [{"a": ["1","0"], "b": "4"}, {"a": ["-1","0"], "b": "0"}, {"a": ["0","1"], "b": "4"}, {"a": ["0","-1"], "b": "0"}],
