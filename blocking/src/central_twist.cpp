@@ -16,9 +16,7 @@ Rational l1_norm(const Vector& v) {
   return sum;
 }
 
-LinearProgramResult solve_optimal(const std::vector<Halfspace>& lp, std::size_t dimension, const Vector& objective,
-                                  std::size_t& lps) {
-  ++lps;
+LinearProgramResult solve_optimal(const std::vector<Halfspace>& lp, std::size_t dimension, const Vector& objective) {
   LinearProgramResult r = cgal_minimize(lp, dimension, objective);
   if (r.status != LinearProgramResult::Status::optimal)
     throw std::logic_error("central twist: a bounded, feasible LP has no optimum");
@@ -29,7 +27,7 @@ LinearProgramResult solve_optimal(const std::vector<Halfspace>& lp, std::size_t 
 // are; of the others, one LP: maximise the sum of y_u in [0, 1] with
 // g_u . X >= y_u and every row >= 0. The cone is closed under sums and
 // scaling, so at the optimum y_u = 1 for exactly the rows that can be positive.
-std::vector<bool> rows_that_can_be_positive(const Matrix& rows, const Vector& twist, std::size_t& lps) {
+std::vector<bool> rows_that_can_be_positive(const Matrix& rows, const Vector& twist) {
   const std::size_t d = twist.size();
   std::vector<bool> positive(rows.size(), false);
   std::vector<std::size_t> unknown;
@@ -58,7 +56,7 @@ std::vector<bool> rows_that_can_be_positive(const Matrix& rows, const Vector& tw
     lp.push_back(std::move(nonnegative));
     objective[d + k] = -1;
   }
-  const LinearProgramResult r = solve_optimal(lp, n, objective, lps);
+  const LinearProgramResult r = solve_optimal(lp, n, objective);
   for (std::size_t k = 0; k < unknown.size(); ++k) positive[unknown[k]] = r.point[d + k].sign() > 0;
   return positive;
 }
@@ -66,7 +64,7 @@ std::vector<bool> rows_that_can_be_positive(const Matrix& rows, const Vector& tw
 // The X in [-1, 1]^D maximising the smallest g . X / |g|_1 over the positive
 // rows (every other row stays >= 0), and of those the one of least |X|_1.
 // Variables: X (d), the clearance s, and a >= |X| (d).
-Vector central_point(const Matrix& rows, const std::vector<bool>& positive, std::size_t d, std::size_t& lps) {
+Vector central_point(const Matrix& rows, const std::vector<bool>& positive, std::size_t d) {
   const std::size_t n = 2 * d + 1;
   const std::size_t s = d;
   std::vector<Halfspace> lp;
@@ -88,13 +86,13 @@ Vector central_point(const Matrix& rows, const std::vector<bool>& positive, std:
     }
   Vector widest(n);
   widest[s] = -1;
-  const Rational clearance = solve_optimal(lp, n, widest, lps).value;  // -s*
+  const Rational clearance = solve_optimal(lp, n, widest).value;  // -s*
   Halfspace keep{Vector(n), clearance};  // -s <= -s*
   keep.a[s] = -1;
   lp.push_back(std::move(keep));
   Vector smallest(n);
   for (std::size_t l = 0; l < d; ++l) smallest[s + 1 + l] = 1;
-  const Vector point = solve_optimal(lp, n, smallest, lps).point;
+  const Vector point = solve_optimal(lp, n, smallest).point;
   return Vector(point.begin(), point.begin() + static_cast<std::ptrdiff_t>(d));
 }
 
@@ -125,13 +123,13 @@ Vector simplest_with_signs(const Matrix& rows, const Vector& x) {
 
 }  // namespace
 
-Vector central_twist(Matrix rows, const Vector& twist, std::size_t& lps) {
+Vector central_twist(Matrix rows, const Vector& twist) {
   if (is_zero(twist)) throw std::invalid_argument("central twist: the twist is zero");
   std::sort(rows.begin(), rows.end());  // pairs across the cut often share rows
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-  const std::vector<bool> positive = rows_that_can_be_positive(rows, twist, lps);
+  const std::vector<bool> positive = rows_that_can_be_positive(rows, twist);
   const bool opens = std::find(positive.begin(), positive.end(), true) != positive.end();
-  return simplest_with_signs(rows, opens ? central_point(rows, positive, twist.size(), lps) : twist);
+  return simplest_with_signs(rows, opens ? central_point(rows, positive, twist.size()) : twist);
 }
 
 }  // namespace interlock

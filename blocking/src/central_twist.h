@@ -14,12 +14,12 @@ namespace interlock {
 // a glance: the rows split into those positive somewhere on the cone and
 // those zero on all of it; among the X in [-1, 1]^D that maximise the
 // smallest clearance g . X / |g|_1 over the first kind, the one of least
-// |X|_1 (exact LPs, counted in `lps`); then the first of
+// |X|_1 (exact LPs; not the search's, so not in its counts or budget); then the first of
 // round(k X / |X|_inf), k = 1, 2, ..., kMaxScale, that keeps exactly which
 // rows are positive and which zero, else X itself made primitive. Without
 // rows that can be positive (the cone is a subspace), `twist` itself is
 // simplified so. Deterministic.
-Vector central_twist(Matrix rows, const Vector& twist, std::size_t& lps);
+Vector central_twist(Matrix rows, const Vector& twist);
 
 inline constexpr long kMaxScale = 12;
 

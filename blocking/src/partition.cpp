@@ -384,8 +384,7 @@ class Engine {
         rows.push_back(first_moves ? row : -row);
       }
     }
-    Vector out = central_twist(rows, Vector(twist.begin(), twist.begin() + static_cast<std::ptrdiff_t>(d)),
-                               result_.stats.lps);
+    Vector out = central_twist(rows, Vector(twist.begin(), twist.begin() + static_cast<std::ptrdiff_t>(d)));
     out.resize(twist.size());  // a translation's rotation stays zero
     return out;
   }
