@@ -364,7 +364,7 @@ class Engine {
   // The twist to report for the bodies `moving` against the rest: central
   // and simple (central_twist.h) over the rows of each pair across the cut,
   // from the piece of its cone that holds `twist`. A translation stays one.
-  Vector central(const std::vector<bool>& moving, const Vector& twist) {
+  Vector central(const std::vector<bool>& moving, const Vector& twist) const {
     const std::size_t ambient = static_cast<std::size_t>(space_.ambient);
     const bool translation = std::all_of(twist.begin() + space_.ambient, twist.end(),
                                          [](const Rational& x) { return x.is_zero(); });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace interlock {
 namespace {
@@ -34,12 +35,36 @@ bool point_plane_less(const PointPlane& a, const PointPlane& b) {
 }
 bool point_plane_equal(const PointPlane& a, const PointPlane& b) { return a.point == b.point && a.normal == b.normal; }
 
+// A message about the prisms, about the polygons: every point "(x, y, z)"
+// it names becomes "(x, y)" (a prism's height says nothing about its polygon).
+std::string without_heights(const std::string& message) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t open = message.find('('); open != std::string::npos; open = message.find('(', at)) {
+    const std::size_t close = message.find(')', open);
+    if (close == std::string::npos) break;
+    const std::string inside = message.substr(open + 1, close - open - 1);
+    const std::size_t first = inside.find(", ");
+    const std::size_t second = first == std::string::npos ? first : inside.find(", ", first + 2);
+    const bool triple = second != std::string::npos && inside.find(", ", second + 2) == std::string::npos &&
+                        inside.find('(') == std::string::npos;
+    out += message.substr(at, open - at) + "(" + (triple ? inside.substr(0, second) : inside) + ")";
+    at = close + 1;
+  }
+  return out + message.substr(at);
+}
+
 }  // namespace
 
 ContactAnalysis planar_contacts(const std::vector<PolygonPart>& parts, const PolyhedralContactOptions& options) {
   std::vector<PartMesh> prisms;
   for (const PolygonPart& part : parts) prisms.push_back(prism(part));
-  ContactAnalysis spatial = polyhedral_contacts(prisms, options);
+  ContactAnalysis spatial;
+  try {
+    spatial = polyhedral_contacts(prisms, options);
+  } catch (const ContactError& e) {
+    throw ContactError(without_heights(e.what()));
+  }
   ContactAnalysis out;
   out.assembly.ambient = 2;
   out.assembly.parts = spatial.assembly.parts;

@@ -156,6 +156,27 @@ TEST(CliMeshes, FloatExportOverlapIsShortAndSuggestsATolerance) {
   EXPECT_EQ(exact.out.find("float exports"), std::string::npos) << exact.out;
 }
 
+// Polygons are analysed as prisms; their overlaps were reported with the
+// prism's 3-D point.
+TEST(CliMeshes, PlanarOverlapIsReportedWithAPlanarPoint) {
+  const std::string crossing = ::testing::TempDir() + "crossing_squares.json";
+  std::ofstream(crossing) << R"({"format": "interlock-polygons/1", "parts": [
+    {"name": "a", "polygon": [[0, 0], [2, 0], [2, 2], [0, 2]]},
+    {"name": "b", "polygon": [[1, 1], [3, 1], [3, 3], [1, 3]]}]})";
+  CliRun r = run_cli("solve " + crossing);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
+      << r.out;
+  const std::string nested = ::testing::TempDir() + "nested_squares.json";
+  std::ofstream(nested) << R"({"format": "interlock-polygons/1", "parts": [
+    {"name": "a", "polygon": [[0, 0], [4, 0], [4, 4], [0, 4]]},
+    {"name": "b", "polygon": [[1, 1], [2, 1], [2, 2], [1, 2]]}]})";
+  r = run_cli("solve " + nested);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
+      << r.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);
