@@ -166,7 +166,7 @@ ContactsFileSettings read_settings(const JsonDocument& reader, const std::vector
 
 }  // namespace
 
-Assembly parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings) {
+ContactSet parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings) {
   const JsonDocument reader(parse_exact_json(text, source), source);
   const json& root = reader.root();
   reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
@@ -178,7 +178,7 @@ Assembly parse_contacts(const std::string& text, const std::string& source, Cont
                     "an interlock-contacts/1 file");
   reader.check_description();
 
-  Assembly out;
+  ContactSet out;
   const json& parts = reader.require_array(reader.require_key(root, "", "parts", "the list of part names"), "/parts",
                                            "an array of part names");
   if (parts.empty()) reader.fail("/parts", "no parts; at least one part name is needed");
@@ -247,7 +247,7 @@ Assembly parse_contacts(const std::string& text, const std::string& source, Cont
   return out;
 }
 
-Assembly read_contacts_file(const std::string& path, ContactsFileSettings* settings) {
+ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* settings) {
   return parse_contacts(read_text_file(path), path, settings);
 }
 

@@ -20,7 +20,7 @@ nlohmann::json exact_strings(const Vector& v) {
   return out;
 }
 
-nlohmann::json part_names(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+nlohmann::json part_names(const ContactSet& assembly, const std::vector<std::size_t>& parts) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t p : parts) out.push_back(assembly.parts[p]);
   return out;
@@ -69,7 +69,7 @@ std::string interlocked_evidence(const PartitionResult& result) {
 }
 
 // Whether `subset` touches no other part (no contact, regular or union).
-bool touches_nothing(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+bool touches_nothing(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
   std::vector<bool> in(assembly.parts.size(), false);
   for (std::size_t p : subset) in[p] = true;
   const auto across = [&](std::size_t a, std::size_t b) { return in[a] != in[b]; };
@@ -81,7 +81,7 @@ bool touches_nothing(const Assembly& assembly, const std::vector<std::size_t>& s
 
 // The parts that move, for people: "{a, b}", or "everything except {c}"
 // when the list is long and the rest shorter; long lists end in "and N more".
-std::string moving_parts_text(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+std::string moving_parts_text(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
   constexpr std::size_t kShown = 20;
   constexpr std::size_t kShort = 10;
   const auto braced = [&](const std::vector<std::size_t>& parts) {
@@ -144,14 +144,14 @@ std::optional<ContactBound> undecided_bound(std::optional<ContactBound> bound, c
   return turns ? bound : std::nullopt;
 }
 
-std::string subset_names(const Assembly& assembly, const std::vector<std::size_t>& subset) {
+std::string subset_names(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
   std::string out;
   for (std::size_t i = 0; i < subset.size(); ++i) out += (i ? ", " : "") + assembly.parts[subset[i]];
   return "{" + out + "}";
 }
 
 // The two undecided answers of partition_text, first line and what was found.
-std::string undecided_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+std::string undecided_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            ContactBound bound) {
   std::ostringstream out;
   out << "UNDECIDED under infinitesimal rigid motion: ";
@@ -172,7 +172,7 @@ std::string undecided_text(const Assembly& assembly, const MotionSpace& space, c
 
 }  // namespace
 
-std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound) {
   std::ostringstream out;
   if (const std::optional<ContactBound> only = undecided_bound(bound, space, result)) {
@@ -206,7 +206,7 @@ std::string partition_text(const Assembly& assembly, const MotionSpace& space, c
   return out.str();
 }
 
-std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound) {
   nlohmann::json out;
   out["result"] = result.separable ? "separable" : "interlocked";
@@ -235,7 +235,7 @@ std::string partition_json(const Assembly& assembly, const MotionSpace& space, c
   return out.dump(2) + "\n";
 }
 
-std::string contacts_json(const Assembly& assembly, const std::string& description,
+std::string contacts_json(const ContactSet& assembly, const std::string& description,
                           const ContactsFileSettings& settings) {
   const auto point_plane = [](const Vector& point, const Vector& normal) {
     return nlohmann::json{{"point", exact_strings(point)}, {"normal", exact_strings(normal)}};

@@ -25,7 +25,7 @@ std::vector<std::string> segment_contacts(const ContactAnalysis& contacts, const
   return out;
 }
 
-std::string row_description(const Assembly& a, std::size_t row) {
+std::string row_description(const ContactSet& a, std::size_t row) {
   const Contact& c = a.contacts[row];
   return "\"" + a.parts[c.moving] + "\" / \"" + a.parts[c.fixed] + "\": point contact " + join_exact(c.point) +
          ", normal " + join_exact(c.normal);
@@ -95,7 +95,7 @@ std::string kinds_text(const ContactKinds& k) {
   return out;
 }
 
-std::string pair_line(const Assembly& a, const PairSummary& s) {
+std::string pair_line(const ContactSet& a, const PairSummary& s) {
   std::ostringstream out;
   out << "  " << a.parts[s.moving] << " / " << a.parts[s.fixed] << ": " << counted(s.contacts, "point contact")
       << " on " << counted(s.planes, "plane") << ", " << counted(s.union_contacts, "union contact");
@@ -128,7 +128,7 @@ void list_lines(std::ostringstream& out, const std::vector<std::string>& lines) 
 }
 
 std::string undecided_text(const SolveResult& result, const MotionSpace& space) {
-  const Assembly& a = result.contacts.assembly;
+  const ContactSet& a = result.contacts.assembly;
   const Separation& tried = result.partition.separations.front();
   std::ostringstream out;
   out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the segment contacts, "
@@ -213,7 +213,7 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
 
 std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
-  const Assembly& a = contacts.assembly;
+  const ContactSet& a = contacts.assembly;
   out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << contacts.pairs.size() << ", "
       << counted(a.contacts.size(), "point contact") << ", " << counted(a.union_contacts.size(), "union contact")
       << "\n";
@@ -233,7 +233,7 @@ std::string analysis_json(const ContactAnalysis& contacts, const std::string& de
 std::string solve_text(const SolveResult& result, MotionKind motion) {
   const MotionSpace space{result.contacts.assembly.ambient, motion};
   std::ostringstream out;
-  const Assembly& a = result.contacts.assembly;
+  const ContactSet& a = result.contacts.assembly;
   out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << result.contacts.pairs.size()
       << ", " << counted(a.contacts.size(), "point contact") << ", "
       << counted(a.union_contacts.size(), "union contact") << " (" << result.bound

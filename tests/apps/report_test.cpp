@@ -14,7 +14,7 @@ namespace {
 bool same(const PointPlane& a, const PointPlane& b) { return a.point == b.point && a.normal == b.normal; }
 
 TEST(ContactsJson, WritesFixedGroupsAndBoundByName) {
-  Assembly a;
+  ContactSet a;
   a.parts = {"floor", "box", "lid"};
   ContactsFileSettings settings;
   settings.fixed = {0};
@@ -40,9 +40,9 @@ TEST(ContactsJson, RoundTripsExactly) {
   gen.degenerate = true;
   for (int i = 0; i < 50; ++i) {
     gen.ambient = 2 + i % 2;
-    Assembly a = testing::random_assembly(rng, gen);
+    ContactSet a = testing::random_assembly(rng, gen);
     if (!a.contacts.empty()) a.contacts[0].point[0] = Rational(1, 3) + Rational::power_of_ten(60);
-    const Assembly b = parse_contacts(contacts_json(a, "round trip"), "round-trip.json");
+    const ContactSet b = parse_contacts(contacts_json(a, "round trip"), "round-trip.json");
     ASSERT_EQ(b.parts, a.parts);
     ASSERT_EQ(b.contacts.size(), a.contacts.size());
     for (std::size_t c = 0; c < a.contacts.size(); ++c) {
@@ -72,7 +72,7 @@ TEST(PartitionText, NumbersAgreeWithTheirNouns) {
 // "0 witness blocking graphs, all strongly connected" and "0 blocking
 // graphs tested" said nothing a reader could use.
 TEST(PartitionText, InterlockedEvidenceWithoutEmptyCounts) {
-  Assembly a;
+  ContactSet a;
   a.parts = {"A", "B"};
   PartitionResult r;
   r.method = PartitionMethod::mcc;
@@ -99,7 +99,7 @@ TEST(PartitionText, InterlockedEvidenceWithoutEmptyCounts) {
 
 // With --fixed part_1 on 80 parts, the 79 others were listed by name.
 TEST(PartitionText, EverythingExceptTheFewThatStay) {
-  Assembly a;
+  ContactSet a;
   for (int p = 0; p < 80; ++p) a.parts.push_back("part_" + std::to_string(p + 1));
   PartitionResult r;
   r.separable = true;
@@ -122,7 +122,7 @@ TEST(PartitionText, EverythingExceptTheFewThatStay) {
 
 // A body that touches nothing moves because of that: the answer says so.
 TEST(PartitionText, ABodyThatNothingTouchesIsSaidToMoveForThat) {
-  Assembly a = testing::block_on_table();
+  ContactSet a = testing::block_on_table();
   a.parts.push_back("floating");
   const PartitionResult r = partition(a, PartitionOptions{});
   const std::string text = partition_text(a, {3, MotionKind::translation}, r);

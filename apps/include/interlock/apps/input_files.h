@@ -29,8 +29,8 @@ struct ContactsFileSettings {
 
 // "interlock-contacts/1". `source` names the input in error messages.
 // `settings`, if given, receives the members above.
-Assembly parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings = nullptr);
-Assembly read_contacts_file(const std::string& path, ContactsFileSettings* settings = nullptr);
+ContactSet parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings = nullptr);
+ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* settings = nullptr);
 
 struct PolytopesFile {
   CoveredCellsProblem problem;

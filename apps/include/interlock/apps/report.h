@@ -29,14 +29,14 @@ bool is_translation(const MotionSpace& space, const Vector& twist);
 // (ContactsFileSettings::bound). Under rigid motion an outer bound's
 // separation that turns, or an inner bound's interlocked, is only the
 // bound's answer: reported as undecided, with what was found.
-std::string partition_text(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound = std::nullopt);
-std::string partition_json(const Assembly& assembly, const MotionSpace& space, const PartitionResult& result,
+std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound = std::nullopt);
 
 // The assembly as an interlock-contacts/1 document (exact numbers as strings),
 // with the settings' members where they are not empty.
-std::string contacts_json(const Assembly& assembly, const std::string& description = "",
+std::string contacts_json(const ContactSet& assembly, const std::string& description = "",
                           const ContactsFileSettings& settings = {});
 
 std::string verify_text(const VerifyResult& result);
