@@ -8,6 +8,7 @@ interlock_module(blocking
     src/blocking_graph.cpp
     src/partition.cpp
     src/nonzero_cone.cpp
+    src/central_twist.cpp
     src/side_search.cpp
     src/locked_bodies.cpp
     src/verify.cpp

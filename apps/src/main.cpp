@@ -65,6 +65,28 @@ std::vector<std::size_t> resolve_parts(const ContactSet& assembly, const std::st
   return parts;
 }
 
+// A message on one line: control characters (a file name may hold a
+// newline) escaped; the readers escape what they quote already.
+std::string one_line(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += code;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // The test suite's way to show that a failed certificate is exit status 1.
 bool corrupt_answers_for_testing() { return std::getenv("INTERLOCK_TEST_CORRUPT_LP_ANSWERS") != nullptr; }
 
@@ -78,39 +100,70 @@ MotionKind parse_motion(const std::string& text) {
   return text == "rigid" ? MotionKind::rigid : MotionKind::translation;
 }
 
-// Progress on a terminal only: stderr must be a tty and --quiet not given.
+// Progress on stderr: on a terminal one line rewritten in place (at most
+// five updates a second), unless --quiet; with --progress also when stderr
+// is not a terminal, then one line per update (at most one a second).
 class Progress {
  public:
-  explicit Progress(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
+  Progress(bool quiet, bool forced)
+      : terminal_(isatty(STDERR_FILENO) != 0), enabled_(!quiet && (forced || terminal_)) {}
   ~Progress() { clear(); }
   void clear() {
-    if (shown_) std::fputs("\r\033[K", stderr);
+    if (shown_ && terminal_) std::fputs("\r\033[K", stderr);
     shown_ = false;
   }
+  // The search the updates come from: its method's name, and for mcc the
+  // number of charts (the dimension of the twists; 0: not known yet).
+  void searching(const std::string& method, std::size_t charts) {
+    method_ = method;
+    charts_ = charts;
+  }
   void contacts(std::size_t done, std::size_t total) {
-    if (!due()) return;
-    std::fprintf(stderr, "\r\033[Kcontacts: %zu of %zu pairs of parts with overlapping boxes", done, total);
+    show("contacts: " + std::to_string(done) + " of " + std::to_string(total) +
+         " pairs of parts with overlapping boxes analysed");
   }
   void update(const PartitionStats& s) {
-    if (!due()) return;
-    std::fprintf(stderr, "\r\033[Kchart %zu, %zu candidates, %zu LPs, %zu covering sets", s.charts, s.candidates,
-                 s.lps, s.covering_sets);
+    // A run of auto starts from the preparation's counts again.
+    if (s.lps < last_lps_ || runs_ == 0) ++runs_;
+    last_lps_ = s.lps;
+    std::string line = method_;
+    if (method_ == "auto") line += " run " + std::to_string(runs_);
+    line += ": ";
+    if (method_ == "mcc")
+      line += "chart " + std::to_string(s.charts) + (charts_ ? " of " + std::to_string(charts_) : "") + ", ";
+    line += counted(s.candidates, "candidate") + ", " + counted(s.lps, "LP") + ", " +
+            counted(s.covering_sets, "covering set");
+    show(line);
   }
+  void cells(std::size_t covering_sets) { show("cells: " + counted(covering_sets, "covering set") + " found"); }
 
  private:
-  // At most five updates a second.
+  void show(const std::string& line) {
+    if (!due()) return;
+    if (terminal_) {
+      std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    shown_ = true;
+  }
+
   bool due() {
     if (!enabled_) return false;
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200)) return false;
+    if (shown_ && now - last_ < std::chrono::milliseconds(terminal_ ? 200 : 1000)) return false;
     last_ = now;
-    shown_ = true;
     return true;
   }
 
+  bool terminal_;
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point last_{};
+  std::string method_ = "search";
+  std::size_t charts_ = 0;
+  std::size_t runs_ = 0;
+  std::size_t last_lps_ = 0;
 };
 
 struct Arguments {
@@ -123,6 +176,7 @@ struct Arguments {
   bool json = false;
   bool all = false;
   bool quiet = false;
+  bool progress = false;
   bool check = false;
   bool summary = false;
   std::string bound = "outer";
@@ -151,6 +205,29 @@ Vector parse_twist(const std::string& text, const std::string& option, const Mot
                      std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
                      std::to_string(space.ambient) + "-D");
   return twist;
+}
+
+// One part has nothing to separate from: said before any work.
+void require_two_parts(const std::string& file, const std::vector<std::string>& parts) {
+  if (parts.size() >= 2) return;
+  throw InputError(file, "",
+                   (parts.empty() ? std::string("no parts") : "only one part (\"" + parts.front() + "\")") +
+                   "; there is nothing to separate (an assembly needs at least two parts)");
+}
+
+// --dot-twist needs --dot, and a twist that moves (checked before any work).
+void check_dot_options(const Arguments& args) {
+  if (args.dot_twist.empty()) return;
+  if (args.dot.empty()) throw InputError("--dot-twist", "", "needs --dot FILE, the file to draw the blocking graph in");
+  bool zero = true;
+  for (const std::string& token : split_commas(args.dot_twist)) {
+    try {
+      zero = zero && parse_number(token).is_zero();
+    } catch (const NumberSyntaxError&) {
+      return;  // parse_twist names the component
+    }
+  }
+  if (zero) throw InputError("--dot-twist", "", "the zero twist moves nothing; give a nonzero twist");
 }
 
 // --dot FILE: the blocking graph at --dot-twist, or at the separating twist.
@@ -237,6 +314,21 @@ PartitionOptions partition_options(const Arguments& args, const ContactSet& asse
   return options;
 }
 
+// The same for a contacts file, whose groups and ground the command line adds to.
+PartitionOptions partition_options(const Arguments& args, const ContactSet& assembly,
+                                   const ContactsFileSettings& file) {
+  PartitionOptions options = partition_options(args, assembly);
+  options.groups.insert(options.groups.end(), file.groups.begin(), file.groups.end());
+  if (!file.fixed.empty()) {
+    options.stationary.insert(options.stationary.end(), file.fixed.begin(), file.fixed.end());
+    std::sort(options.stationary.begin(), options.stationary.end());
+    options.stationary.erase(std::unique(options.stationary.begin(), options.stationary.end()),
+                             options.stationary.end());
+    options.groups.push_back(options.stationary);
+  }
+  return options;
+}
+
 // The same for an assembly file, whose own groups and ground come first
 // (--fixed replaces the file's ground).
 PartitionOptions partition_options(const Arguments& args, const Assembly& assembly) {
@@ -248,11 +340,15 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
 }
 
 int run_partition(const Arguments& args) {
-  const ContactSet assembly = read_contacts_file(args.file);
-  PartitionOptions options = partition_options(args, assembly);
+  check_dot_options(args);
+  ContactsFileSettings settings;
+  const ContactSet assembly = read_contacts_file(args.file, &settings);
+  require_two_parts(args.file, assembly.parts);
+  PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
-  Progress progress(args.quiet);
+  Progress progress(args.quiet, args.progress);
+  progress.searching(args.method, static_cast<std::size_t>(space.dimension()));
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
   try {
@@ -260,9 +356,11 @@ int run_partition(const Arguments& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file, "", e.what());
   }
+  progress.clear();
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
-  std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
+  std::cout << (args.json ? partition_json(assembly, space, result, settings.bound)
+                          : partition_text(assembly, space, result, settings.bound));
   return kExitAnswer;
 }
 
@@ -285,11 +383,22 @@ int run_cells(const Arguments& args) {
   options.check_certificates = args.check;
   options.corrupt_answers_for_testing = corrupt_answers_for_testing();
   CoveredCellsResult result;
+  Progress progress(args.quiet, args.progress);
+  std::vector<CoveringSet> found;
   try {
-    result = maximal_covering_sets(input.problem, options);
+    result.stats = stream_covering_sets(
+        input.problem,
+        [&](const CoveringSet& set) {
+          found.push_back(set);
+          progress.cells(found.size());
+          return Visit::proceed;
+        },
+        options);
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file, "", e.what());
   }
+  progress.clear();
+  result.maximal = keep_maximal(std::move(found));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << (args.json ? cells_json(input.names, result, seconds) : cells_text(input.names, result));
   return kExitAnswer;
@@ -310,8 +419,26 @@ std::function<ContactAnalysis(ContactBound)> analysis_of(const Assembly& assembl
   };
 }
 
+// What the contacts file keeps of the assembly besides the contacts: its
+// groups and ground, and the bound when segment contacts depend on it.
+ContactsFileSettings contacts_settings(const Arguments& args, const Assembly& input,
+                                       const ContactAnalysis& contacts, ContactBound bound) {
+  ContactsFileSettings settings;
+  const auto indices = [&](const std::vector<std::string>& names, const std::string& where) {
+    std::string list;
+    for (const std::string& name : names) list += (list.empty() ? "" : ",") + name;
+    return resolve_parts(contacts.assembly, list, args.file + ": " + where);
+  };
+  for (const std::vector<std::string>& group : input.groups) settings.groups.push_back(indices(group, "groups"));
+  settings.fixed = indices(input.fixed, "fixed");
+  if (std::any_of(contacts.union_notes.begin(), contacts.union_notes.end(),
+                  [](const UnionContactNote& note) { return note.from_segment; }))
+    settings.bound = bound;
+  return settings;
+}
+
 int run_contacts(const Arguments& args) {
-  Progress progress(args.quiet);
+  Progress progress(args.quiet, args.progress);
   const Assembly assembly = open_assembly(args);
   const ContactBound bound = args.bound == "inner" ? ContactBound::inner : ContactBound::outer;
   const ContactAnalysis contacts = analysis_of(assembly, progress)(bound);
@@ -321,14 +448,18 @@ int run_contacts(const Arguments& args) {
     for (const UnionContactNote& note : contacts.union_notes) std::cout << "  union: " << note.description << "\n";
     return kExitAnswer;
   }
-  std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)");
+  std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)",
+                             contacts_settings(args, assembly, contacts, bound));
   return kExitAnswer;
 }
 
 int run_solve(const Arguments& args) {
-  Progress progress(args.quiet);
+  check_dot_options(args);
+  Progress progress(args.quiet, args.progress);
   const Assembly assembly = open_assembly(args);
+  require_two_parts(args.file, part_names(assembly));
   PartitionOptions options = partition_options(args, assembly);
+  progress.searching(args.method, 0);  // 2-D or 3-D: known after the analysis
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
@@ -345,6 +476,12 @@ int run_solve(const Arguments& args) {
 }
 
 // Options shared by several commands.
+void add_progress_options(CLI::App* command, Arguments& args) {
+  CLI::Option* quiet = command->add_flag("--quiet", args.quiet, "No progress display");
+  command->add_flag("--progress", args.progress, "Progress on stderr also when it is not a terminal (one line per update)")
+      ->excludes(quiet);
+}
+
 void add_dot_options(CLI::App* command, Arguments& args) {
   command->add_option("--dot", args.dot, "Write the blocking graph at the separating twist as Graphviz DOT");
   command->add_option("--dot-twist", args.dot_twist, "With --dot: draw it at this twist t1,...,tD instead");
@@ -391,10 +528,12 @@ CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
   command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
   command->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(kMotions));
   add_method_option(command, args);
-  command->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
+  command->add_option("--group", args.groups,
+                      "Glue parts A,B,... into one body (repeatable; adds to the file's groups)");
+  command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground (adds to the file's)");
   command->add_flag("--all", args.all, "Report every distinct movable subset found");
   command->add_flag("--json", args.json, "JSON output");
-  command->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(command, args);
   command->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_dot_options(command, args);
   add_svg_options(command, args);
@@ -416,6 +555,7 @@ CLI::App* add_cells_command(CLI::App& app, Arguments& args) {
   command->add_option("FILE", args.file, "interlock-polytopes/1 JSON file")->required();
   command->add_flag("--json", args.json, "JSON output");
   command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_progress_options(command, args);
   return command;
 }
 
@@ -426,7 +566,7 @@ CLI::App* add_contacts_command(CLI::App& app, Arguments& args) {
       ->check(CLI::IsMember({"outer", "inner"}));
   command->add_flag("--summary", args.summary, "Counts, per-pair summaries and the union contacts instead of the file");
   command->add_flag("--json", args.json, "The interlock-contacts/1 file (the default)");
-  command->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(command, args);
   add_tolerance_options(command, args);
   return command;
 }
@@ -440,7 +580,7 @@ CLI::App* add_solve_command(CLI::App& app, Arguments& args) {
   command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
   command->add_flag("--all", args.all, "Report every distinct movable subset found");
   command->add_flag("--json", args.json, "JSON output");
-  command->add_flag("--quiet", args.quiet, "No progress display");
+  add_progress_options(command, args);
   command->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_dot_options(command, args);
   add_svg_options(command, args);
@@ -457,10 +597,10 @@ int run_command(const Commands& commands, const Arguments& args) {
     if (commands.solve->parsed()) return run_solve(args);
     return run_cells(args);
   } catch (const InputError& e) {
-    std::cerr << "interlock: error: " << e.what() << "\n";
+    std::cerr << "interlock: error: " << one_line(e.what()) << "\n";
     return kExitInput;
   } catch (const std::exception& e) {
-    std::cerr << "interlock: internal error: " << e.what() << "\n";
+    std::cerr << "interlock: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
   }
 }

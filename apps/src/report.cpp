@@ -1,5 +1,6 @@
 #include "interlock/apps/report.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -42,15 +43,21 @@ std::string interlocked_evidence(const PartitionResult& result) {
   std::ostringstream out;
   switch (result.method) {
     case PartitionMethod::mcc:
-      out << st.covering_sets << " blocking graphs tested, all strongly connected";
+      if (st.covering_sets > 0)
+        out << counted(st.covering_sets, "blocking graph") << " tested, "
+            << (st.covering_sets == 1 ? "strongly connected" : "all strongly connected");
       if (st.pruned)
-        out << "; " << st.pruned
-            << " parts of the search excluded because their most permissive blocking graph is strongly connected";
+        out << (st.covering_sets > 0 ? "; " : "every part of the search excluded: ") << counted(st.pruned, "part")
+            << " of the search whose most permissive blocking graph is strongly connected";
+      if (st.covering_sets == 0 && st.pruned == 0) out << "no direction to test: every pair blocks every twist";
       break;
     case PartitionMethod::sides:
-      out << "every assignment of the bodies to two sides ruled out (" << st.candidates << " search nodes, " << st.pruned
-          << " of them cutting pairs whose cones meet only in the zero twist; " << st.covering_sets
-          << " witness blocking graphs, all strongly connected)";
+      out << "every assignment of the bodies to two sides ruled out (" << counted(st.candidates, "search node");
+      if (st.pruned) out << ", " << st.pruned << " of them cutting pairs whose cones meet only in the zero twist";
+      if (st.covering_sets)
+        out << "; " << counted(st.covering_sets, "witness blocking graph") << ", "
+            << (st.covering_sets == 1 ? "strongly connected" : "all strongly connected");
+      out << ")";
       break;
     case PartitionMethod::subsets:
       out << "every subset tried (" << st.candidates << "): none has a nonzero twist";
@@ -61,7 +68,42 @@ std::string interlocked_evidence(const PartitionResult& result) {
   return out.str();
 }
 
+// Whether `subset` touches no other part (no contact, regular or union).
+bool touches_nothing(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
+  std::vector<bool> in(assembly.parts.size(), false);
+  for (std::size_t p : subset) in[p] = true;
+  const auto across = [&](std::size_t a, std::size_t b) { return in[a] != in[b]; };
+  return std::none_of(assembly.contacts.begin(), assembly.contacts.end(),
+                      [&](const Contact& c) { return across(c.moving, c.fixed); }) &&
+         std::none_of(assembly.union_contacts.begin(), assembly.union_contacts.end(),
+                      [&](const UnionContact& c) { return across(c.moving, c.fixed); });
+}
+
+// The parts that move, for people: "{a, b}", or "everything except {c}"
+// when the list is long and the rest shorter; long lists end in "and N more".
+std::string moving_parts_text(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
+  constexpr std::size_t kShown = 20;
+  constexpr std::size_t kShort = 10;
+  const auto braced = [&](const std::vector<std::size_t>& parts) {
+    std::string out;
+    for (std::size_t i = 0; i < parts.size() && i < kShown; ++i) out += (i ? ", " : "") + assembly.parts[parts[i]];
+    if (parts.size() > kShown) out += ", and " + std::to_string(parts.size() - kShown) + " more (see --json)";
+    return "{" + out + "}";
+  };
+  if (subset.size() <= kShort || 2 * subset.size() <= assembly.parts.size()) return braced(subset);
+  std::vector<std::size_t> rest;
+  for (std::size_t p = 0, i = 0; p < assembly.parts.size(); ++p) {
+    if (i < subset.size() && subset[i] == p) ++i;
+    else rest.push_back(p);
+  }
+  return "everything except " + braced(rest);
+}
+
 }  // namespace
+
+std::string counted(std::size_t count, const std::string& singular, const std::string& plural) {
+  return std::to_string(count) + " " + (count == 1 ? singular : plural.empty() ? singular + "s" : plural);
+}
 
 std::string describe_twist(const MotionSpace& space, const Vector& twist) {
   const std::size_t a = static_cast<std::size_t>(space.ambient);
@@ -83,9 +125,59 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
   return "screw about axis " + join_exact(w) + " through " + join_exact(point) + ", pitch " + pitch.to_string();
 }
 
-std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result) {
+bool is_translation(const MotionSpace& space, const Vector& twist) {
+  return std::all_of(twist.begin() + space.ambient, twist.end(), [](const Rational& x) { return x.is_zero(); });
+}
+
+namespace {
+
+// Contacts with one bound of segment unions decide only when the other
+// bound would answer the same: interlocked with the outer bound (it allows
+// the most), or a separation with the inner bound (it allows the least), or
+// a translation (both bounds are exact without a turn).
+std::optional<ContactBound> undecided_bound(std::optional<ContactBound> bound, const MotionSpace& space,
+                                            const PartitionResult& result) {
+  if (!bound || space.kind != MotionKind::rigid) return std::nullopt;
+  if (*bound == ContactBound::inner) return result.separable ? std::nullopt : bound;
+  const bool turns = std::any_of(result.separations.begin(), result.separations.end(),
+                                 [&](const Separation& s) { return !is_translation(space, s.twist); });
+  return turns ? bound : std::nullopt;
+}
+
+std::string subset_names(const ContactSet& assembly, const std::vector<std::size_t>& subset) {
+  std::string out;
+  for (std::size_t i = 0; i < subset.size(); ++i) out += (i ? ", " : "") + assembly.parts[subset[i]];
+  return "{" + out + "}";
+}
+
+// The two undecided answers of partition_text, first line and what was found.
+std::string undecided_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
+                           ContactBound bound) {
   std::ostringstream out;
-  if (!result.separable) {
+  out << "UNDECIDED under infinitesimal rigid motion: ";
+  if (bound == ContactBound::outer) {
+    const Separation& tried = result.separations.front();
+    out << "separable with a turn, but the file holds the outer bound of its segment contacts (more motions than "
+           "the parts allow)\n";
+    out << "  outer bound's separation: " << subset_names(assembly, tried.subset) << " moves with twist "
+        << join_exact(tried.twist) << " (" << describe_twist(space, tried.twist) << ")\n";
+    out << "  `interlock solve` on the assembly decides with the inner bound as well\n";
+  } else {
+    out << "interlocked, but the file holds the inner bound of its segment contacts (fewer motions than the parts "
+           "allow)\n";
+    out << "  `interlock solve` on the assembly decides with the outer bound as well\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound) {
+  std::ostringstream out;
+  if (const std::optional<ContactBound> only = undecided_bound(bound, space, result)) {
+    out << undecided_text(assembly, space, result, *only);
+  } else if (!result.separable) {
     out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
     if (!result.shortcut.empty()) {
       out << "  evidence: " << result.shortcut << "\n";
@@ -93,11 +185,11 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
       out << "  evidence: " << interlocked_evidence(result) << "\n";
     }
   }
-  for (const Separation& s : result.separations) {
-    out << "SEPARABLE: {";
-    for (std::size_t i = 0; i < s.subset.size(); ++i) out << (i ? ", " : "") << assembly.parts[s.subset[i]];
-    out << "} moves with twist " << join_exact(s.twist) << " while the rest stays\n";
+  for (const Separation& s : undecided_bound(bound, space, result) ? std::vector<Separation>{} : result.separations) {
+    out << "SEPARABLE: " << moving_parts_text(assembly, s.subset) << " moves with twist " << join_exact(s.twist)
+        << " while the rest stays\n";
     out << "  " << describe_twist(space, s.twist) << "\n";
+    if (touches_nothing(assembly, s.subset)) out << "  it moves because nothing touches it: no contact with the rest\n";
   }
   if (result.separable && !result.shortcut.empty()) out << "  (" << result.shortcut << ")\n";
   const PartitionStats& st = result.stats;
@@ -114,9 +206,11 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
   return out.str();
 }
 
-std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result) {
+std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
+                           std::optional<ContactBound> bound) {
   nlohmann::json out;
   out["result"] = result.separable ? "separable" : "interlocked";
+  if (bound) out["bound"] = *bound == ContactBound::outer ? "outer" : "inner";
   out["motion"] = to_string(space.kind);
   out["method"] = to_string(result.method);
   out["twist_components"] = space.component_names();
@@ -128,6 +222,13 @@ std::string partition_json(const ContactSet& assembly, const MotionSpace& space,
     for (const Separation& s : result.separations)
       all.push_back({{"subset", part_names(assembly, s.subset)}, {"twist", exact_strings(s.twist)}});
     out["separations"] = all;
+  }
+  if (undecided_bound(bound, space, result)) {
+    out["result"] = "undecided";
+    if (result.separable) {  // the outer bound's separation is not an answer, only what was tried
+      out["tried"] = {{"subset", out["subset"]}, {"twist", out["twist"]}, {"description", out["description"]}};
+      for (const char* key : {"subset", "twist", "description", "separations"}) out.erase(key);
+    }
   }
   if (!result.shortcut.empty()) out["shortcut"] = result.shortcut;
   out["stats"] = stats_json(result.stats);

@@ -14,17 +14,17 @@ int main() {
     const il::Partition slide = il::partition(square, il::Motion::translation);
     std::cout << "translation: " << il::to_string(slide.result) << "\n";  // interlocked
 
-    // ... but it can turn: the frame's parts B1 and B2 move with the exact
-    // twist (1, -1, -1), (vx, vy, w) in the plane: a clockwise rotation
-    // about (-1, -1) relative to the square A (the square turns the other way).
+    // ... but it can turn: the square A moves with the exact twist
+    // (0, 0, 1), (vx, vy, w) in the plane: a counter-clockwise rotation
+    // about its centre (0, 0), while the frame stays.
     const il::Partition turn = il::partition(square, il::Motion::rigid);
     std::cout << "rigid: " << il::to_string(turn.result) << ", moving:";
     for (const std::string& part : turn.subset) std::cout << ' ' << part;
     std::cout << ", twist:";
     for (const il::Rational& x : turn.twist) std::cout << ' ' << il::to_string(x);
     std::cout << "\n";
-    const std::vector<il::Rational> expected = {il::parse_rational("1"), il::parse_rational("-1"),
-                                                il::parse_rational("-1")};
+    const std::vector<il::Rational> expected = {il::parse_rational("0"), il::parse_rational("0"),
+                                                il::parse_rational("1")};
     if (turn.twist != expected) return 1;  // exact comparison: no tolerance involved
 
     // 3. Claims from another solver, checked exactly.

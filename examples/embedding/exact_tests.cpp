@@ -18,8 +18,8 @@ TEST(ExactMode, TheSquareInItsFrameOnlyTurns) {
   EXPECT_EQ(interlock::partition(contacts, interlock::Motion::translation).result, interlock::Result::interlocked);
   const interlock::Partition rigid = interlock::partition(contacts, interlock::Motion::rigid);
   ASSERT_EQ(rigid.result, interlock::Result::separable);
-  EXPECT_EQ(rigid.subset, (std::vector<std::string>{"B1", "B2"}));
-  EXPECT_EQ(rigid.twist, twist({"1", "-1", "-1"}));
+  EXPECT_EQ(rigid.subset, (std::vector<std::string>{"A"}));
+  EXPECT_EQ(rigid.twist, twist({"0", "0", "1"}));
   EXPECT_TRUE(interlock::verify(contacts, interlock::Motion::rigid, rigid.subset, rigid.twist).valid);
 }
 

@@ -28,6 +28,22 @@ nlohmann::json union_contact_json(const ContactSet& contacts, const UnionContact
   return {{"moving", contacts.parts[u.moving]}, {"fixed", contacts.parts[u.fixed]}, {"any_of", any_of}};
 }
 
+nlohmann::json part_names(const ContactSet& contacts, const std::vector<std::size_t>& indices) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const std::size_t i : indices) out.push_back(contacts.parts[i]);
+  return out;
+}
+
+void add_settings(const ContactsFileSettings& settings, const ContactSet& contacts, nlohmann::json& out) {
+  if (!settings.fixed.empty()) out["fixed"] = part_names(contacts, settings.fixed);
+  if (!settings.groups.empty()) {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const std::vector<std::size_t>& group : settings.groups) groups.push_back(part_names(contacts, group));
+    out["groups"] = groups;
+  }
+  if (settings.bound) out["bound"] = to_string(*settings.bound);
+}
+
 }  // namespace
 
 void write_text_file(const std::string& path, const std::string& text) {
@@ -37,7 +53,8 @@ void write_text_file(const std::string& path, const std::string& text) {
   if (!out) throw InputError(path, "", std::string("cannot write file: ") + std::strerror(errno));
 }
 
-std::string contacts_json(const ContactSet& contacts, const std::string& description) {
+std::string contacts_json(const ContactSet& contacts, const std::string& description,
+                          const ContactsFileSettings& settings) {
   nlohmann::json rows = nlohmann::json::array();
   for (const Contact& c : contacts.contacts) {
     nlohmann::json entry = point_plane(c.point, c.normal);
@@ -52,11 +69,13 @@ std::string contacts_json(const ContactSet& contacts, const std::string& descrip
     for (const UnionContact& u : contacts.union_contacts) unions.push_back(union_contact_json(contacts, u));
     out["union_contacts"] = unions;
   }
+  add_settings(settings, contacts, out);
   return out.dump(1) + "\n";
 }
 
-void write_contacts_file(const ContactSet& contacts, const std::string& path, const std::string& description) {
-  write_text_file(path, contacts_json(contacts, description));
+void write_contacts_file(const ContactSet& contacts, const std::string& path, const std::string& description,
+                         const ContactsFileSettings& settings) {
+  write_text_file(path, contacts_json(contacts, description, settings));
 }
 
 std::string manifest_json(const Manifest& manifest) {

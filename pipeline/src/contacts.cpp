@@ -9,6 +9,33 @@
 #include "interlock/io/input_error.h"
 
 namespace interlock {
+namespace {
+
+// Coordinates a float export writes: more than four decimal digits (or
+// binary places) after the point, in a tenth of the vertices or more.
+bool looks_like_float_export(const std::vector<PartMesh>& parts) {
+  std::size_t vertices = 0, fine = 0;
+  for (const PartMesh& part : parts)
+    for (const Vector& v : part.vertices) {
+      ++vertices;
+      if (std::any_of(v.begin(), v.end(), [](const Rational& x) { return x.denominator() > Rational(10000); })) ++fine;
+    }
+  return vertices > 0 && 10 * fine >= vertices;
+}
+
+// Contact problems after snapping may come from the snap, and without it
+// from the rounding of a float export: say so.
+std::string contact_problem_hint(const Assembly& assembly) {
+  if (assembly.tolerance_distance)
+    return " (after snapping with --tolerance " + assembly.tolerance_distance->to_string() +
+           "; a tolerance well below the parts' sizes keeps their shapes)";
+  if (looks_like_float_export(assembly.parts))
+    return " (many vertices have coordinates with more than 4 decimal places, as float exports do: "
+           "--tolerance EPS snaps faces within EPS to common planes, e.g. --tolerance 1e-5)";
+  return "";
+}
+
+}  // namespace
 
 void apply_tolerance(Assembly& assembly, const ToleranceOptions& options) {
   if (assembly.voxels) throw InputError(assembly.source, "", "--tolerance applies to meshes; voxel puzzles are exact");
@@ -21,6 +48,7 @@ void apply_tolerance(Assembly& assembly, const ToleranceOptions& options) {
     throw InputError(assembly.source, "", std::string("--tolerance: ") + e.what());
   }
   assembly.tolerance = std::move(report.lines);
+  assembly.tolerance_distance = options.distance;
 }
 
 ContactAnalysis analyse_contacts(const Assembly& assembly, ContactBound bound,
@@ -36,7 +64,7 @@ ContactAnalysis analyse_contacts(const Assembly& assembly, ContactBound bound,
     out.tolerance = assembly.tolerance;
     return out;
   } catch (const ContactError& e) {
-    throw InputError(assembly.source, "", e.what());
+    throw InputError(assembly.source, "", e.what() + contact_problem_hint(assembly));
   }
 }
 

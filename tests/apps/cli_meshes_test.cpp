@@ -74,6 +74,111 @@ TEST(CliMeshes, ContactsFileFeedsPartition) {
   EXPECT_NE(summary.out.find("tail / socket"), std::string::npos) << summary.out;
 }
 
+// The contacts of an assembly, written to a file for `partition`.
+std::string contacts_file(const std::string& assembly, const std::string& name) {
+  const CliRun contacts = run_cli("contacts " + example(assembly) + " --quiet");
+  EXPECT_EQ(contacts.status, 0) << contacts.out;
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << contacts.out;
+  return path;
+}
+
+// `contacts` used to drop the manifest's ground, so that `partition` let the
+// ground move away from the pinwheel's block.
+TEST(CliMeshes, ContactsFileKeepsTheGroundAndGroups) {
+  const std::string path = contacts_file("meshes/pinwheel/assembly.json", "pinwheel_contacts.json");
+  std::ifstream in(path);
+  const nlohmann::json file = nlohmann::json::parse(in);
+  EXPECT_EQ(file["fixed"], nlohmann::json::parse(R"(["right", "top", "left", "bottom", "floor", "lid"])"));
+  EXPECT_FALSE(file.contains("groups"));
+  EXPECT_FALSE(file.contains("bound"));  // no segment contacts: the bound does not matter
+  const CliRun partition = run_cli("partition " + path + " --json");
+  ASSERT_EQ(partition.status, 0) << partition.out;
+  EXPECT_EQ(nlohmann::json::parse(partition.out)["result"], "interlocked") << partition.out;
+  // --fixed and --group add to the file's: the block joins the ground.
+  const CliRun glued = run_cli("partition " + path + " --group block,lid --json");
+  ASSERT_EQ(glued.status, 2) << glued.out;
+  EXPECT_NE(glued.out.find("fewer than two bodies"), std::string::npos) << glued.out;
+}
+
+// The ridge's contacts hold the outer bound of a segment contact: `partition`
+// used to call the turn it allows SEPARABLE, where `solve` says UNDECIDED.
+TEST(CliMeshes, OuterBoundContactsFileIsUndecidedWithATurn) {
+  const std::string path = contacts_file("meshes/ridge/assembly.json", "ridge_contacts.json");
+  std::ifstream in(path);
+  EXPECT_EQ(nlohmann::json::parse(in)["bound"], "outer");
+  const CliRun json = run_cli("partition " + path + " --motion rigid --json");
+  ASSERT_EQ(json.status, 0) << json.out;
+  const nlohmann::json rigid = nlohmann::json::parse(json.out);
+  EXPECT_EQ(rigid["result"], "undecided");
+  EXPECT_EQ(rigid["bound"], "outer");
+  EXPECT_FALSE(rigid.contains("subset"));
+  EXPECT_EQ(rigid["tried"]["subset"], nlohmann::json::array({"block"}));
+  const CliRun text = run_cli("partition " + path + " --motion rigid");
+  EXPECT_EQ(text.out.rfind("UNDECIDED under infinitesimal rigid motion: separable with a turn, but the file holds "
+                           "the outer bound",
+                           0),
+            0u)
+      << text.out;
+  EXPECT_EQ(text.out.find("SEPARABLE"), std::string::npos) << text.out;
+  // Under translation the bounds agree: the answer is exact.
+  const CliRun translation = run_cli("partition " + path + " --json");
+  EXPECT_NE(nlohmann::json::parse(translation.out)["result"], "undecided") << translation.out;
+}
+
+// "4 point contacts on 1 planes" read badly.
+TEST(CliMeshes, SummaryCountsAgreeWithTheirNouns) {
+  const CliRun summary = run_cli("contacts " + example("meshes/stack/assembly.json") + " --summary");
+  ASSERT_EQ(summary.status, 0) << summary.out;
+  EXPECT_NE(summary.out.find(" on 1 plane, 0 union contacts"), std::string::npos) << summary.out;
+  EXPECT_EQ(summary.out.find(" 1 planes"), std::string::npos) << summary.out;
+}
+
+// "encloses no volume" did not say that the snap made it so.
+TEST(CliMeshes, AHugeToleranceIsNamedInTheError) {
+  const CliRun r = run_cli("solve " + example("meshes/stack/assembly.json") + " --tolerance 1e9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("encloses no volume (after snapping with --tolerance 1000000000;"), std::string::npos) << r.out;
+}
+
+// A float export's overlap was reported with a point of 750 characters and
+// no word about --tolerance.
+TEST(CliMeshes, FloatExportOverlapIsShortAndSuggestsATolerance) {
+  const std::string betweenbars = std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/topolite/Ania_200127_betweenbars";
+  if (!std::filesystem::exists(betweenbars)) GTEST_SKIP() << betweenbars << " is not there";
+  const CliRun r = run_cli("solve " + betweenbars + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("overlap: the point (~-0.1927623, ~0.02388195, ~0.01101868) is inside both"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("as float exports do: --tolerance EPS snaps faces"), std::string::npos) << r.out;
+  EXPECT_LT(r.out.size(), 500u) << r.out;
+  // Exact inputs get no such advice.
+  const CliRun exact = run_cli("solve " + example("meshes/stack/assembly.json") + " --tolerance 1e9");
+  EXPECT_EQ(exact.out.find("float exports"), std::string::npos) << exact.out;
+}
+
+// Polygons are analysed as prisms; their overlaps were reported with the
+// prism's 3-D point.
+TEST(CliMeshes, PlanarOverlapIsReportedWithAPlanarPoint) {
+  const std::string crossing = ::testing::TempDir() + "crossing_squares.json";
+  std::ofstream(crossing) << R"({"format": "interlock-polygons/1", "parts": [
+    {"name": "a", "polygon": [[0, 0], [2, 0], [2, 2], [0, 2]]},
+    {"name": "b", "polygon": [[1, 1], [3, 1], [3, 3], [1, 3]]}]})";
+  CliRun r = run_cli("solve " + crossing);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
+      << r.out;
+  const std::string nested = ::testing::TempDir() + "nested_squares.json";
+  std::ofstream(nested) << R"({"format": "interlock-polygons/1", "parts": [
+    {"name": "a", "polygon": [[0, 0], [4, 0], [4, 4], [0, 4]]},
+    {"name": "b", "polygon": [[1, 1], [2, 1], [2, 2], [1, 2]]}]})";
+  r = run_cli("solve " + nested);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
+      << r.out;
+}
+
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   const std::string dir = ::testing::TempDir() + "overlapping_boxes";
   std::filesystem::create_directories(dir);
@@ -212,7 +317,7 @@ TEST(CliMeshes, RidgeUnderTheCapIsUndecidedUnderRotation) {
   ASSERT_EQ(text.status, 0) << text.out;
   EXPECT_NE(text.out.find("UNDECIDED"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("outer bound's separation: {block}"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("responsible: the 1 inner-bound contacts"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("responsible: the 1 inner-bound contact it violates"), std::string::npos) << text.out;
 }
 
 // The kinds of contact per pair, in the contacts file's analysis and in

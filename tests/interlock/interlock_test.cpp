@@ -20,8 +20,8 @@ TEST(Interlock, DecidesBothMotionsWithExactTwists) {
   EXPECT_TRUE(translation.subset.empty());
   const interlock::Partition rigid = interlock::partition(contacts, interlock::Motion::rigid);
   ASSERT_EQ(rigid.result, interlock::Result::separable);
-  EXPECT_EQ(rigid.subset, (std::vector<std::string>{"B1", "B2"}));
-  EXPECT_EQ(rigid.twist, twist({1, -1, -1}));
+  EXPECT_EQ(rigid.subset, (std::vector<std::string>{"A"}));
+  EXPECT_EQ(rigid.twist, twist({0, 0, 1}));
   EXPECT_EQ(rigid.bound, interlock::SolveBound::exact);
 }
 

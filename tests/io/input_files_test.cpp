@@ -212,9 +212,9 @@ TEST(ParseContacts, Errors) {
       {one_contact(R"("moving": 3, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
        "part index 3 out of range (3 parts, indices 0 to 2)"},
       {one_contact(R"("moving": 1e400, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
-       "out of range"},
+       "written with digits only, got 1e400"},
       {one_contact(R"("moving": -1, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
-       "a part index must be a nonnegative integer, got -1"},
+       "a part index must be a nonnegative integer written with digits only, got -1"},
       {one_contact(R"("moving": 1.5, "fixed": "B", )" + kPoint + ", " + kNormal), "/contacts/0/moving",
        "nonnegative integer"},
       {one_contact(R"("moving": "A", "fixed": null, )" + kPoint + ", " + kNormal), "/contacts/0/fixed",
@@ -293,6 +293,48 @@ TEST(ParseContacts, UnionContacts) {
        "/union_contacts/0/any_of/1/0/point", "2-D and 3-D contacts cannot be mixed"},
   };
   for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
+// A contacts document with no contacts and the given extra members.
+std::string settings_doc(const std::string& members) {
+  return R"({"format": "interlock-contacts/1", "parts": ["A", "B", "C", "D"], "contacts": [], )" + members + "}";
+}
+
+// `contacts` used to drop the manifest's ground and groups, so `partition`
+// answered another question.
+TEST(ParseContacts, FixedGroupsAndBound) {
+  ContactsFileSettings settings;
+  parse_contacts(settings_doc(R"("fixed": ["D", 0], "groups": [["B", "C"], [3]], "bound": "outer")"), kSource,
+                 &settings);
+  EXPECT_EQ(settings.fixed, (std::vector<std::size_t>{0, 3}));
+  EXPECT_EQ(settings.groups, (std::vector<std::vector<std::size_t>>{{1, 2}, {3}}));
+  EXPECT_EQ(settings.bound, ContactBound::outer);
+  parse_contacts(contacts_doc("[]"), kSource, &settings);
+  EXPECT_TRUE(settings.fixed.empty() && settings.groups.empty() && !settings.bound);
+
+  const std::vector<ErrorCase> cases = {
+      {settings_doc(R"("fixed": "A")"), "/fixed", "expected an array of parts"},
+      {settings_doc(R"("fixed": ["E"])"), "/fixed/0", "unknown part \"E\""},
+      {settings_doc(R"("fixed": ["A", 0])"), "/fixed/1", "part \"A\" is already listed (at /fixed/0)"},
+      {settings_doc(R"("groups": [[]])"), "/groups/0", "empty group"},
+      {settings_doc(R"("groups": [["A"], ["B", "A"]])"), "/groups/1/1",
+       "part \"A\" is already in a group (at /groups/0/0)"},
+      {settings_doc(R"("bound": "middle")"), "/bound", "unknown bound \"middle\"; expected \"outer\" or \"inner\""},
+      {settings_doc(R"("bound": 1)"), "/bound", "expected \"outer\" or \"inner\""},
+  };
+  for (const ErrorCase& c : cases) expect_error(contacts_error(c.text), c);
+}
+
+// "moving": 0.0 and 1e0 were taken as part 0 and part 1.
+TEST(ParseContacts, OnlyIntegerLiteralsAreIndices) {
+  for (const std::string index : {"0.0", "1e0", "0e5", "1.00"})
+    expect_error(contacts_error(one_contact(R"("moving": )" + index + R"(, "fixed": "B", )" + kPoint + ", " + kNormal)),
+                 {"", "/contacts/0/moving", "a part index must be a nonnegative integer written with digits only, got " +
+                                                index});
+  EXPECT_EQ(parse_contacts(one_contact(R"("moving": 0, "fixed": 1, )" + kPoint + ", " + kNormal), kSource)
+                .contacts[0]
+                .fixed,
+            1u);
 }
 
 TEST(ParseContacts, TooDeep) {

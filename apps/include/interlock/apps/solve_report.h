@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "interlock/io/input_files.h"
 #include "interlock/model/contact_analysis.h"
 #include "interlock/pipeline/solve.h"
 
@@ -13,7 +14,8 @@ std::string solve_text(const SolveResult& result, MotionKind motion);
 std::string solve_json(const SolveResult& result, MotionKind motion);
 // The contacts file (interlock-contacts/1) with an informational "analysis"
 // member: counts, per-pair summaries, notes and the union contacts' origins.
-std::string analysis_json(const ContactAnalysis& contacts, const std::string& description);
+std::string analysis_json(const ContactAnalysis& contacts, const std::string& description,
+                          const ContactsFileSettings& settings = {});
 // The same information for people.
 std::string analysis_text(const ContactAnalysis& contacts);
 

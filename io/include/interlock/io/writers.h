@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/io/input_files.h"
 #include "interlock/io/mesh_readers.h"
 #include "interlock/model/contact_set.h"
 
@@ -31,9 +32,12 @@ std::string obj_text(const std::vector<PartMesh>& parts);
 // extension is not a mesh format.
 void write_mesh_file(const std::vector<PartMesh>& parts, const std::string& path);
 
-// An interlock-contacts/1 document (exact numbers as strings).
-std::string contacts_json(const ContactSet& contacts, const std::string& description = "");
-void write_contacts_file(const ContactSet& contacts, const std::string& path, const std::string& description = "");
+// An interlock-contacts/1 document (exact numbers as strings), with the
+// settings' members (fixed, groups, bound) where they are not empty.
+std::string contacts_json(const ContactSet& contacts, const std::string& description = "",
+                          const ContactsFileSettings& settings = {});
+void write_contacts_file(const ContactSet& contacts, const std::string& path, const std::string& description = "",
+                         const ContactsFileSettings& settings = {});
 
 // An interlock-assembly/1 manifest: parts by name and file (relative to the
 // manifest's directory), groups and ground.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/kernel/rational.h"
 #include "interlock/model/mesh.h"
 #include "interlock/model/voxel_grid.h"
 
@@ -25,6 +26,7 @@ struct Assembly {
   std::string source;                            // what it was read from, for messages
   // Meshes snapped to a tolerance: what snapping did (a summary line first).
   std::vector<std::string> tolerance;
+  std::optional<Rational> tolerance_distance;  // the distance snapped to, if any
 };
 
 // The parts' names in the contact analysis' order.
