@@ -14,3 +14,7 @@ target_link_libraries(bench_scaling PRIVATE interlock::blocking)
 add_executable(bench_meeting_sets meeting_sets.cpp)
 target_include_directories(bench_meeting_sets PRIVATE ${PROJECT_SOURCE_DIR}/blocking/src)
 target_link_libraries(bench_meeting_sets PRIVATE interlock::app)
+
+add_executable(bench_voxel_puzzle voxel_puzzle.cpp)
+target_include_directories(bench_voxel_puzzle PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_voxel_puzzle PRIVATE interlock::contact)

@@ -167,18 +167,39 @@ void check_grid(const VoxelGrid& grid) {
                                   std::to_string(grid.ids.size()) + " part ids");
 }
 
-}  // namespace
+// Two neighbouring cubes of different parts, oriented: the part with the
+// smaller index moves, D = fixed_cell - moving_cell.
+struct CubePair {
+  std::size_t moving = 0;
+  std::size_t fixed = 0;
+  GridPoint moving_cell{};
+  GridPoint fixed_cell{};
 
-VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
-  check_grid(grid);
-  VoxelContacts out;
-  out.assembly.ambient = 3;
-  out.assembly.parts = grid.ids;
+  GridPoint offset() const {
+    return {fixed_cell[0] - moving_cell[0], fixed_cell[1] - moving_cell[1], fixed_cell[2] - moving_cell[2]};
+  }
+  // The common corner coordinates: max(moving_k, fixed_k) on the axes with D_k != 0.
+  GridPoint common_corner() const {
+    GridPoint p = moving_cell;
+    for (int k = 0; k < 3; ++k) p[k] = std::max(moving_cell[k], fixed_cell[k]);
+    return p;
+  }
+};
 
+int nonzero_axes(const GridPoint& d) {
+  return static_cast<int>(std::count_if(d.begin(), d.end(), [](long long c) { return c != 0; }));
+}
+
+struct NeighbourPairs {
+  std::map<FaceKey, std::vector<Point2>> faces;  // corners of the common squares
+  std::vector<CubePair> degenerate;              // edge and vertex neighbours, in scan order
+};
+
+// Every unordered pair of neighbouring cells of different parts, once: the
+// 13 offsets whose first nonzero component is positive.
+NeighbourPairs neighbour_pairs(const VoxelGrid& grid, VoxelContactStats& stats) {
   const long long n[3] = {static_cast<long long>(grid.nx), static_cast<long long>(grid.ny),
                           static_cast<long long>(grid.nz)};
-  // The 13 offsets whose first nonzero component is positive: every
-  // unordered pair of neighbouring cells is visited once.
   std::vector<GridPoint> offsets;
   for (long long dx = -1; dx <= 1; ++dx)
     for (long long dy = -1; dy <= 1; ++dy)
@@ -187,90 +208,45 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
         const auto first = std::find_if(d.begin(), d.end(), [](long long c) { return c != 0; });
         if (first != d.end() && *first > 0) offsets.push_back(d);
       }
-
-  std::map<FaceKey, std::vector<Point2>> faces;  // corners of the common squares
-  std::vector<std::pair<UnionKey, DegenerateSource>> degenerate;
-
+  const auto value = [&](const GridPoint& c) {
+    return grid.at(static_cast<std::size_t>(c[0]), static_cast<std::size_t>(c[1]), static_cast<std::size_t>(c[2]));
+  };
+  NeighbourPairs out;
   for (long long z = 0; z < n[2]; ++z)
     for (long long y = 0; y < n[1]; ++y)
       for (long long x = 0; x < n[0]; ++x) {
-        const std::size_t v =
-            grid.at(static_cast<std::size_t>(x), static_cast<std::size_t>(y), static_cast<std::size_t>(z));
-        if (v == 0) continue;
         const GridPoint c{x, y, z};
+        const std::size_t v = value(c);
+        if (v == 0) continue;
         for (const GridPoint& d : offsets) {
           const GridPoint e{x + d[0], y + d[1], z + d[2]};
           if (e[0] < 0 || e[1] < 0 || e[2] < 0 || e[0] >= n[0] || e[1] >= n[1] || e[2] >= n[2]) continue;
-          const std::size_t w =
-              grid.at(static_cast<std::size_t>(e[0]), static_cast<std::size_t>(e[1]), static_cast<std::size_t>(e[2]));
+          const std::size_t w = value(e);
           if (w == 0 || w == v) continue;
-          // Orient: A = the smaller part index moves, B is fixed, D = c_b - c_a.
-          const bool forward = v < w;
-          const std::size_t a = (forward ? v : w) - 1;
-          const std::size_t b = (forward ? w : v) - 1;
-          const GridPoint ca = forward ? c : e;
-          const GridPoint cb = forward ? e : c;
-          GridPoint D{cb[0] - ca[0], cb[1] - ca[1], cb[2] - ca[2]};
-          std::vector<int> axes;  // axes with D_k != 0
-          int zero_axis = -1;
-          for (int k = 0; k < 3; ++k) {
-            if (D[k] != 0)
-              axes.push_back(k);
-            else
-              zero_axis = k;
-          }
-          // The common corner coordinates: max(ca_k, cb_k) on the nonzero axes.
-          GridPoint p = ca;
-          for (const int k : axes) p[k] = std::max(ca[k], cb[k]);
-
-          if (axes.size() == 1) {
-            ++out.stats.face_pairs;
-            const int k = axes[0];
+          const CubePair pair = v < w ? CubePair{v - 1, w - 1, c, e} : CubePair{w - 1, v - 1, e, c};
+          const int nonzero = nonzero_axes(d);
+          if (nonzero == 1) {
+            ++stats.face_pairs;
+            const int k = d[0] != 0 ? 0 : d[1] != 0 ? 1 : 2;
             const auto [i, j] = plane_axes(k);
-            std::vector<Point2>& corners = faces[FaceKey{a, b, k, static_cast<int>(-D[k]), p[k]}];
+            const GridPoint& ca = pair.moving_cell;
+            std::vector<Point2>& corners =
+                out.faces[FaceKey{pair.moving, pair.fixed, k, static_cast<int>(-pair.offset()[k]), pair.common_corner()[k]}];
             for (long long di = 0; di <= 1; ++di)
               for (long long dj = 0; dj <= 1; ++dj) corners.push_back(Point2{ca[i] + di, ca[j] + dj});
             continue;
           }
-
-          DegenerateSource source;
-          source.moving_cell = ca;
-          source.fixed_cell = cb;
-          source.p = p;
-          source.q = p;
-          if (axes.size() == 3) {
-            ++out.stats.vertex_pairs;
-            source.kind = DegenerateKind::vertex;
-            source.union_points = {p};
-            UnionKey key{a, b, {}};
-            for (const int k : axes) key.alternatives.push_back({AxisPointPlane{p, k, static_cast<int>(-D[k])}});
-            degenerate.emplace_back(std::move(key), std::move(source));
-            continue;
-          }
-          ++out.stats.edge_pairs;
-          source.kind = DegenerateKind::edge;
-          source.q[zero_axis] += 1;
-          const GridPoint q = source.q;
-          if (bound == ContactBound::outer) {
-            for (const GridPoint& end : {p, q}) {
-              UnionKey key{a, b, {}};
-              for (const int k : axes) key.alternatives.push_back({AxisPointPlane{end, k, static_cast<int>(-D[k])}});
-              DegenerateSource at_end = source;
-              at_end.union_points = {end};
-              degenerate.emplace_back(std::move(key), std::move(at_end));
-            }
-          } else {
-            UnionKey key{a, b, {}};
-            for (const int k : axes)
-              key.alternatives.push_back(
-                  {AxisPointPlane{p, k, static_cast<int>(-D[k])}, AxisPointPlane{q, k, static_cast<int>(-D[k])}});
-            source.union_points = {p, q};
-            degenerate.emplace_back(std::move(key), std::move(source));
-          }
+          ++(nonzero == 3 ? stats.vertex_pairs : stats.edge_pairs);
+          out.degenerate.push_back(pair);
         }
       }
+  return out;
+}
 
-  // Regular contacts: the hull vertices per (pair, normal, plane).
+// Regular contacts: the hull vertices per (pair, normal, plane), appended
+// to `contacts`; returns the hulls.
+std::map<FaceKey, std::vector<Point2>> add_regular_contacts(std::map<FaceKey, std::vector<Point2>> faces,
+                                                            std::vector<Contact>& contacts) {
   std::map<FaceKey, std::vector<Point2>> hulls;
   for (auto& [key, corners] : faces) {
     std::vector<Point2> hull = convex_hull(std::move(corners));
@@ -281,85 +257,202 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
       point[axis] = plane;
       point[i] = h[0];
       point[j] = h[1];
-      out.assembly.contacts.push_back(Contact{a, b, to_vector(point), axis_normal(axis, sign)});
+      contacts.push_back(Contact{a, b, to_vector(point), axis_normal(axis, sign)});
     }
-    hulls.emplace(key, std::move(hull));
+    hulls.emplace_hint(hulls.end(), key, std::move(hull));
   }
+  return hulls;
+}
 
-  const auto implied_by_regular = [&](std::size_t a, std::size_t b, const AxisPointPlane& pp) {
-    const auto it = hulls.find(FaceKey{a, b, pp.axis, pp.sign, pp.point[pp.axis]});
+// The other end of the edge from p of a cube pair with offset d (p + e_k for the axis with d_k = 0).
+GridPoint second_end(GridPoint p, const GridPoint& d) {
+  for (int k = 0; k < 3; ++k)
+    if (d[k] == 0) p[k] += 1;
+  return p;
+}
+
+// One union contact of a degenerate cube pair, before merging: it sits at
+// `point` (the common vertex; under the outer bound the edge's end; under
+// the inner bound the edge's first end, the other is point + e_k for the
+// axis with D_k = 0). Its union key is a function of (moving, fixed, point,
+// D) and determines them back (the point-planes carry the points and -D_k on
+// the nonzero axes), so equal instances are exactly the identical union
+// contacts. `pair` indexes the degenerate cube pairs, for the sources.
+struct UnionInstance {
+  std::size_t moving = 0;
+  std::size_t fixed = 0;
+  GridPoint point{};
+  GridPoint offset{};
+  std::size_t pair = 0;
+
+  bool same_union(const UnionInstance& o) const {
+    return moving == o.moving && fixed == o.fixed && point == o.point && offset == o.offset;
+  }
+  friend bool operator<(const UnionInstance& a, const UnionInstance& b) {
+    return std::tie(a.moving, a.fixed, a.point, a.offset, a.pair) < std::tie(b.moving, b.fixed, b.point, b.offset, b.pair);
+  }
+};
+
+// The instances of every degenerate pair, sorted: identical union contacts
+// are adjacent, their cube pairs in scan order.
+std::vector<UnionInstance> union_instances(const std::vector<CubePair>& degenerate, ContactBound bound) {
+  std::vector<UnionInstance> instances;
+  instances.reserve(degenerate.size());
+  for (std::size_t u = 0; u < degenerate.size(); ++u) {
+    const CubePair& pair = degenerate[u];
+    const GridPoint d = pair.offset();
+    const GridPoint p = pair.common_corner();
+    instances.push_back({pair.moving, pair.fixed, p, d, u});
+    if (nonzero_axes(d) == 2 && bound == ContactBound::outer)
+      instances.push_back({pair.moving, pair.fixed, second_end(p, d), d, u});
+  }
+  std::sort(instances.begin(), instances.end());
+  return instances;
+}
+
+// Under the inner bound an edge's union sits at both ends of the edge.
+bool on_segment(const UnionInstance& instance, ContactBound bound) {
+  return nonzero_axes(instance.offset) == 2 && bound == ContactBound::inner;
+}
+
+// The point-plane n_k = -D_k e_k of an instance at `point`.
+AxisPointPlane plane_at(const GridPoint& point, const UnionInstance& instance, int k) {
+  return AxisPointPlane{point, k, static_cast<int>(-instance.offset[k])};
+}
+
+// One alternative per axis with D_k != 0: n_k at the point (and at the
+// edge's second end on a segment).
+UnionKey union_key(const UnionInstance& instance, ContactBound bound) {
+  UnionKey key{instance.moving, instance.fixed, {}};
+  for (int k = 0; k < 3; ++k) {
+    if (instance.offset[k] == 0) continue;
+    key.alternatives.push_back({plane_at(instance.point, instance, k)});
+    if (on_segment(instance, bound))
+      key.alternatives.back().push_back(plane_at(second_end(instance.point, instance.offset), instance, k));
+  }
+  make_antichain(key.alternatives);
+  return key;
+}
+
+DegenerateSource degenerate_source(const UnionInstance& instance, const CubePair& pair, ContactBound bound) {
+  DegenerateSource source;
+  source.moving_cell = pair.moving_cell;
+  source.fixed_cell = pair.fixed_cell;
+  source.p = pair.common_corner();
+  source.q = source.p;
+  if (nonzero_axes(instance.offset) == 3) {
+    source.kind = DegenerateKind::vertex;
+    source.union_points = {source.p};
+    return source;
+  }
+  source.kind = DegenerateKind::edge;
+  source.q = second_end(source.p, instance.offset);
+  source.union_points = bound == ContactBound::outer ? std::vector<GridPoint>{instance.point}
+                                                     : std::vector<GridPoint>{source.p, source.q};
+  return source;
+}
+
+// Some alternative of the instance's union key holds wherever the pair's
+// regular contacts do (without building the key: most are implied).
+bool implied_by_regular(const UnionInstance& instance, ContactBound bound,
+                        const std::map<FaceKey, std::vector<Point2>>& hulls) {
+  const auto holds = [&](const AxisPointPlane& pp) {
+    const auto it = hulls.find(FaceKey{instance.moving, instance.fixed, pp.axis, pp.sign, pp.point[pp.axis]});
     if (it == hulls.end()) return false;
     const auto [i, j] = plane_axes(pp.axis);
     return in_hull(it->second, Point2{pp.point[i], pp.point[j]});
   };
+  for (int k = 0; k < 3; ++k)
+    if (instance.offset[k] != 0 && holds(plane_at(instance.point, instance, k)) &&
+        (!on_segment(instance, bound) || holds(plane_at(second_end(instance.point, instance.offset), instance, k))))
+      return true;
+  return false;
+}
 
-  // Merge identical union contacts.
+// Identical union contacts merged, those implied by the regular contacts
+// dropped: the others with their sources.
+std::map<UnionKey, std::vector<DegenerateSource>> distinct_unions(const std::vector<CubePair>& degenerate,
+                                                                 const std::map<FaceKey, std::vector<Point2>>& hulls,
+                                                                 ContactBound bound, VoxelContactStats& stats) {
+  const std::vector<UnionInstance> instances = union_instances(degenerate, bound);
   std::map<UnionKey, std::vector<DegenerateSource>> merged;
-  for (auto& [key, source] : degenerate) {
-    make_antichain(key.alternatives);
-    auto [it, inserted] = merged.try_emplace(std::move(key));
-    if (!inserted) ++out.stats.merged_unions;
-    it->second.push_back(std::move(source));
-  }
-
-  // Drop the ones implied by regular contacts.
-  std::vector<std::pair<const UnionKey*, const std::vector<DegenerateSource>*>> kept;
-  for (const auto& [key, sources] : merged) {
-    bool implied = false;
-    for (const Alternative& alternative : key.alternatives) {
-      implied = std::all_of(alternative.begin(), alternative.end(),
-                            [&](const AxisPointPlane& pp) { return implied_by_regular(key.moving, key.fixed, pp); });
-      if (implied) break;
+  for (std::size_t first = 0, last = 0; first < instances.size(); first = last) {
+    while (last < instances.size() && instances[last].same_union(instances[first])) ++last;
+    stats.merged_unions += last - first - 1;
+    if (implied_by_regular(instances[first], bound, hulls)) {
+      ++stats.implied_unions;
+      continue;
     }
-    if (implied)
-      ++out.stats.implied_unions;
-    else
-      kept.emplace_back(&key, &sources);
+    std::vector<DegenerateSource>& sources = merged[union_key(instances[first], bound)];
+    for (std::size_t k = first; k < last; ++k)
+      sources.push_back(degenerate_source(instances[k], degenerate[instances[k].pair], bound));
   }
+  return merged;
+}
 
-  // Drop the ones implied by another union contact of the same pair. An
-  // implying union shares a point-plane with the implied one (its first
-  // alternative contains one of the other's), so only those are compared.
+// The union contacts that another one of the same pair implies. An implying
+// union shares a point-plane with the implied one (its first alternative
+// contains one of the other's), so only those are compared.
+std::vector<bool> dominated_unions(const std::vector<const UnionKey*>& keys) {
   std::map<std::tuple<std::size_t, std::size_t, AxisPointPlane>, std::vector<std::size_t>> users;
-  for (std::size_t u = 0; u < kept.size(); ++u)
-    for (const Alternative& alternative : kept[u].first->alternatives)
+  for (std::size_t u = 0; u < keys.size(); ++u)
+    for (const Alternative& alternative : keys[u]->alternatives)
       for (const AxisPointPlane& pp : alternative) {
-        std::vector<std::size_t>& list = users[{kept[u].first->moving, kept[u].first->fixed, pp}];
+        std::vector<std::size_t>& list = users[{keys[u]->moving, keys[u]->fixed, pp}];
         if (list.empty() || list.back() != u) list.push_back(u);
       }
-  for (std::size_t u = 0; u < kept.size(); ++u) {
-    const UnionKey& key = *kept[u].first;
-    bool dominated = false;
-    for (const Alternative& alternative : key.alternatives) {
-      for (const AxisPointPlane& pp : alternative) {
+  const auto is_dominated = [&](std::size_t u) {
+    const UnionKey& key = *keys[u];
+    for (const Alternative& alternative : key.alternatives)
+      for (const AxisPointPlane& pp : alternative)
         for (const std::size_t other : users[{key.moving, key.fixed, pp}])
-          if (other != u && implies(*kept[other].first, key)) {
-            dominated = true;
-            break;
-          }
-        if (dominated) break;
-      }
-      if (dominated) break;
-    }
-    if (dominated) {
+          if (other != u && implies(*keys[other], key)) return true;
+    return false;
+  };
+  std::vector<bool> dominated(keys.size());
+  for (std::size_t u = 0; u < keys.size(); ++u) dominated[u] = is_dominated(u);
+  return dominated;
+}
+
+UnionContact union_contact(const UnionKey& key) {
+  UnionContact contact;
+  contact.moving = key.moving;
+  contact.fixed = key.fixed;
+  for (const Alternative& alternative : key.alternatives) {
+    std::vector<PointPlane> constraints;
+    for (const AxisPointPlane& pp : alternative)
+      constraints.push_back(PointPlane{to_vector(pp.point), axis_normal(pp.axis, pp.sign)});
+    contact.alternatives.push_back(std::move(constraints));
+  }
+  return contact;
+}
+
+}  // namespace
+
+VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
+  check_grid(grid);
+  VoxelContacts out;
+  out.assembly.ambient = 3;
+  out.assembly.parts = grid.ids;
+  NeighbourPairs pairs = neighbour_pairs(grid, out.stats);
+  const std::map<FaceKey, std::vector<Point2>> hulls =
+      add_regular_contacts(std::move(pairs.faces), out.assembly.contacts);
+  std::map<UnionKey, std::vector<DegenerateSource>> merged = distinct_unions(pairs.degenerate, hulls, bound, out.stats);
+  std::vector<const UnionKey*> keys;
+  for (const auto& [key, sources] : merged) keys.push_back(&key);
+  const std::vector<bool> dominated = dominated_unions(keys);
+  std::size_t u = 0;
+  for (auto& [key, sources] : merged) {
+    if (dominated[u++]) {
       ++out.stats.dominated_unions;
       continue;
     }
-    UnionContact contact;
-    contact.moving = key.moving;
-    contact.fixed = key.fixed;
-    for (const Alternative& alternative : key.alternatives) {
-      std::vector<PointPlane> constraints;
-      for (const AxisPointPlane& pp : alternative)
-        constraints.push_back(PointPlane{to_vector(pp.point), axis_normal(pp.axis, pp.sign)});
-      contact.alternatives.push_back(std::move(constraints));
-    }
-    out.assembly.union_contacts.push_back(std::move(contact));
+    out.assembly.union_contacts.push_back(union_contact(key));
     UnionContactInfo info;
-    info.sources = *kept[u].second;
-    info.from_segment = std::any_of(info.sources.begin(), info.sources.end(),
+    info.from_segment = std::any_of(sources.begin(), sources.end(),
                                     [](const DegenerateSource& s) { return s.kind == DegenerateKind::edge; });
-    info.description = describe(key, info.sources, grid, bound);
+    info.description = describe(key, sources, grid, bound);
+    info.sources = std::move(sources);
     out.union_info.push_back(std::move(info));
   }
   return out;
