@@ -1,6 +1,8 @@
 #include "interlock/blocking/pair_cones.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <set>
@@ -42,42 +44,92 @@ struct PairData {
   std::vector<std::vector<RowSet>> unions;  // alternatives of each union contact
 };
 
-bool is_subset(const RowSet& a, const RowSet& b) {
-  return std::includes(b.begin(), b.end(), a.begin(), a.end(), RowLess());
+// A set of a pair's rows as sorted indices into the pair's distinct rows
+// (numbered in RowLess order, so index order is row order), with a 64-bit
+// signature (bit i % 64 for each index i) that rules out most non-subsets.
+struct RowIds {
+  std::vector<std::uint32_t> ids;
+  std::uint64_t signature = 0;
+
+  void add_signature() {
+    signature = 0;
+    for (const std::uint32_t i : ids) signature |= std::uint64_t{1} << (i % 64);
+  }
+  bool subset_of(const RowIds& other) const {
+    return (signature & ~other.signature) == 0 && ids.size() <= other.ids.size() &&
+           std::includes(other.ids.begin(), other.ids.end(), ids.begin(), ids.end());
+  }
+  // Fewer rows first, then lexicographically by row.
+  friend bool operator<(const RowIds& a, const RowIds& b) {
+    return a.ids.size() != b.ids.size() ? a.ids.size() < b.ids.size() : a.ids < b.ids;
+  }
+};
+
+// The pair's distinct rows in order, and each row set of it as RowIds.
+class RowNumbering {
+ public:
+  explicit RowNumbering(const PairData& data) {
+    RowSet all = data.regular;
+    for (const std::vector<RowSet>& alternatives : data.unions)
+      for (const RowSet& alt : alternatives) all.insert(alt.begin(), alt.end());
+    rows_.assign(all.begin(), all.end());
+  }
+  RowIds ids(const RowSet& rows) const {
+    RowIds out;
+    for (const Vector& g : rows)
+      out.ids.push_back(static_cast<std::uint32_t>(
+          std::lower_bound(rows_.begin(), rows_.end(), g, RowLess()) - rows_.begin()));
+    out.add_signature();
+    return out;
+  }
+  Matrix rows(const RowIds& ids) const {
+    Matrix out;
+    for (const std::uint32_t i : ids.ids) out.push_back(rows_[i]);
+    return out;
+  }
+
+ private:
+  std::vector<Vector> rows_;
+};
+
+RowIds merged(const RowIds& a, const RowIds& b) {
+  RowIds out;
+  out.ids.reserve(a.ids.size() + b.ids.size());
+  std::set_union(a.ids.begin(), a.ids.end(), b.ids.begin(), b.ids.end(), std::back_inserter(out.ids));
+  out.signature = a.signature | b.signature;
+  return out;
 }
 
 // Expands the unions into convex pieces (sets of rows), dropping pieces that
 // another piece contains (fewer rows = larger cone).
-std::vector<RowSet> expand(const PairData& data, const std::string& pair_name) {
-  std::vector<RowSet> pieces = {data.regular};
-  for (const std::vector<RowSet>& alternatives : data.unions) {
+std::vector<Matrix> expand(const PairData& data, const std::string& pair_name) {
+  const RowNumbering numbering(data);
+  const RowIds regular = numbering.ids(data.regular);
+  std::vector<RowIds> pieces = {regular};
+  for (const std::vector<RowSet>& union_alternatives : data.unions) {
+    std::vector<RowIds> alternatives;
+    for (const RowSet& alt : union_alternatives) alternatives.push_back(numbering.ids(alt));
     // Implied: some alternative holds wherever the regular rows hold.
     if (std::any_of(alternatives.begin(), alternatives.end(),
-                    [&](const RowSet& alt) { return is_subset(alt, data.regular); }))
+                    [&](const RowIds& alt) { return alt.subset_of(regular); }))
       continue;
-    std::vector<RowSet> next;
-    for (const RowSet& piece : pieces) {
-      for (const RowSet& alt : alternatives) {
-        RowSet merged = piece;
-        merged.insert(alt.begin(), alt.end());
-        next.push_back(std::move(merged));
-      }
-    }
-    std::sort(next.begin(), next.end(), [](const RowSet& a, const RowSet& b) {
-      return a.size() != b.size() ? a.size() < b.size()
-                                  : std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), RowLess());
-    });
+    std::vector<RowIds> next;
+    for (const RowIds& piece : pieces)
+      for (const RowIds& alt : alternatives) next.push_back(merged(piece, alt));
+    std::sort(next.begin(), next.end());
     pieces.clear();
-    for (RowSet& candidate : next) {
+    for (RowIds& candidate : next) {
       const bool covered = std::any_of(pieces.begin(), pieces.end(),
-                                       [&](const RowSet& kept) { return is_subset(kept, candidate); });
+                                       [&](const RowIds& kept) { return kept.subset_of(candidate); });
       if (!covered) pieces.push_back(std::move(candidate));
     }
     if (pieces.size() > kMaxPiecesPerPair)
       throw std::invalid_argument("the union contacts of " + pair_name + " expand to more than " +
                                   std::to_string(kMaxPiecesPerPair) + " convex pieces");
   }
-  return pieces;
+  std::vector<Matrix> out;
+  for (const RowIds& piece : pieces) out.push_back(numbering.rows(piece));
+  return out;
 }
 
 }  // namespace
@@ -125,9 +177,9 @@ std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& sp
     cone.second = pair.second;
     const std::string name = "bodies " + std::to_string(pair.first) + " and " + std::to_string(pair.second);
     RowSet all = data.regular;
-    for (const RowSet& piece : expand(data, name)) {
+    for (Matrix& piece : expand(data, name)) {
       all.insert(piece.begin(), piece.end());
-      cone.pieces.emplace_back(piece.begin(), piece.end());
+      cone.pieces.push_back(std::move(piece));
     }
     cone.distinct_rows = all.size();
     cones.push_back(std::move(cone));

@@ -1,10 +1,11 @@
 // Random voxel puzzles by region growing: `pieces` seeds drawn among the
-// cells of an nx x ny x nz box, then cells are claimed one at a time by a
-// randomly chosen pending (cell, piece) candidate, a neighbour across a face
-// of a cell the piece already owns. Every cell ends up in some piece (the
-// box is face-connected) and every piece is face-connected. Deterministic:
-// the generator and the draws are our own, so a seed gives the same puzzle
-// on every platform and standard library.
+// cells of an nx x ny x nz box, then the pieces grow breadth first, all at
+// once (a queue of (cell, piece) candidates, each a neighbour across a face
+// of a cell the piece owns; the first to reach a cell claims it). Every cell
+// ends up in some piece (the box is face-connected) and every piece is
+// face-connected: roughly the cells nearest to each seed. Deterministic: the
+// generator and the draws are our own, so a seed gives the same puzzle on
+// every platform and standard library.
 #pragma once
 
 #include <cstddef>
@@ -69,10 +70,8 @@ inline VoxelGrid random_voxel_puzzle(const RandomPuzzleOptions& options) {
     grid.ids.push_back(std::to_string(k + 1));
     claim(order[k], k + 1);
   }
-  while (!pending.empty()) {
-    std::swap(pending[rng.below(pending.size())], pending.back());
-    const auto [cell, piece] = pending.back();
-    pending.pop_back();
+  for (std::size_t next = 0; next < pending.size(); ++next) {
+    const auto [cell, piece] = pending[next];
     if (grid.cells[cell] == 0) claim(cell, piece);
   }
   return grid;
