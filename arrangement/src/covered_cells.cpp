@@ -21,6 +21,11 @@ namespace {
 void check_dimensions(const CoveredCellsProblem& problem) {
   const std::size_t d = problem.dimension;
   if (d == 0) throw std::invalid_argument("dimension must be at least 1");
+  if (d > kMaxCoveredCellsDimension)
+    throw std::invalid_argument("dimension " + std::to_string(d) + " is above " +
+                                std::to_string(kMaxCoveredCellsDimension) +
+                                ", the largest the exact search accepts (the domain's bounding box alone takes 2 d "
+                                "exact LPs, each growing like d^3)");
   for (std::size_t i = 0; i < problem.domain.size(); ++i)
     if (problem.domain[i].a.size() != d)
       throw std::invalid_argument("domain halfspace " + std::to_string(i) + " has the wrong dimension");

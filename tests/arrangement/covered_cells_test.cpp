@@ -104,6 +104,31 @@ TEST(CoveredCells, UnboundedDomainAndBadSizesAreErrors) {
   EXPECT_THROW(maximal_covering_sets(p), std::invalid_argument);
 }
 
+// Above the limit the search is refused at once, naming the limit; at the
+// limit the input is checked further (here: a wrong size) instead.
+TEST(CoveredCells, DimensionsAboveTheLimitAreRefused) {
+  const std::size_t d = kMaxCoveredCellsDimension;
+  CoveredCellsProblem p;
+  p.dimension = d + 1;
+  p.domain = box(d + 1, 0, 1);
+  try {
+    maximal_covering_sets(p);
+    ADD_FAILURE() << "dimension " << d + 1 << " was searched";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dimension " + std::to_string(d + 1) + " is above " + std::to_string(d)),
+              std::string::npos)
+        << e.what();
+  }
+  p.dimension = d;
+  p.domain = box(d + 1, 0, 1);
+  try {
+    maximal_covering_sets(p);
+    ADD_FAILURE() << "a domain of the wrong size was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wrong dimension"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CoveredCells, CoincidentNestedAndLowerDimensional3D) {
   CoveredCellsProblem p;
   p.dimension = 3;

@@ -116,10 +116,16 @@ struct LpBudgetExhausted : std::runtime_error {
   CoveredCellsStats stats;
 };
 
+// The largest dimension d searched: the set-up alone (the domain's bounding
+// box, 2 d exact LPs) takes about 2 s at d = 50 on a simplex and grows like
+// d^4, so larger inputs are refused rather than left running for minutes.
+inline constexpr std::size_t kMaxCoveredCellsDimension = 50;
+
 // Calls `on_new_cover` once per distinct covering set met at a candidate
 // point, in discovery order (maximal or not). Stops early when it returns
 // Visit::stop. Throws std::invalid_argument for malformed input (wrong sizes,
-// unbounded domain). An empty domain yields no calls.
+// d > kMaxCoveredCellsDimension, unbounded domain). An empty domain yields
+// no calls.
 CoveredCellsStats stream_covering_sets(const CoveredCellsProblem& problem,
                                        const std::function<Visit(const CoveringSet&)>& on_new_cover,
                                        const CoveredCellsOptions& options = {});
