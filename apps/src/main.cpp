@@ -82,6 +82,12 @@ class Progress {
     if (!due()) return;
     std::fprintf(stderr, "\r\033[Kcontacts: %zu of %zu pairs of parts with overlapping boxes", done, total);
   }
+  // One line saying what is being done, shown at once (a long read or set-up).
+  void note(const std::string& text) {
+    last_ = {};
+    if (!due()) return;
+    std::fprintf(stderr, "\r\033[K%s", text.c_str());
+  }
   void update(const PartitionStats& s) {
     if (!due()) return;
     std::fprintf(stderr, "\r\033[Kchart %zu, %zu candidates, %zu LPs, %zu covering sets", s.charts, s.candidates,
@@ -250,11 +256,13 @@ PartitionOptions partition_options(const Arguments& args, const AssemblyInput& i
 }
 
 int run_partition(const Arguments& args) {
+  Progress progress(args.quiet);
+  progress.note("reading the contacts file");
   const Assembly assembly = read_contacts_file(args.file);
   PartitionOptions options = partition_options(args, assembly);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
-  Progress progress(args.quiet);
+  progress.note("preparing the pair cones of " + std::to_string(assembly.parts.size()) + " parts");
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
   try {
@@ -262,6 +270,7 @@ int run_partition(const Arguments& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file + ": " + e.what());
   }
+  progress.clear();
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
   std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
