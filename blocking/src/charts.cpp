@@ -10,6 +10,7 @@ Vector embed_chart_point(const Vector& x, std::size_t k) {
 
 Halfspace chart_halfspace(const Vector& g, std::size_t k) {
   Halfspace h;
+  h.a.reserve(g.size() - 1);  // search tables hold many: no spare capacity
   for (std::size_t l = 0; l < g.size(); ++l)
     if (l != k) h.a.push_back(-g[l]);
   h.b = g[k];
