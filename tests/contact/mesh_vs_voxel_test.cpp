@@ -19,6 +19,7 @@
 #include "interlock/contact/voxel_contacts.h"
 #include "support/voxel_crosscheck.h"
 #include "support/meshes.h"
+#include "support/voxel_puzzles.h"
 
 namespace interlock {
 namespace {
@@ -60,6 +61,27 @@ TEST(MeshVsVoxel, RandomPuzzlesAgree) {
   EXPECT_GT(tally.unions, 20u);      // the degenerate contacts were exercised
   std::printf("compared %zu decisions, %zu interlocked, %zu union contacts\n", tally.decisions, tally.interlocked,
               tally.unions);
+}
+
+// Puzzles filled by region growing (the bench's family, small): every cell
+// owned, pieces meeting along many edges and vertices of three or more parts.
+TEST(MeshVsVoxel, RegionGrownPuzzlesAgree) {
+  testing::CrosscheckTally tally;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    testing::RandomPuzzleOptions options;
+    options.nx = 4;
+    options.ny = 3;
+    options.nz = 3;
+    options.pieces = 4 + seed % 3;
+    options.seed = seed;
+    const VoxelGrid grid = testing::random_voxel_puzzle(options);
+    testing::expect_mesh_matches_voxel(
+        meshes_of(grid), grid, [] { return std::vector<std::vector<std::size_t>>{}; },
+        "seed " + std::to_string(seed), tally);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  EXPECT_EQ(tally.decisions, 8u * 3u);
+  EXPECT_GT(tally.unions, 20u);
 }
 
 }  // namespace
