@@ -132,6 +132,17 @@ std::vector<Matrix> expand(const PairData& data, const std::string& pair_name) {
   return out;
 }
 
+// "part NAME", or "the body of parts A, B, C and 4 more" for glued parts.
+std::string body_name(const Assembly& assembly, const Bodies& bodies, std::size_t body) {
+  const std::vector<std::size_t>& members = bodies.members[body];
+  if (members.size() == 1) return "part " + assembly.parts[members.front()];
+  std::string text = "the body of parts ";
+  const std::size_t shown = std::min<std::size_t>(members.size(), 3);
+  for (std::size_t k = 0; k < shown; ++k) text += (k == 0 ? "" : ", ") + assembly.parts[members[k]];
+  if (members.size() > shown) text += " and " + std::to_string(members.size() - shown) + " more";
+  return text;
+}
+
 }  // namespace
 
 Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>& groups) {
@@ -175,7 +186,7 @@ std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& sp
     PairCone cone;
     cone.first = pair.first;
     cone.second = pair.second;
-    const std::string name = "bodies " + std::to_string(pair.first) + " and " + std::to_string(pair.second);
+    const std::string name = body_name(assembly, bodies, pair.first) + " and " + body_name(assembly, bodies, pair.second);
     RowSet all = data.regular;
     for (Matrix& piece : expand(data, name)) {
       all.insert(piece.begin(), piece.end());

@@ -76,6 +76,31 @@ TEST(PairCones, UnionsExpandIntoPieces) {
   EXPECT_EQ(cones[0].pieces, (std::vector<Matrix>{{ints({-1, 0})}, {ints({-1, -1}), ints({0, -1})}}));
 }
 
+// 13 unions of two alternatives, all rows distinct: 2^13 pieces, none
+// containing another, beyond kMaxPiecesPerPair; the error names the parts
+// (a glued body by its first parts).
+TEST(PairCones, TooManyPiecesNameTheParts) {
+  Assembly a;
+  a.ambient = 3;
+  a.parts = {"lid", "box", "pin"};
+  for (long i = 1; i <= 13; ++i)
+    a.union_contacts.push_back(UnionContact{
+        1, 0, {{PointPlane{ints({0, 0, 0}), ints({1, i, 0})}}, {PointPlane{ints({0, 0, 0}), ints({1, 0, i})}}}});
+  const MotionSpace t{3, MotionKind::translation};
+  const auto message = [&](const Bodies& bodies) {
+    try {
+      pair_cones(a, t, bodies);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(glue(3, {})), "the union contacts of part lid and part box expand to more than " +
+                                      std::to_string(kMaxPiecesPerPair) + " convex pieces");
+  EXPECT_EQ(message(glue(3, {{1, 2}})), "the union contacts of part lid and the body of parts box, pin expand to "
+                                        "more than " + std::to_string(kMaxPiecesPerPair) + " convex pieces");
+}
+
 TEST(Partition, UnionContactsDecideLikeTheirPieces) {
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
     const Assembly a = corner_touch();
