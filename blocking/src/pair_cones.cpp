@@ -133,7 +133,7 @@ std::vector<Matrix> expand(const PairData& data, const std::string& pair_name) {
 }
 
 // "part NAME", or "the body of parts A, B, C and 4 more" for glued parts.
-std::string body_name(const Assembly& assembly, const Bodies& bodies, std::size_t body) {
+std::string body_name(const ContactSet& assembly, const Bodies& bodies, std::size_t body) {
   const std::vector<std::size_t>& members = bodies.members[body];
   if (members.size() == 1) return "part " + assembly.parts[members.front()];
   std::string text = "the body of parts ";
@@ -163,7 +163,7 @@ Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>&
   return bodies;
 }
 
-std::vector<PairCone> pair_cones(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies) {
+std::vector<PairCone> pair_cones(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies) {
   std::map<std::pair<std::size_t, std::size_t>, PairData> pairs;
   for (const Contact& c : assembly.contacts) {
     const std::size_t i = bodies.body_of_part[c.moving], j = bodies.body_of_part[c.fixed];
