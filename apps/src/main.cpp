@@ -122,6 +122,12 @@ class Progress {
     show("contacts: " + std::to_string(done) + " of " + std::to_string(total) +
          " pairs of parts with overlapping boxes analysed");
   }
+  // One line saying what is being done, shown at once (a long read or set-up).
+  void note(const std::string& text) {
+    last_ = {};
+    shown_ = false;  // due at once
+    show(text);
+  }
   void update(const PartitionStats& s) {
     // A run of auto starts from the preparation's counts again.
     if (s.lps < last_lps_ || runs_ == 0) ++runs_;
@@ -341,13 +347,15 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
 
 int run_partition(const Arguments& args) {
   check_dot_options(args);
+  Progress progress(args.quiet, args.progress);
+  progress.note("reading the contacts file");
   ContactsFileSettings settings;
   const ContactSet assembly = read_contacts_file(args.file, &settings);
   require_two_parts(args.file, assembly.parts);
   PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
-  Progress progress(args.quiet, args.progress);
+  progress.note("preparing the pair cones of " + std::to_string(assembly.parts.size()) + " parts");
   progress.searching(args.method, static_cast<std::size_t>(space.dimension()));
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
