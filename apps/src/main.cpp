@@ -124,9 +124,10 @@ class Progress {
   }
   // One line saying what is being done, shown at once (a long read or set-up).
   void note(const std::string& text) {
-    last_ = {};
-    shown_ = false;  // due at once
-    show(text);
+    if (!enabled_) return;
+    std::fprintf(stderr, terminal_ ? "\r\033[K%s" : "%s\n", text.c_str());
+    shown_ = true;
+    last_ = {};  // the next update is due at once
   }
   void update(const PartitionStats& s) {
     // A run of auto starts from the preparation's counts again.

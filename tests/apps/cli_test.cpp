@@ -203,7 +203,9 @@ TEST(Cli, ProgressForcedWhenStderrIsNotATerminal) {
   // "2>&1 >/dev/null | cat": stderr alone, through a pipe (not a terminal).
   CliRun r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc --progress 2>&1 >/dev/null | cat");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_EQ(r.out, "mcc: chart 3 of 3, 2 candidates, 2 LPs, 1 covering set\n");
+  EXPECT_EQ(r.out,
+            "reading the contacts file\npreparing the pair cones of 2 parts\n"
+            "mcc: chart 3 of 3, 2 candidates, 2 LPs, 1 covering set\n");
   r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc 2>&1 >/dev/null | cat");
   EXPECT_EQ(r.out, "");  // not a terminal, not asked
   r = run_cli("cells " + std::string(INTERLOCK_SOURCE_DIR) + "/examples/polytopes/three_squares.json --progress 2>&1 >/dev/null | cat");
