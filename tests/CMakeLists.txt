@@ -14,6 +14,8 @@ interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 interlock_module_test(blocking interlock::blocking)
 interlock_module_test(contact interlock::contact)
+# The float-export tests read the generated examples' exact meshes.
+target_compile_definitions(contact_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.
