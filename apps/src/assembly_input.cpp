@@ -38,16 +38,15 @@ AssemblyInput open_assembly(const std::string& path, std::function<void(std::siz
     return input;
   }
   auto assembly = std::make_shared<MeshAssembly>(load_assembly(path));
-  auto snapped = std::make_shared<std::vector<std::string>>();
+  auto snapped = std::make_shared<std::optional<ToleranceReport>>();
   if (tolerance) {
     if (assembly->ambient == 2) throw InputError(path + ": --tolerance applies to meshes; polygons are read exactly");
-    ToleranceReport report;
+    snapped->emplace();
     try {
-      assembly->parts = snap_to_tolerance(assembly->parts, *tolerance, report);
+      assembly->parts = snap_to_tolerance(assembly->parts, *tolerance, **snapped);
     } catch (const std::invalid_argument& e) {
       throw InputError(path + ": --tolerance: " + e.what());
     }
-    *snapped = std::move(report.lines);
   }
   if (assembly->ambient == 2) {
     for (const PolygonPart& p : assembly->polygons) input.parts.push_back(p.name);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -113,6 +114,84 @@ std::string pair_line(const Assembly& a, const PairSummary& s) {
   return out.str();
 }
 
+// Tolerance mode's report (contact/tolerance.h) as text: a summary line,
+// then one line per changed relation, plane and repair.
+std::string short_number(double x) {
+  std::ostringstream out;
+  out.precision(3);
+  out << x;
+  return out.str();
+}
+
+std::vector<std::string> tolerance_lines(const ToleranceReport& r, const std::vector<std::string>& parts) {
+  std::vector<std::string> lines;
+  lines.push_back("tolerance " + short_number(r.distance.to_double()) + ", angle " + short_number(r.max_angle) +
+                  " rad" + (r.rotated_frame ? ", in a rotated frame" : "") + ": " +
+                  std::to_string(r.normal_clusters.size()) + " normal cluster(s), " + std::to_string(r.planes.size()) +
+                  " plane(s), " + std::to_string(r.contact_planes) + " contact plane(s), " +
+                  std::to_string(r.snapped_face_pairs) + " face pair(s) snapped, " +
+                  std::to_string(r.moved_vertices) + " vertex(es) moved (largest move " +
+                  short_number(r.largest_move) + "), largest angle change " + short_number(r.largest_angle_change) +
+                  ", largest offset change " + short_number(r.largest_offset_change) + ", largest gap " +
+                  short_number(r.largest_gap) + ", largest overlap " + short_number(r.largest_overlap) + ", " +
+                  std::to_string(r.triangulated_faces) + " face(s) triangulated");
+  const auto face = [&](std::size_t part, std::size_t f) {
+    return "\"" + parts[part] + "\" face " + std::to_string(f + 1);
+  };
+  static const std::map<ToleranceChange, std::string> verbs = {
+      {ToleranceChange::made_parallel, "made parallel to"},  {ToleranceChange::made_coplanar, "made coplanar with"},
+      {ToleranceChange::gap_closed, "gap closed to"},        {ToleranceChange::overlap_removed, "overlap removed with"},
+      {ToleranceChange::moved_onto_face, "has a vertex moved onto it from"}};
+  for (const ToleranceRelation& c : r.changes)
+    lines.push_back(face(c.part_a, c.face_a) + " " + verbs.at(c.change) + " " + face(c.part_b, c.face_b) + " (" +
+                    (c.change == ToleranceChange::made_parallel ? "angle " : "distance ") + short_number(c.before) +
+                    ")");
+  for (std::size_t i = 0; i < r.planes.size(); ++i) {
+    const TolerancePlane& p = r.planes[i];
+    std::string names;
+    for (const std::size_t part : p.parts) names += (names.empty() ? "\"" : ", \"") + parts[part] + "\"";
+    lines.push_back("plane " + std::to_string(i + 1) + ": normal " + join_exact(p.normal) + ", offset " +
+                    p.offset.to_string() + " (parts " + names + "; " + std::to_string(p.faces) + " face(s), " +
+                    (p.given ? "exact already" : std::to_string(p.moved_vertices) + " vertex(es) moved onto it") + ")");
+  }
+  for (const PartRepairs& p : r.repairs)
+    lines.push_back("part \"" + parts[p.part] + "\": merged " + std::to_string(p.merged_vertices) +
+                    " duplicated vertex(es), inserted " + std::to_string(p.inserted_vertices) +
+                    " vertex(es) into face edges (T-junctions), dropped " + std::to_string(p.dropped_faces) +
+                    " face(s) of zero area");
+  return lines;
+}
+
+nlohmann::json tolerance_json(const ToleranceReport& r) {
+  const auto exact_strings = [](const Vector& v) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Rational& x : v) out.push_back(x.to_string());
+    return out;
+  };
+  nlohmann::json clusters = nlohmann::json::array(), planes = nlohmann::json::array(),
+                 changes = nlohmann::json::array(), repairs = nlohmann::json::array();
+  for (const NormalCluster& c : r.normal_clusters)
+    clusters.push_back({{"normal", exact_strings(c.normal)}, {"faces", c.faces}, {"planes", c.planes},
+                        {"given", c.given}, {"largest_angle_change", c.largest_angle_change}});
+  for (const TolerancePlane& p : r.planes)
+    planes.push_back({{"cluster", p.cluster}, {"normal", exact_strings(p.normal)}, {"offset", p.offset.to_string()},
+                      {"parts", p.parts}, {"faces", p.faces}, {"touching", p.touching}, {"given", p.given},
+                      {"largest_offset_change", p.largest_offset_change}, {"moved_vertices", p.moved_vertices}});
+  for (const ToleranceRelation& c : r.changes)
+    changes.push_back({{"change", to_string(c.change)}, {"part_a", c.part_a}, {"face_a", c.face_a},
+                       {"part_b", c.part_b}, {"face_b", c.face_b}, {"before", c.before}});
+  for (const PartRepairs& p : r.repairs)
+    repairs.push_back({{"part", p.part}, {"merged_vertices", p.merged_vertices},
+                       {"inserted_vertices", p.inserted_vertices}, {"dropped_faces", p.dropped_faces}});
+  return {{"distance", r.distance.to_string()}, {"max_angle", r.max_angle}, {"rotated_frame", r.rotated_frame},
+          {"normal_clusters", clusters}, {"planes", planes}, {"changes", changes}, {"repairs", repairs},
+          {"contact_planes", r.contact_planes}, {"snapped_face_pairs", r.snapped_face_pairs},
+          {"moved_vertices", r.moved_vertices}, {"t_junction_vertices", r.t_junction_vertices},
+          {"triangulated_faces", r.triangulated_faces}, {"largest_gap", r.largest_gap},
+          {"largest_overlap", r.largest_overlap}, {"largest_move", r.largest_move},
+          {"largest_angle_change", r.largest_angle_change}, {"largest_offset_change", r.largest_offset_change}};
+}
+
 nlohmann::json analysis_member(const ContactAnalysis& contacts) {
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [name, value] : contacts.counts) counts[name] = value;
@@ -122,7 +201,7 @@ nlohmann::json analysis_member(const ContactAnalysis& contacts) {
   for (const UnionContactNote& note : contacts.union_notes)
     unions.push_back({{"from_segment", note.from_segment}, {"description", note.description}});
   nlohmann::json out = {{"counts", counts}, {"pairs", pairs}, {"union_contacts", unions}, {"notes", contacts.notes}};
-  if (!contacts.tolerance.empty()) out["tolerance"] = contacts.tolerance;
+  if (contacts.tolerance) out["tolerance"] = tolerance_json(*contacts.tolerance);
   return out;
 }
 
@@ -222,7 +301,8 @@ std::string analysis_text(const ContactAnalysis& contacts) {
   out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << contacts.pairs.size() << ", "
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts\n";
   for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
-  for (const std::string& line : contacts.tolerance) out << "snapped: " << line << "\n";
+  if (contacts.tolerance)
+    for (const std::string& line : tolerance_lines(*contacts.tolerance, a.parts)) out << "snapped: " << line << "\n";
   for (const PairSummary& s : contacts.pairs) out << pair_line(a, s);
   return out.str();
 }
@@ -241,8 +321,9 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
       << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
       << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
-  if (!result.contacts.tolerance.empty())
-    out << "snapped: " << result.contacts.tolerance.front() << " (details: interlock contacts --summary)\n";
+  if (result.contacts.tolerance)
+    out << "snapped: " << tolerance_lines(*result.contacts.tolerance, a.parts).front()
+        << " (details: interlock contacts --summary)\n";
   // The pairs, as `contacts --summary` gives them; only the first few for
   // big assemblies.
   const std::vector<PairSummary>& pairs = result.contacts.pairs;
@@ -277,7 +358,7 @@ std::string solve_json(const SolveResult& result, MotionKind motion) {
   for (const PairSummary& s : result.contacts.pairs) pairs.push_back(pair_json(result.contacts, s));
   contacts["pairs"] = pairs;
   contacts["notes"] = result.contacts.notes;
-  if (!result.contacts.tolerance.empty()) contacts["tolerance"] = result.contacts.tolerance;
+  if (result.contacts.tolerance) contacts["tolerance"] = tolerance_json(*result.contacts.tolerance);
   out["contacts"] = contacts;
   out["seconds"] = {{"contacts", result.contact_seconds}, {"partition", result.partition_seconds}};
   return out.dump(2) + "\n";

@@ -330,117 +330,394 @@ struct FacePair {
 };
 struct FacePairGap {
   double lowest = INFINITY, highest = -INFINITY;  // of b's face along a's normal over the overlap
-  std::size_t plane = 0;
+  std::size_t triangle = 0;                       // a triangle of a's face in the pair
 };
 
-struct ContactPlane {
-  Vec3 normal;  // primitive integer vector
-  Rational offset;
-  bool given = false;  // the cluster was exactly planar already
-  std::set<std::size_t> parts;
+// Step 2: touching triangles of different parts, by boxes grown by eps first.
+struct Touching {
+  std::vector<bool> touches;                               // per triangle
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // of triangles
+  std::map<FacePair, FacePairGap> face_pairs;
 };
 
-// A plane has two orientations; the report shows the one whose first nonzero
-// normal entry is positive.
-ContactPlane with_positive_lead(ContactPlane plane) {
-  for (int k = 0; k < 3; ++k)
-    if (!plane.normal[k].is_zero()) {
-      if (plane.normal[k].sign() < 0) {
-        plane.normal = -plane.normal;
-        plane.offset = -plane.offset;
-      }
-      break;
-    }
-  return plane;
+Touching find_touching(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
+                       const ToleranceTests& tests, double eps) {
+  Touching out;
+  out.touches.assign(triangles.size(), false);
+  std::vector<OuterBox> boxes;
+  for (const Triangle& t : triangles) boxes.push_back(grown_box(parts[t.part].points, t.vertices, eps));
+  for (auto [i, j] : overlapping_pairs(boxes)) {
+    if (triangles[i].part == triangles[j].part) continue;
+    if (triangles[i].part > triangles[j].part) std::swap(i, j);
+    const std::optional<std::pair<double, double>> heights = tests.touching(triangles[i], triangles[j]);
+    if (!heights) continue;
+    out.touches[i] = out.touches[j] = true;
+    out.pairs.emplace_back(i, j);
+    const FacePair key{triangles[i].part, parts[triangles[i].part].faces[triangles[i].face].input_index,
+                       triangles[j].part, parts[triangles[j].part].faces[triangles[j].face].input_index};
+    FacePairGap& gap = out.face_pairs[key];
+    gap.lowest = std::min(gap.lowest, heights->first);
+    gap.highest = std::max(gap.highest, heights->second);
+    gap.triangle = i;
+  }
+  return out;
 }
 
-// Step 4: one exact plane for a cluster of triangles.
-ContactPlane cluster_plane(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
-                           const std::vector<std::size_t>& members, double eps) {
-  ContactPlane plane;
-  std::set<std::pair<std::size_t, std::size_t>> vertices;
-  for (const std::size_t t : members) {
-    plane.parts.insert(triangles[t].part);
-    for (const std::size_t v : triangles[t].vertices) vertices.insert({triangles[t].part, v});
-  }
-  const Triangle& first = triangles[members.front()];
-  const std::vector<Vec3>& first_points = parts[first.part].points;
-  const Vec3 first_normal = primitive(cross(first_points[first.vertices[1]] - first_points[first.vertices[0]],
-                                            first_points[first.vertices[2]] - first_points[first.vertices[0]]));
-  if (!is_zero(first_normal)) {
-    const Rational first_offset = dot(first_normal, first_points[first.vertices[0]]);
-    bool all_on = true;
-    for (const auto& [p, v] : vertices)
-      if (dot(first_normal, parts[p].points[v]) != first_offset) {
-        all_on = false;
-        break;
-      }
-    if (all_on) {
-      plane.normal = first_normal;
-      plane.offset = first_offset;
-      plane.given = true;
-      return with_positive_lead(std::move(plane));
-    }
-  }
+// Step 2: a flat region of one part, as triangles.
+struct Facet {
+  std::size_t part = 0;
+  std::vector<std::size_t> triangles;
+  std::set<std::size_t> points;
+  bool contact = false;
+  double area = 0;
+  Double3 normal{};  // unit, area-weighted, in the current frame
+  Double3 centroid{};
+  double radius = 0;  // largest distance of a vertex from the centroid
+};
 
-  // The area-weighted mean plane (normals oriented like the first triangle's).
+std::vector<Facet> make_facets(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
+                               const std::vector<bool>& touches, const ToleranceTests& tests,
+                               std::vector<std::size_t>& facet_of) {
+  std::vector<std::vector<std::vector<std::size_t>>> around(parts.size());  // triangles at each point
+  for (std::size_t p = 0; p < parts.size(); ++p) around[p].resize(parts[p].points.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (const std::size_t v : triangles[t].vertices) around[triangles[t].part][v].push_back(t);
+  UnionFind joined(triangles.size());
+  for (const auto& part_around : around)
+    for (const std::vector<std::size_t>& at_vertex : part_around)
+      for (std::size_t a = 0; a < at_vertex.size(); ++a)
+        for (std::size_t b = a + 1; b < at_vertex.size(); ++b)
+          if (tests.nearly_coplanar_same_side(triangles[at_vertex[a]], triangles[at_vertex[b]]))
+            joined.join(at_vertex[a], at_vertex[b]);
+  std::vector<Facet> facets;
+  std::map<std::size_t, std::size_t> facet_of_root;
+  facet_of.assign(triangles.size(), 0);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto [it, added] = facet_of_root.emplace(joined.find(t), facets.size());
+    if (added) facets.emplace_back();
+    Facet& facet = facets[it->second];
+    facet.part = triangles[t].part;
+    facet.triangles.push_back(t);
+    facet.points.insert(triangles[t].vertices.begin(), triangles[t].vertices.end());
+    facet.contact = facet.contact || touches[t];
+    facet_of[t] = it->second;
+  }
+  return facets;
+}
+
+void measure(Facet& facet, const std::vector<Triangle>& triangles, const std::vector<PreparedPart>& parts) {
   Double3 normal_sum{0, 0, 0}, centroid{0, 0, 0};
-  double total_area = 0;
-  for (const std::size_t t : members) {
+  double area = 0;
+  const Double3& first = triangles[facet.triangles.front()].normal;
+  for (const std::size_t t : facet.triangles) {
     const Triangle& tri = triangles[t];
-    const double side = dot(tri.normal, first.normal) >= 0 ? 1 : -1;
-    normal_sum = normal_sum + (side * tri.area) * tri.normal;
+    normal_sum = normal_sum + ((dot(tri.normal, first) >= 0 ? 1 : -1) * tri.area) * tri.normal;
     centroid = centroid + tri.area * tri.centroid;
-    total_area += tri.area;
+    area += tri.area;
   }
-  const Double3 mean_normal = (1 / norm(normal_sum)) * normal_sum;
-  centroid = (1 / total_area) * centroid;
-  double extent = 0;
-  for (const auto& [p, v] : vertices) extent = std::max(extent, norm(parts[p].approx_points[v] - centroid));
-  // The coarsest integer normal whose tilt moves the plane by at most eps/64
-  // over the cluster (an almost axis-parallel plane becomes axis-parallel).
-  Double3 rounded{0, 0, 0};
-  for (double scale = 1;; scale *= 2) {
-    for (int k = 0; k < 3; ++k) rounded[k] = std::nearbyint(scale * mean_normal[k]);
-    const double length = norm(rounded);
-    if (length > 0 && (norm((1 / length) * rounded - mean_normal) * extent <= eps / 64 || scale >= 0x1p52)) break;
-  }
-  plane.normal = primitive(
-      {Rational::from_double(rounded[0]), Rational::from_double(rounded[1]), Rational::from_double(rounded[2])});
-  // The offset on the coarsest dyadic grid that moves the plane by at most eps/128.
-  const Double3 normal = approx(plane.normal);
-  int exponent = 0;
-  std::frexp(norm(normal) * eps / 64, &exponent);
-  const double step = std::ldexp(1.0, exponent - 1);
-  plane.offset = Rational::from_double(std::nearbyint(dot(normal, centroid) / step)) * Rational::from_double(step);
-  return with_positive_lead(std::move(plane));
+  facet.area = area;
+  facet.normal = (1 / norm(normal_sum)) * normal_sum;
+  facet.centroid = (1 / area) * centroid;
+  facet.radius = 0;
+  for (const std::size_t v : facet.points)
+    facet.radius = std::max(facet.radius, norm(parts[facet.part].approx_points[v] - facet.centroid));
 }
 
-std::string plane_text(const ContactPlane& plane) {
-  static const char* const names[3] = {"x", "y", "z"};
-  std::string text;
-  for (int k = 0; k < 3; ++k) {
-    if (plane.normal[k].is_zero()) continue;
-    const bool negative = plane.normal[k].sign() < 0;
-    if (!text.empty())
-      text += negative ? " - " : " + ";
-    else if (negative)
-      text += "-";
-    const Rational magnitude = plane.normal[k].abs();
-    if (magnitude != Rational(1)) text += magnitude.to_string() + " ";
-    text += names[k];
+// Step 3: facets whose normals lie along one line within max_angle.
+struct DirectionCluster {
+  std::vector<std::size_t> facets;
+  std::vector<double> sides;  // per member: its normal is about side * mean
+  Double3 mean{};             // unit, in the current frame
+  double radius = 0;
+  double area = 0;
+  std::optional<Vec3> given;  // the one exact direction of all its triangles (the model's frame only)
+  Vec3 normal;                // exact, in the snapping frame
+};
+
+std::vector<DirectionCluster> cluster_directions(const std::vector<Facet>& facets, double cos_max_angle,
+                                                 std::vector<std::size_t>& cluster_of) {
+  std::vector<std::size_t> order(facets.size());
+  for (std::size_t f = 0; f < facets.size(); ++f) order[f] = f;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return facets[a].area > facets[b].area; });
+  std::vector<DirectionCluster> clusters;
+  cluster_of.assign(facets.size(), 0);
+  for (const std::size_t f : order) {
+    std::size_t c = 0;
+    double along = 0;
+    for (; c < clusters.size(); ++c) {
+      along = dot(facets[clusters[c].facets.front()].normal, facets[f].normal);
+      if (std::abs(along) >= cos_max_angle) break;
+    }
+    if (c == clusters.size()) {
+      clusters.emplace_back();
+      along = 1;
+    }
+    clusters[c].facets.push_back(f);
+    clusters[c].sides.push_back(along >= 0 ? 1 : -1);
+    cluster_of[f] = c;
   }
-  const Rational& offset = plane.offset;
-  return text + " = " +
-         (offset.is_integer() ? offset.to_string() : number(offset.to_double()) + " (" + offset.to_string() + ")");
+  return clusters;
+}
+
+void measure(DirectionCluster& cluster, const std::vector<Facet>& facets) {
+  Double3 sum{0, 0, 0};
+  cluster.radius = cluster.area = 0;
+  for (std::size_t i = 0; i < cluster.facets.size(); ++i) {
+    const Facet& facet = facets[cluster.facets[i]];
+    sum = sum + (cluster.sides[i] * facet.area) * facet.normal;
+    cluster.radius = std::max(cluster.radius, facet.radius);
+    cluster.area += facet.area;
+  }
+  cluster.mean = (1 / norm(sum)) * sum;
+}
+
+// The exact direction shared by every triangle of the cluster (up to
+// orientation), if there is one: such a cluster keeps it.
+std::optional<Vec3> given_direction(const DirectionCluster& cluster, const std::vector<Facet>& facets,
+                                    const std::vector<Triangle>& triangles, const std::vector<PreparedPart>& parts) {
+  std::optional<Vec3> direction;
+  for (const std::size_t f : cluster.facets)
+    for (const std::size_t t : facets[f].triangles) {
+      const std::vector<Vec3>& points = parts[triangles[t].part].points;
+      const std::array<std::size_t, 3>& c = triangles[t].vertices;
+      const Vec3 normal = primitive(cross(points[c[1]] - points[c[0]], points[c[2]] - points[c[0]]));
+      if (!direction) direction = normal;
+      if (normal != *direction && normal != -*direction) return std::nullopt;
+    }
+  return direction;
+}
+
+// How far a cluster's normal may turn: min(max_angle, eps / (2 r)).
+double tilt_bound(const DirectionCluster& cluster, double eps, double max_angle) {
+  return std::min(max_angle, eps / (2 * std::max(cluster.radius, eps)));
+}
+
+// The integer vector with the smallest largest entry (at most `limit`) whose
+// direction is within `angle` of the unit vector m.
+std::optional<Vec3> integer_direction(const Double3& m, double angle, double limit) {
+  int k = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(m[j]) > std::abs(m[k])) k = j;
+  for (double n = 1; n <= limit; n = n < 4096 ? n + 1 : 2 * n) {
+    Double3 v{};
+    for (int j = 0; j < 3; ++j) v[j] = j == k ? std::copysign(n, m[k]) : std::nearbyint(n * m[j] / std::abs(m[k]));
+    if (norm(cross(v, m)) <= angle * norm(v))
+      return primitive({Rational::from_double(v[0]), Rational::from_double(v[1]), Rational::from_double(v[2])});
+  }
+  return std::nullopt;
+}
+
+constexpr double kSmallEntry = 8;  // a "small" integer direction: entries of at most this
+constexpr double kLargestEntry = 0x1p40;
+
+std::size_t small_directions(const std::vector<DirectionCluster>& clusters, double eps, double max_angle) {
+  std::size_t small = 0;
+  for (const DirectionCluster& cluster : clusters)
+    if (cluster.given || integer_direction(cluster.mean, tilt_bound(cluster, eps, max_angle), kSmallEntry)) ++small;
+  return small;
+}
+
+// Step 3: the frame the snapping happens in, x = rotation p + origin exactly.
+struct Frame {
+  bool rotated = false;
+  std::array<Vec3, 3> rotation;  // rows; exactly orthogonal
+  std::array<Double3, 3> approx_rotation;
+  Vec3 origin;
+  Double3 approx_origin{};
+
+  Double3 to_frame(const Double3& x) const {  // rotation^T (x - origin)
+    const Double3 d = x - approx_origin;
+    Double3 p{0, 0, 0};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) p[j] += approx_rotation[i][j] * d[i];
+    return p;
+  }
+  Vec3 rotate(const Vec3& p) const {
+    if (!rotated) return p;
+    return {dot(rotation[0], p), dot(rotation[1], p), dot(rotation[2], p)};
+  }
+  Vec3 to_world(const Vec3& p) const { return rotate(p) + origin; }
+};
+
+Frame identity_frame(const Vec3& origin) {
+  Frame frame;
+  for (int i = 0; i < 3; ++i) {
+    frame.rotation[i] = {Rational(0), Rational(0), Rational(0)};
+    frame.rotation[i][i] = Rational(1);
+    frame.approx_rotation[i] = {0, 0, 0};
+    frame.approx_rotation[i][i] = 1;
+  }
+  frame.origin = origin;
+  frame.approx_origin = approx(origin);
+  return frame;
+}
+
+// The exact rotation of the integer quaternion nearest to `scale` times the
+// rotation with columns e (an orthonormal frame): exactly orthogonal.
+Frame rational_rotation(const std::array<Double3, 3>& e, double scale, const Vec3& origin) {
+  // The unit quaternion (w, x, y, z) of R with R[i][j] = e[j][i] (Shepperd's method).
+  const auto r = [&](int i, int j) { return e[j][i]; };
+  std::array<double, 4> q{};
+  const double trace = r(0, 0) + r(1, 1) + r(2, 2);
+  if (trace > 0) {
+    const double s = 2 * std::sqrt(1 + trace);
+    q = {s / 4, (r(2, 1) - r(1, 2)) / s, (r(0, 2) - r(2, 0)) / s, (r(1, 0) - r(0, 1)) / s};
+  } else {
+    int i = 0;
+    if (r(1, 1) > r(i, i)) i = 1;
+    if (r(2, 2) > r(i, i)) i = 2;
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double s = 2 * std::sqrt(1 + r(i, i) - r(j, j) - r(k, k));
+    q[0] = (r(k, j) - r(j, k)) / s;
+    q[1 + i] = s / 4;
+    q[1 + j] = (r(j, i) + r(i, j)) / s;
+    q[1 + k] = (r(k, i) + r(i, k)) / s;
+  }
+  std::array<Rational, 4> n;
+  for (int c = 0; c < 4; ++c) n[c] = Rational::from_double(std::nearbyint(scale * q[c]));
+  const Rational &w = n[0], &x = n[1], &y = n[2], &z = n[3];
+  const Rational length = w * w + x * x + y * y + z * z;
+  Frame frame = identity_frame(origin);
+  frame.rotated = true;
+  frame.rotation = {Vec3{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                    Vec3{2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+                    Vec3{2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) frame.rotation[i][j] /= length;
+    frame.approx_rotation[i] = approx(frame.rotation[i]);
+  }
+  return frame;
+}
+
+// The frame spanned by the first cluster and the first one perpendicular to
+// it within max_angle, if there is one.
+std::optional<std::array<Double3, 3>> perpendicular_frame(const std::vector<DirectionCluster>& clusters,
+                                                          double max_angle) {
+  if (clusters.empty()) return std::nullopt;
+  const Double3& a = clusters.front().mean;
+  for (const DirectionCluster& cluster : clusters) {
+    const double along = dot(a, cluster.mean);
+    if (std::abs(along) > std::sin(max_angle)) continue;
+    Double3 b = cluster.mean - along * a;
+    b = (1 / norm(b)) * b;
+    return std::array<Double3, 3>{a, b, cross(a, b)};
+  }
+  return std::nullopt;
+}
+
+// Step 4: one plane, normal . p = offset in the snapping frame.
+struct PlaneGroup {
+  std::size_t cluster = 0;
+  std::vector<std::size_t> facets;
+  Vec3 normal;  // the cluster's exact normal
+  Rational offset;
+  bool given = false;
+  bool touching = false;
+  std::vector<double> facet_offsets;  // along the unit normal, per member
+  std::size_t moved = 0;
+};
+
+// The rational with the smallest denominator in [lo, hi], by continued fractions.
+Rational simplest_between(double lo, double hi) {
+  if (lo <= 0 && hi >= 0) return Rational(0);
+  if (hi < 0) return -simplest_between(-hi, -lo);
+  std::vector<double> terms;
+  for (int depth = 0; depth < 40; ++depth) {
+    const double above = std::ceil(lo);
+    if (above <= hi) {
+      terms.push_back(above);
+      Rational value = Rational::from_double(terms.back());
+      for (std::size_t i = terms.size() - 1; i-- > 0;) value = Rational::from_double(terms[i]) + Rational(1) / value;
+      return value;
+    }
+    const double whole = above - 1;
+    terms.push_back(whole);
+    const double next_lo = 1 / (hi - whole), next_hi = 1 / (lo - whole);
+    lo = next_lo;
+    hi = next_hi;
+  }
+  return Rational::from_double(lo);  // not reached for intervals wider than 1e-16 relative
+}
+
+// A facet's offset along the unit approximation of an exact normal.
+double facet_offset(const Facet& facet, const Vec3& normal) {
+  const Double3 n = approx(normal);
+  return dot((1 / norm(n)) * n, facet.centroid);
+}
+
+std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const std::vector<DirectionCluster>& clusters,
+                                      const std::vector<std::size_t>& cluster_of,
+                                      const std::vector<std::pair<std::size_t, std::size_t>>& touching_facets,
+                                      const std::vector<PreparedPart>& parts, const Frame& frame, double eps,
+                                      double max_move) {
+  std::vector<double> offset(facets.size());
+  for (std::size_t f = 0; f < facets.size(); ++f) offset[f] = facet_offset(facets[f], clusters[cluster_of[f]].normal);
+  UnionFind joined(facets.size());
+  for (const DirectionCluster& cluster : clusters) {
+    std::vector<std::size_t> sorted = cluster.facets;
+    std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return offset[a] < offset[b]; });
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (offset[sorted[i]] - offset[sorted[i - 1]] <= eps) joined.join(sorted[i], sorted[i - 1]);
+  }
+  for (const auto& [a, b] : touching_facets)
+    if (cluster_of[a] == cluster_of[b]) joined.join(a, b);
+  // One surface of a part bent by rounded vertices: facets sharing a vertex.
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> facets_at;
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (const std::size_t v : facets[f].points) facets_at[{facets[f].part, v}].push_back(f);
+  for (const auto& [point, at] : facets_at)
+    for (std::size_t i = 0; i < at.size(); ++i)
+      for (std::size_t j = i + 1; j < at.size(); ++j)
+        if (cluster_of[at[i]] == cluster_of[at[j]] && std::abs(offset[at[i]] - offset[at[j]]) <= max_move)
+          joined.join(at[i], at[j]);
+
+  std::vector<PlaneGroup> groups;
+  std::map<std::size_t, std::size_t> group_of_root;
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto [it, added] = group_of_root.emplace(joined.find(f), groups.size());
+    if (added) {
+      groups.emplace_back();
+      groups.back().cluster = cluster_of[f];
+      groups.back().normal = clusters[cluster_of[f]].normal;
+    }
+    groups[it->second].facets.push_back(f);
+    groups[it->second].facet_offsets.push_back(offset[f]);
+  }
+  for (const auto& [a, b] : touching_facets)
+    if (joined.find(a) == joined.find(b)) groups[group_of_root[joined.find(a)]].touching = true;
+  for (PlaneGroup& group : groups) {
+    double weighted = 0, area = 0;
+    for (std::size_t i = 0; i < group.facets.size(); ++i) {
+      weighted += facets[group.facets[i]].area * group.facet_offsets[i];
+      area += facets[group.facets[i]].area;
+    }
+    const double length = norm(approx(group.normal));
+    group.offset = simplest_between(length * (weighted / area - eps / 2), length * (weighted / area + eps / 2));
+    if (frame.rotated) continue;
+    // All vertices exactly on one plane with this normal already: that plane.
+    std::optional<Rational> exact;
+    bool on_one = true;
+    for (const std::size_t f : group.facets)
+      for (const std::size_t v : facets[f].points) {
+        const Rational value = dot(group.normal, parts[facets[f].part].points[v] - frame.origin);
+        if (!exact) exact = value;
+        on_one = on_one && value == *exact;
+      }
+    if (on_one) {
+      group.offset = *exact;
+      group.given = true;
+    }
+  }
+  return groups;
 }
 
 // Step 5 for one vertex: the nearest point of the intersection of the
 // planes, exactly; nullopt if they have no common point.
-std::optional<Vec3> project_onto(const Vec3& x, const std::vector<const ContactPlane*>& planes) {
+std::optional<Vec3> project_onto(const Vec3& x, const std::vector<const PlaneGroup*>& planes) {
   Matrix independent;
-  std::vector<const ContactPlane*> chosen;
-  for (const ContactPlane* plane : planes) {
+  std::vector<const PlaneGroup*> chosen;
+  for (const PlaneGroup* plane : planes) {
     Matrix rows = independent;
     rows.push_back(to_vector(plane->normal));
     if (rank(rows) == rows.size()) {
@@ -458,198 +735,294 @@ std::optional<Vec3> project_onto(const Vec3& x, const std::vector<const ContactP
   const std::optional<Vector> multipliers = solve(gram, residual);
   Vec3 moved = x;
   for (std::size_t i = 0; i < chosen.size(); ++i) moved = moved - (*multipliers)[i] * chosen[i]->normal;
-  for (const ContactPlane* plane : planes)
+  for (const PlaneGroup* plane : planes)
     if (dot(plane->normal, moved) != plane->offset) return std::nullopt;
   return moved;
 }
 
-// Step 4's result: the clusters that contain a touching pair.
-struct ContactClusters {
-  std::vector<std::vector<std::size_t>> members;  // numbered by smallest triangle
-  std::vector<std::size_t> of_triangle;           // cluster of each triangle, or kNone
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+// Step 5's input for one vertex: the planes of its facets, of its contact
+// facets, and of other parts' facets it lies near (line and point contacts).
+struct VertexPlanes {
+  std::set<std::size_t> all, contact;
+  std::map<std::size_t, std::pair<std::size_t, double>> near;  // group -> (facet, distance)
 };
 
-ContactClusters contact_clusters(UnionFind& joined, const std::vector<bool>& touches) {
-  ContactClusters clusters;
-  clusters.of_triangle.assign(touches.size(), ContactClusters::kNone);
-  std::vector<bool> root_touches(touches.size(), false);
-  for (std::size_t t = 0; t < touches.size(); ++t)
-    if (touches[t]) root_touches[joined.find(t)] = true;
-  std::map<std::size_t, std::size_t> cluster_of_root;
-  for (std::size_t t = 0; t < touches.size(); ++t) {
-    const std::size_t root = joined.find(t);
-    if (!root_touches[root]) continue;
-    const auto [it, added] = cluster_of_root.emplace(root, clusters.members.size());
-    if (added) clusters.members.emplace_back();
-    clusters.members[it->second].push_back(t);
-    clusters.of_triangle[t] = it->second;
+// Is p within eps of the facet, seen along its normal?
+bool over_facet(const Facet& facet, const Double3& p, const std::vector<Triangle>& triangles,
+                const std::vector<PreparedPart>& parts, double eps) {
+  for (const std::size_t t : facet.triangles) {
+    const Triangle& tri = triangles[t];
+    bool inside = true;
+    for (int e = 0; e < 3 && inside; ++e) {
+      const Double3& a = parts[tri.part].approx_points[tri.vertices[e]];
+      const Double3& b = parts[tri.part].approx_points[tri.vertices[(e + 1) % 3]];
+      Double3 out = cross(b - a, tri.normal);
+      out = (1 / norm(out)) * out;
+      inside = dot(out, p - a) <= eps;
+    }
+    if (inside) return true;
   }
-  return clusters;
+  return false;
+}
+
+// Vertices within eps of a plane of another part, over its facet, whose own
+// facets are not parallel to it: candidates for contacts along lines and points.
+void add_near_planes(std::vector<std::vector<VertexPlanes>>& planes_at, const std::vector<PreparedPart>& parts,
+                     const std::vector<Facet>& facets, const std::vector<Triangle>& triangles,
+                     const std::vector<PlaneGroup>& groups, const std::vector<std::size_t>& group_of_facet,
+                     double eps) {
+  std::vector<OuterBox> facet_boxes, point_boxes;
+  for (const Facet& facet : facets) facet_boxes.push_back(grown_box(parts[facet.part].points, facet.points, eps));
+  std::vector<std::pair<std::size_t, std::size_t>> points;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (std::size_t v = 0; v < parts[p].points.size(); ++v) {
+      points.emplace_back(p, v);
+      point_boxes.push_back(outer_box(parts[p].points[v], parts[p].points[v]));
+    }
+  for (const auto& [f, i] : overlapping_pairs(facet_boxes, point_boxes)) {
+    const auto [p, v] = points[i];
+    if (facets[f].part == p || planes_at[p][v].all.empty()) continue;
+    const std::size_t g = group_of_facet[f];
+    bool parallel = false;
+    for (const std::size_t own : planes_at[p][v].all) parallel = parallel || groups[own].cluster == groups[g].cluster;
+    if (parallel) continue;
+    const Double3 n = approx(groups[g].normal);
+    const double length = norm(n);
+    const Double3& x = parts[p].approx_points[v];
+    const double distance = (dot(n, x) - groups[g].offset.to_double()) / length;
+    if (std::abs(distance) > eps || !over_facet(facets[f], x - (distance / length) * n, triangles, parts, eps))
+      continue;
+    planes_at[p][v].near.emplace(g, std::make_pair(f, distance));
+  }
 }
 
 struct VertexMoves {
-  std::vector<std::vector<Vec3>> points;  // per part, after the moves
+  std::vector<std::vector<Vec3>> points;  // per part, world frame, after the moves
   std::size_t moved = 0;
   double largest = 0;
-  std::vector<std::size_t> moved_onto;  // per plane
-  // Vertices whose planes have no common point near them: (part, point, why).
-  std::vector<std::tuple<std::size_t, std::size_t, std::string>> failures;
+  std::vector<ToleranceRelation> onto_faces;  // moved_onto_face entries
 };
 
-VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vector<Triangle>& triangles,
-                          const ContactClusters& clusters, const std::vector<ContactPlane>& planes, double max_move) {
+VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vector<Facet>& facets,
+                          const std::vector<std::vector<VertexPlanes>>& planes_at, std::vector<PlaneGroup>& groups,
+                          const Frame& frame, const std::vector<PartMesh>& input, const std::vector<Triangle>& triangles,
+                          double eps, double max_move) {
   VertexMoves moves;
-  moves.moved_onto.assign(planes.size(), 0);
-  std::vector<std::vector<std::set<std::size_t>>> planes_at(parts.size());
-  for (std::size_t p = 0; p < parts.size(); ++p) planes_at[p].resize(parts[p].points.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    if (clusters.of_triangle[t] != ContactClusters::kNone)
-      for (const std::size_t v : triangles[t].vertices) planes_at[triangles[t].part][v].insert(clusters.of_triangle[t]);
   for (std::size_t p = 0; p < parts.size(); ++p) {
     std::vector<Vec3> points = parts[p].points;
     for (std::size_t v = 0; v < points.size(); ++v) {
-      if (planes_at[p][v].empty()) continue;
-      std::vector<const ContactPlane*> on;
-      bool already = true;
-      for (const std::size_t id : planes_at[p][v]) {
-        on.push_back(&planes[id]);
-        already = already && dot(planes[id].normal, points[v]) == planes[id].offset;
-      }
-      if (already) continue;
-      const std::optional<Vec3> moved = project_onto(points[v], on);
-      if (!moved) {
-        moves.failures.emplace_back(p, v,
-                                    "lies on " + std::to_string(on.size()) + " contact planes without a common point");
-        continue;
-      }
-      const double distance = norm(approx(*moved - points[v]));
-      if (distance > max_move) {
-        moves.failures.emplace_back(p, v,
-                                    "would move by " + number(distance) + " onto the common point of its " +
-                                        std::to_string(on.size()) + " contact planes");
-        continue;
-      }
-      points[v] = *moved;
+      const VertexPlanes& at = planes_at[p][v];
+      if (at.all.empty()) continue;
+      // In the model's frame the exact vertex, otherwise its rounded image.
+      const Vec3 start = frame.rotated ? Vec3{Rational::from_double(parts[p].approx_points[v][0]),
+                                              Rational::from_double(parts[p].approx_points[v][1]),
+                                              Rational::from_double(parts[p].approx_points[v][2])}
+                                       : points[v] - frame.origin;
+      std::set<std::size_t> near;
+      for (const auto& [g, where] : at.near) near.insert(g);
+      std::optional<Vec3> placed;
+      std::set<std::size_t> used;
+      std::string why;
+      for (const std::set<std::size_t>* base : {&at.all, &at.contact})
+        for (const bool with_near : {true, false}) {
+          if (placed || (with_near && near.empty())) continue;
+          std::set<std::size_t> ids = *base;
+          if (with_near) ids.insert(near.begin(), near.end());
+          if (ids.empty()) continue;
+          std::vector<const PlaneGroup*> on;
+          for (const std::size_t id : ids) on.push_back(&groups[id]);
+          const std::optional<Vec3> moved = project_onto(start, on);
+          if (!moved) {
+            why = "lies on " + std::to_string(on.size()) + " contact planes without a common point";
+            continue;
+          }
+          const Vec3 world = frame.to_world(*moved);
+          const double distance = norm(approx(world - points[v]));
+          if (distance > max_move) {
+            why = "would move by " + number(distance) + " onto the common point of its " + std::to_string(on.size()) +
+                  " contact planes";
+            continue;
+          }
+          placed = world;
+          used = ids;
+        }
+      if (!placed && !at.contact.empty())
+        throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) +
+                                    " " + point_text(approx(points[v])) + " " + why + " (tolerance " + number(eps) +
+                                    ", at most " + number(max_move) + " allowed)");
+      if (!placed || *placed == points[v]) continue;
+      const double distance = norm(approx(*placed - points[v]));
+      points[v] = *placed;
       ++moves.moved;
       moves.largest = std::max(moves.largest, distance);
-      for (const std::size_t id : planes_at[p][v]) ++moves.moved_onto[id];
+      for (const std::size_t id : used) ++groups[id].moved;
+      for (const auto& [g, where] : at.near)
+        if (used.count(g)) {
+          const Facet& facet = facets[where.first];
+          std::size_t own_face = 0;
+          for (const Triangle& t : triangles)
+            if (t.part == p && std::find(t.vertices.begin(), t.vertices.end(), v) != t.vertices.end()) {
+              own_face = parts[p].faces[t.face].input_index;
+              break;
+            }
+          moves.onto_faces.push_back({ToleranceChange::moved_onto_face, facet.part,
+                                      parts[facet.part].faces[triangles[facet.triangles.front()].face].input_index, p,
+                                      own_face, std::abs(where.second)});
+        }
     }
     moves.points.push_back(std::move(points));
   }
   return moves;
 }
 
+double line_angle(const Double3& a, const Double3& b) {
+  return std::atan2(norm(cross(a, b)), std::abs(dot(a, b)));
+}
+
 }  // namespace
 
-std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, const ToleranceOptions& options,
-                                        ToleranceReport& report) {
+const char* to_string(ToleranceChange change) {
+  switch (change) {
+    case ToleranceChange::made_parallel: return "made_parallel";
+    case ToleranceChange::made_coplanar: return "made_coplanar";
+    case ToleranceChange::gap_closed: return "gap_closed";
+    case ToleranceChange::overlap_removed: return "overlap_removed";
+    case ToleranceChange::moved_onto_face: return "moved_onto_face";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void check_options(const ToleranceOptions& options) {
   if (options.distance.sign() <= 0) throw std::invalid_argument("tolerance: the distance must be positive");
   if (!(options.max_angle > 0 && options.max_angle < std::acos(0.0)))
     throw std::invalid_argument("tolerance: the angle bound must lie strictly between 0 and pi/2 radians");
   if (!(options.max_move_factor >= 1)) throw std::invalid_argument("tolerance: the move factor must be at least 1");
+}
+
+// The origin of the snapping frame: the simplest point within eps / 4 of
+// the first vertex, so that offsets measured from it are the design's own
+// (whatever the export's translation) and a simple origin stays simple.
+Vec3 frame_origin(const PreparedPart& first, double eps) {
+  Vec3 origin;
+  for (int k = 0; k < 3; ++k)
+    origin[k] = first.points.front()[k].is_integer()
+                    ? first.points.front()[k]
+                    : simplest_between(first.approx_points.front()[k] - eps / 4, first.approx_points.front()[k] + eps / 4);
+  return origin;
+}
+
+// Step 3: the frame.
+Frame choose_frame(const std::vector<PreparedPart>& parts, const std::vector<DirectionCluster>& clusters, double eps,
+                   double max_angle) {
+  Frame frame = identity_frame(frame_origin(parts.front(), eps));
+  const std::size_t small_here = small_directions(clusters, eps, max_angle);
+  const std::optional<std::array<Double3, 3>> axes = perpendicular_frame(clusters, max_angle);
+  if (small_here == clusters.size() || !axes) return frame;
+  double extent = eps;
+  for (const PreparedPart& part : parts)
+    for (const Double3& x : part.approx_points) extent = std::max(extent, norm(x - frame.approx_origin));
+  // Fine enough that rounding the rotation moves no vertex by more than eps / 16.
+  const double scale = std::exp2(std::ceil(std::log2(32 * extent / eps)));
+  const Frame rotated = rational_rotation(*axes, scale, frame.origin);
+  std::vector<DirectionCluster> turned = clusters;
+  for (DirectionCluster& cluster : turned) {
+    cluster.mean = rotated.to_frame(cluster.mean + rotated.approx_origin);
+    cluster.given.reset();
+  }
+  return small_directions(turned, eps, max_angle) > small_here ? rotated : frame;
+}
+
+// Every float point, triangle, facet and cluster measured in the frame.
+void move_to_frame(const Frame& frame, std::vector<PreparedPart>& parts, std::vector<Triangle>& triangles,
+                   std::vector<Facet>& facets, std::vector<DirectionCluster>& clusters) {
+  for (PreparedPart& part : parts)
+    for (Double3& x : part.approx_points) x = frame.to_frame(x);
+  triangles = collect_triangles(parts);
+  for (Facet& facet : facets) measure(facet, triangles, parts);
+  for (DirectionCluster& cluster : clusters) {
+    measure(cluster, facets);
+    if (frame.rotated) cluster.given.reset();
+  }
+}
+
+void snap_directions(std::vector<DirectionCluster>& clusters, double eps, double max_angle) {
+  for (DirectionCluster& cluster : clusters) {
+    if (cluster.given) {
+      cluster.normal = *cluster.given;
+      if (dot(approx(cluster.normal), cluster.mean) < 0) cluster.normal = -cluster.normal;
+      continue;
+    }
+    cluster.normal = *integer_direction(cluster.mean, tilt_bound(cluster, eps, max_angle), kLargestEntry);
+  }
+}
+
+}  // namespace
+
+std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, const ToleranceOptions& options,
+                                        ToleranceReport& report) {
+  check_options(options);
   const double eps = options.distance.to_double();
-  const double cos_max_angle = std::cos(options.max_angle);
+  const double max_move = options.max_move_factor * eps;
   report = ToleranceReport{};
   report.distance = options.distance;
   report.max_angle = options.max_angle;
-  std::vector<std::string> repairs;
 
   std::vector<PreparedPart> parts;
-  for (const PartMesh& mesh : input) {
-    parts.push_back(prepare(mesh, eps));
-    const PreparedPart& part = parts.back();
-    report.t_junction_vertices += part.inserted_vertices;
-    // The exact analysis sees the snapped meshes, already merged: the note
-    // that it would give is given here.
-    if (part.points.size() < mesh.vertices.size())
-      repairs.push_back(part_text(mesh) + ": merged " + std::to_string(mesh.vertices.size() - part.points.size()) +
-                        " duplicated vertex(es) (equal coordinates)");
-    if (part.inserted_vertices > 0)
-      repairs.push_back(part_text(mesh) + ": closed T-junctions by inserting " +
-                        std::to_string(part.inserted_vertices) + " vertex(es) into face edges");
-    if (part.dropped_faces > 0)
-      repairs.push_back(part_text(mesh) + ": dropped " + std::to_string(part.dropped_faces) + " face(s) of zero area");
+  for (std::size_t p = 0; p < input.size(); ++p) {
+    parts.push_back(prepare(input[p], eps));
+    const PartRepairs repairs{p, input[p].vertices.size() - parts.back().points.size(),
+                              parts.back().inserted_vertices, parts.back().dropped_faces};
+    report.t_junction_vertices += repairs.inserted_vertices;
+    if (repairs.merged_vertices + repairs.inserted_vertices + repairs.dropped_faces > 0)
+      report.repairs.push_back(repairs);
   }
+  std::vector<PartMesh> output;
+  if (parts.empty() || parts.front().points.empty()) return input;
 
-  // Step 3: touching triangles of different parts, by boxes grown by eps first.
-  const std::vector<Triangle> triangles = collect_triangles(parts);
+  // Step 2: touching triangles and facets.
+  std::vector<Triangle> triangles = collect_triangles(parts);
   const ToleranceTests tests(parts, eps, options.max_angle);
-  std::vector<OuterBox> boxes;
-  for (const Triangle& t : triangles) boxes.push_back(grown_box(parts[t.part].points, t.vertices, eps));
-  UnionFind joined(triangles.size());
-  std::vector<bool> touches(triangles.size(), false);
-  std::map<FacePair, FacePairGap> face_pairs;
-  std::vector<std::pair<FacePair, std::size_t>> face_pair_triangles;  // a triangle of each touching face pair
-  for (auto [i, j] : overlapping_pairs(boxes)) {
-    if (triangles[i].part == triangles[j].part) continue;
-    if (triangles[i].part > triangles[j].part) std::swap(i, j);
-    const std::optional<std::pair<double, double>> heights = tests.touching(triangles[i], triangles[j]);
-    if (!heights) continue;
-    joined.join(i, j);
-    touches[i] = touches[j] = true;
-    const FacePair key{triangles[i].part, parts[triangles[i].part].faces[triangles[i].face].input_index,
-                       triangles[j].part, parts[triangles[j].part].faces[triangles[j].face].input_index};
-    FacePairGap& gap = face_pairs[key];
-    gap.lowest = std::min(gap.lowest, heights->first);
-    gap.highest = std::max(gap.highest, heights->second);
-    face_pair_triangles.push_back({key, i});
-  }
-  // Step 4: the same part's nearly coplanar triangles around a vertex join.
-  std::vector<std::vector<std::vector<std::size_t>>> around(parts.size());  // triangles at each point
-  for (std::size_t p = 0; p < parts.size(); ++p) around[p].resize(parts[p].points.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (const std::size_t v : triangles[t].vertices) around[triangles[t].part][v].push_back(t);
-  for (const auto& part_around : around)
-    for (const std::vector<std::size_t>& at_vertex : part_around)
-      for (std::size_t a = 0; a < at_vertex.size(); ++a)
-        for (std::size_t b = a + 1; b < at_vertex.size(); ++b)
-          if (tests.nearly_coplanar_same_side(triangles[at_vertex[a]], triangles[at_vertex[b]]))
-            joined.join(at_vertex[a], at_vertex[b]);
+  const Touching touching = find_touching(parts, triangles, tests, eps);
+  std::vector<std::size_t> facet_of;
+  std::vector<Facet> facets = make_facets(parts, triangles, touching.touches, tests, facet_of);
+  for (Facet& facet : facets) measure(facet, triangles, parts);
 
-  // Steps 4 and 5, repeated while a vertex's planes have no common point near
-  // it and two of them face the same way within max_angle there (one surface
-  // bent by more than eps, e.g. a face split in two by rounded vertices):
-  // those clusters become one.
-  ContactClusters clusters;
-  std::vector<ContactPlane> planes;
-  VertexMoves moves;
-  const double max_move = options.max_move_factor * eps;
-  for (;;) {
-    clusters = contact_clusters(joined, touches);
-    planes.clear();
-    for (const std::vector<std::size_t>& cluster : clusters.members)
-      planes.push_back(cluster_plane(parts, triangles, cluster, eps));
-    moves = move_vertices(parts, triangles, clusters, planes, max_move);
-    if (moves.failures.empty()) break;
-    bool merged = false;
-    for (const auto& [p, v, why] : moves.failures)
-      for (const std::size_t t : around[p][v])
-        for (const std::size_t s : around[p][v]) {
-          const std::size_t ct = clusters.of_triangle[t], cs = clusters.of_triangle[s];
-          if (ct == ContactClusters::kNone || cs == ContactClusters::kNone || ct == cs) continue;
-          if (dot(triangles[t].normal, triangles[s].normal) < cos_max_angle || joined.find(t) == joined.find(s))
-            continue;
-          joined.join(t, s);
-          merged = true;
-          repairs.push_back(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) + " " +
-                            point_text(parts[p].approx_points[v]) + " " + why +
-                            "; merged two of them that face the same way");
-        }
-    if (!merged) {
-      const auto& [p, v, why] = moves.failures.front();
-      throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) +
-                                  " " + point_text(parts[p].approx_points[v]) + " " + why + " (tolerance " +
-                                  number(eps) + ", at most " + number(max_move) + " allowed)");
-    }
+  // Step 3: directions.
+  std::vector<std::size_t> cluster_of;
+  std::vector<DirectionCluster> clusters = cluster_directions(facets, std::cos(options.max_angle), cluster_of);
+  for (DirectionCluster& cluster : clusters) {
+    measure(cluster, facets);
+    cluster.given = given_direction(cluster, facets, triangles, parts);
   }
-  report.contact_planes = planes.size();
+  const Frame frame = choose_frame(parts, clusters, eps, options.max_angle);
+  move_to_frame(frame, parts, triangles, facets, clusters);
+  snap_directions(clusters, eps, options.max_angle);
+
+  // Step 4: offsets.
+  std::vector<std::pair<std::size_t, std::size_t>> touching_facets;
+  for (const auto& [a, b] : touching.pairs) touching_facets.emplace_back(facet_of[a], facet_of[b]);
+  std::vector<PlaneGroup> groups =
+      group_offsets(facets, clusters, cluster_of, touching_facets, parts, frame, eps, max_move);
+  std::vector<std::size_t> group_of_facet(facets.size());
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (const std::size_t f : groups[g].facets) group_of_facet[f] = g;
+
+  // Step 5: vertices.
+  std::vector<std::vector<VertexPlanes>> planes_at(parts.size());
+  for (std::size_t p = 0; p < parts.size(); ++p) planes_at[p].resize(parts[p].points.size());
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (const std::size_t v : facets[f].points) {
+      planes_at[facets[f].part][v].all.insert(group_of_facet[f]);
+      if (facets[f].contact) planes_at[facets[f].part][v].contact.insert(group_of_facet[f]);
+    }
+  add_near_planes(planes_at, parts, facets, triangles, groups, group_of_facet, eps);
+  VertexMoves moves = move_vertices(parts, facets, planes_at, groups, frame, input, triangles, eps, max_move);
   report.moved_vertices = moves.moved;
   report.largest_move = moves.largest;
-  for (const auto& [key, t] : face_pair_triangles) face_pairs[key].plane = clusters.of_triangle[t];
 
   // Step 6: faces that stayed planar as they were, the others as triangles.
-  std::vector<PartMesh> output;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const std::vector<Vec3>& points = moves.points[p];
     PartMesh mesh;
@@ -671,41 +1044,80 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     output.push_back(std::move(mesh));
   }
 
-  // The account.
-  for (const auto& [key, gap] : face_pairs) {
+  // The report.
+  const auto face_of = [&](std::size_t f) {
+    return parts[facets[f].part].faces[triangles[facets[f].triangles.front()].face].input_index;
+  };
+  report.rotated_frame = frame.rotated;
+  for (const DirectionCluster& cluster : clusters) {
+    NormalCluster out;
+    out.normal = to_vector(primitive(frame.rotate(cluster.normal)));
+    out.given = cluster.given.has_value() && !frame.rotated;
+    const Double3 n = approx(cluster.normal);
+    for (const std::size_t f : cluster.facets)
+      out.largest_angle_change = std::max(out.largest_angle_change, line_angle(facets[f].normal, n));
+    report.largest_angle_change = std::max(report.largest_angle_change, out.largest_angle_change);
+    report.normal_clusters.push_back(out);
+  }
+  const auto faces_in = [&](std::size_t f) {
+    std::set<std::size_t> faces;
+    for (const std::size_t t : facets[f].triangles) faces.insert(triangles[t].face);
+    return faces.size();
+  };
+  for (std::size_t f = 0; f < facets.size(); ++f) report.normal_clusters[cluster_of[f]].faces += faces_in(f);
+  std::vector<std::size_t> first_group_of_cluster(clusters.size(), groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const PlaneGroup& group = groups[g];
+    TolerancePlane out;
+    out.cluster = group.cluster;
+    Vector normal = to_vector(frame.rotate(group.normal));
+    Rational offset = group.offset + dot(frame.rotate(group.normal), frame.origin);
+    make_primitive(normal, offset);
+    out.normal = normal;
+    out.offset = offset;
+    std::set<std::size_t> parts_on;
+    for (const std::size_t f : group.facets) parts_on.insert(facets[f].part);
+    out.parts.assign(parts_on.begin(), parts_on.end());
+    out.touching = group.touching;
+    out.given = group.given;
+    out.moved_vertices = group.moved;
+    const double length = norm(approx(group.normal));
+    for (std::size_t i = 0; i < group.facets.size(); ++i) {
+      out.faces += faces_in(group.facets[i]);
+      const double change = std::abs(group.facet_offsets[i] - group.offset.to_double() / length);
+      if (!group.given) out.largest_offset_change = std::max(out.largest_offset_change, change);
+      if (i > 0 && !group.given)
+        report.changes.push_back({ToleranceChange::made_coplanar, facets[group.facets[0]].part, face_of(group.facets[0]),
+                                  facets[group.facets[i]].part, face_of(group.facets[i]),
+                                  std::abs(group.facet_offsets[i] - group.facet_offsets[0])});
+    }
+    report.largest_offset_change = std::max(report.largest_offset_change, out.largest_offset_change);
+    if (group.touching) ++report.contact_planes;
+    if (first_group_of_cluster[group.cluster] == groups.size()) {
+      first_group_of_cluster[group.cluster] = g;
+    } else if (!clusters[group.cluster].given || frame.rotated) {
+      const std::size_t a = groups[first_group_of_cluster[group.cluster]].facets.front(), b = group.facets.front();
+      report.changes.push_back({ToleranceChange::made_parallel, facets[a].part, face_of(a), facets[b].part, face_of(b),
+                                line_angle(facets[a].normal, facets[b].normal)});
+    }
+    ++report.normal_clusters[group.cluster].planes;
+    report.planes.push_back(std::move(out));
+  }
+  for (const auto& [key, gap] : touching.face_pairs) {
     // On a plane given exactly, the floating-point heights are rounding noise.
-    const bool exact = planes[gap.plane].given;
-    const double largest_gap = exact ? 0 : std::max(0.0, gap.highest);
-    const double largest_overlap = exact ? 0 : std::max(0.0, -gap.lowest);
-    report.largest_gap = std::max(report.largest_gap, largest_gap);
-    report.largest_overlap = std::max(report.largest_overlap, largest_overlap);
-    std::string line = "parts \"" + input[key.part_a].name + "\" / \"" + input[key.part_b].name + "\": faces " +
-                       std::to_string(key.face_a + 1) + " and " + std::to_string(key.face_b + 1) +
-                       " snapped to plane " + std::to_string(gap.plane + 1);
-    if (largest_gap > 0) line += ", gap " + number(largest_gap);
-    if (largest_overlap > 0) line += ", overlap " + number(largest_overlap);
-    if (largest_gap == 0 && largest_overlap == 0) line += ", already touching";
-    report.lines.push_back(line);
+    if (groups[group_of_facet[facet_of[gap.triangle]]].given) continue;
+    if (gap.highest > 0) {
+      report.changes.push_back({ToleranceChange::gap_closed, key.part_a, key.face_a, key.part_b, key.face_b, gap.highest});
+      report.largest_gap = std::max(report.largest_gap, gap.highest);
+    }
+    if (gap.lowest < 0) {
+      report.changes.push_back(
+          {ToleranceChange::overlap_removed, key.part_a, key.face_a, key.part_b, key.face_b, -gap.lowest});
+      report.largest_overlap = std::max(report.largest_overlap, -gap.lowest);
+    }
   }
-  report.snapped_face_pairs = face_pairs.size();
-  for (std::size_t id = 0; id < planes.size(); ++id) {
-    std::string names;
-    for (const std::size_t p : planes[id].parts)
-      names += std::string(names.empty() ? "" : ", ") + "\"" + input[p].name + "\"";
-    report.lines.push_back("plane " + std::to_string(id + 1) + ": " + plane_text(planes[id]) + " (parts " + names +
-                           "; " +
-                           (planes[id].given ? "the faces were exactly coplanar already"
-                                             : std::to_string(moves.moved_onto[id]) + " vertex(es) moved onto it") +
-                           ")");
-  }
-  report.lines.insert(report.lines.end(), repairs.begin(), repairs.end());
-  report.lines.insert(
-      report.lines.begin(),
-      "tolerance " + number(eps) + ", angle " + number(options.max_angle) + " rad: " +
-          std::to_string(report.contact_planes) + " contact plane(s), " + std::to_string(report.snapped_face_pairs) +
-          " face pair(s) snapped, " + std::to_string(report.moved_vertices) + " vertex(es) moved (largest move " +
-          number(report.largest_move) + "), largest gap " + number(report.largest_gap) + ", largest overlap " +
-          number(report.largest_overlap) + ", " + std::to_string(report.triangulated_faces) + " face(s) triangulated");
+  report.snapped_face_pairs = touching.face_pairs.size();
+  report.changes.insert(report.changes.end(), moves.onto_faces.begin(), moves.onto_faces.end());
   return output;
 }
 

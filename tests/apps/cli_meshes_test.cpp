@@ -129,10 +129,11 @@ TEST(CliMeshes, ToleranceModeReportsWhatItSnapped) {
   EXPECT_EQ(j["result"], "separable");
   EXPECT_EQ(j["subset"], nlohmann::json::array({"piece4_tri"}));
   ASSERT_TRUE(j["contacts"].contains("tolerance"));
-  EXPECT_NE(j["contacts"]["tolerance"][0].get<std::string>().find("largest gap"), std::string::npos);
+  EXPECT_TRUE(j["contacts"]["tolerance"]["largest_gap"].is_number());
+  EXPECT_FALSE(j["contacts"]["tolerance"]["changes"].empty());
   r = run_cli("contacts " + dir + " --tolerance 1e-5 --summary");
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("snapped: parts"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("snapped: plane 1: normal"), std::string::npos) << r.out;
   for (const char* bad : {"--tolerance -1", "--tolerance 0", "--tolerance x", "--tolerance 1e-5 --angle 2"}) {
     r = run_cli("solve " + dir + " " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.out;

@@ -149,8 +149,8 @@ TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
   const ToleranceOptions options = tolerance(1, 100000);
   const AssemblyInput input = open_assembly(dir, {}, &options);
   const ContactAnalysis contacts = input.analyse(ContactBound::outer);
-  ASSERT_FALSE(contacts.tolerance.empty());
-  EXPECT_NE(contacts.tolerance.front().find("largest overlap"), std::string::npos);
+  ASSERT_TRUE(contacts.tolerance);
+  EXPECT_GT(contacts.tolerance->largest_overlap, 0);
   PartitionOptions p;
   p.stationary = {index_of(input, "piece0"), index_of(input, "piece1"), index_of(input, "piece2"),
                   index_of(input, "piece3")};

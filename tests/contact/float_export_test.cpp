@@ -138,6 +138,7 @@ void check(const ExampleCase& c, const Outcome& exact, const Outcome& snapped, M
   ++tally.runs;
   if (snapped.error) {
     ++tally.refused;
+    std::cout << "refused: " << label << ": " << snapped.error->substr(0, 200) << "\n";
     // A refusal is an answer only when EPS is not clearly above the noise.
     EXPECT_LT(eps, 16 * noise) << label << ": refused: " << *snapped.error;
     return;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "interlock/contact/polyhedral_contacts.h"
 #include "support/meshes.h"
@@ -92,10 +93,15 @@ TEST(TolerancePlanes, PenetrationWithinTheToleranceSnapsToOnePlane) {
   EXPECT_GT(report.largest_overlap, 0.5e-9);
   EXPECT_LT(report.largest_overlap, 2e-9);
   EXPECT_EQ(report.moved_vertices, 4u);  // the top's corners: the common plane is z = 1
-  ASSERT_FALSE(report.lines.empty());
-  bool named = false;
-  for (const std::string& line : report.lines) named = named || line.find("\"top\" / \"bottom\"") != std::string::npos;
-  EXPECT_TRUE(named);
+  // One entry: the top's bottom face (face 1) and the bottom's top face (face 2).
+  std::size_t removed = 0;
+  for (const ToleranceRelation& r : report.changes)
+    if (r.change == ToleranceChange::overlap_removed) {
+      ++removed;
+      EXPECT_EQ(std::make_tuple(r.part_a, r.face_a, r.part_b, r.face_b), std::make_tuple(0u, 0u, 1u, 1u));
+      EXPECT_NEAR(r.before, 1e-9, 1e-10);
+    }
+  EXPECT_EQ(removed, 1u);
 }
 
 TEST(TolerancePlanes, DeepPenetrationStaysAnError) {
@@ -178,17 +184,17 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance({a, left, right}, tolerance(1e-6), report);
   EXPECT_EQ(report.contact_planes, 1u);
-  bool merged = false;
-  for (const std::string& line : report.lines)
-    merged = merged || line.find("merged two of them") != std::string::npos;
-  EXPECT_TRUE(merged);
+  bool one_plane = false;  // the two quads of "a" and both blocks
+  for (const TolerancePlane& plane : report.planes)
+    one_plane = one_plane || plane.parts == std::vector<std::size_t>{0, 1, 2};
+  EXPECT_TRUE(one_plane);
   EXPECT_LT(report.largest_move, 10e-6);
   const ContactAnalysis c = analyse(snapped);
   ASSERT_EQ(c.assembly.contacts.size(), 8u);
   for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, c.assembly.contacts[0].normal);
 }
 
-TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
+TEST(ToleranceFaces, NonPlanarQuadIsSnappedFlat) {
   std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
   corners[3][2] = 1e-10;  // a bottom corner moves up: the bottom face bends (the sides stay planar)
   const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}),
@@ -197,9 +203,11 @@ TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
 
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
-  EXPECT_EQ(report.triangulated_faces, 1u);
-  EXPECT_EQ(report.moved_vertices, 0u);    // the top face was exactly in contact already
-  EXPECT_EQ(snapped[1].faces.size(), 7u);  // two triangles for the bottom
+  // The bottom face's cluster is the z axis and its plane z = 0: the corner moves back.
+  EXPECT_EQ(report.triangulated_faces, 0u);
+  EXPECT_EQ(report.moved_vertices, 1u);
+  EXPECT_EQ(snapped[1].faces, kBoxFaces);
+  EXPECT_EQ(snapped[1].vertices[3][2], Rational(0));
   expect_four_contacts_along(analyse(snapped), kUp);
 }
 
@@ -248,9 +256,9 @@ TEST(ToleranceFaces, DuplicatedVerticesAreMergedAndSaidSo) {
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance({top, float_box("bottom", {0, 0, 0}, {1, 1, 1})},
                                                           tolerance(1e-6), report);
-  EXPECT_NE(std::find(report.lines.begin(), report.lines.end(),
-                      "part \"top\" (test float mesh top): merged 4 duplicated vertex(es) (equal coordinates)"),
-            report.lines.end());
+  ASSERT_EQ(report.repairs.size(), 1u);
+  EXPECT_EQ(report.repairs[0].part, 0u);
+  EXPECT_EQ(report.repairs[0].merged_vertices, 4u);
   const ContactAnalysis c = analyse(snapped);
   EXPECT_TRUE(c.notes.empty());
   expect_four_contacts_along(c, kUp);
@@ -258,16 +266,17 @@ TEST(ToleranceFaces, DuplicatedVerticesAreMergedAndSaidSo) {
 
 TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
   // A wedge (apex angle about 0.1 rad) between a slab below and a block
-  // above its slope, both 0.9 eps away: the two contact planes meet about
-  // 9 eps from the apex.
-  const double eps = 1e-6, gap = 0.9 * eps;
+  // above its slope, both 0.7 eps away and nine times as wide as the wedge:
+  // the two contact planes lie nearer the slab and the block than the wedge
+  // and meet about 20 eps from the apex.
+  const double eps = 1e-6, gap = 0.7 * eps;
   const PartMesh wedge = float_mesh("wedge", {{0, 0, 0}, {10, 0, 0}, {10, 0, 1}, {0, 1, 0}, {10, 1, 0}, {10, 1, 1}},
                                     {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
-  const PartMesh slab = float_box("slab", {0, 0, -1}, {10, 1, -gap});
+  const PartMesh slab = float_box("slab", {0, -4, -1}, {10, 5, -gap});
   // Above the slope z = x / 10: a prism with its lower face parallel to it.
   const double lift = gap * std::sqrt(1.01);  // vertical offset of a plane gap away along the slope normal
   const PartMesh block =
-      float_mesh("block", {{0, 0, lift}, {10, 0, 1 + lift}, {0, 0, 2}, {0, 1, lift}, {10, 1, 1 + lift}, {0, 1, 2}},
+      float_mesh("block", {{0, -4, lift}, {10, -4, 1 + lift}, {0, -4, 2}, {0, 5, lift}, {10, 5, 1 + lift}, {0, 5, 2}},
                  {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
   ToleranceOptions options = tolerance(eps);
   options.max_move_factor = 2;
@@ -279,7 +288,7 @@ TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
     EXPECT_NE(std::string(e.what()).find("\"wedge\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("would move"), std::string::npos) << e.what();
   }
-  options.max_move_factor = 20;
+  options.max_move_factor = 40;
   EXPECT_NO_THROW(snap_to_tolerance({wedge, slab, block}, options, report));
   EXPECT_GT(report.largest_move, 2 * eps);
 }

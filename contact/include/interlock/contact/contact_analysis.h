@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "interlock/blocking/assembly.h"
+#include "interlock/contact/tolerance.h"
 
 namespace interlock {
 
@@ -66,9 +68,7 @@ struct ContactAnalysis {
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
   std::vector<std::string> notes;                           // repairs and assumptions, one line each
-  // Tolerance mode only: what snapping did (a summary line first, then one
-  // line per snapped face pair and per contact plane, then repairs).
-  std::vector<std::string> tolerance;
+  std::optional<ToleranceReport> tolerance;  // tolerance mode only: what snapping did
 };
 
 // contacts, union_contacts and planes of every pair with constraints (the

@@ -17,39 +17,53 @@
 //     into that edge, so that the faces on both sides share it and it moves
 //     with both.
 //  2. Every face is triangulated (exact ear clipping in its projection along
-//     the axis its normal is largest on): triangles stay planar wherever
-//     their vertices go, and the surface stays closed.
-//  3. Two triangles of DIFFERENT parts touch when, in floating point (this
-//     is the tolerance decision itself):
-//       - their outward normals are opposite within max_angle: the angle
-//         between one normal and the reverse of the other is at most
-//         max_angle (faces tilted against each other by more never snap,
-//         however close they are);
-//       - their projections onto the first one's plane overlap with
-//         positive area; and
-//       - over that overlap, the second one's plane lies within EPS of the
-//         first one's, on either side (a gap or an overlap of at most EPS).
-//  4. Clusters (union-find) of touching triangles and of triangles of the
-//     same part that share a vertex, face the same way within max_angle and
-//     each lie within EPS of the other's plane. Each cluster that contains a
-//     touching pair gets one exact plane: if all its vertices lie exactly on
-//     one plane already, that plane (nothing moves); otherwise the
-//     area-weighted mean plane, rounded to the coarsest integer normal that
-//     tilts it by at most EPS/64 over the cluster and an offset on the
-//     coarsest dyadic grid that shifts it by at most EPS/128 (so that
-//     coordinates stay small: a nearly axis-parallel plane becomes exactly
-//     axis-parallel, z = 1.000000001 becomes z = 1).
-//  5. Every vertex on triangles of k clusters moves to the nearest point of
-//     the intersection of their planes (exact orthogonal projection). If at
-//     some vertex these planes have no common point, or it is farther than
-//     max_move_factor * EPS, and two of its clusters there face the same way
-//     within max_angle (one surface bent by more than EPS, e.g. a face split
-//     in two by rounded vertices), those two clusters are merged and steps 4
-//     and 5 repeat; otherwise it is an error.
+//     the axis its normal is largest on). Facets: triangles of one part that
+//     share a vertex, face the same way within max_angle and each lie within
+//     EPS of the other's plane (a face, or a flat region split into faces).
+//     Touching: two triangles of DIFFERENT parts whose outward normals are
+//     opposite within max_angle, whose projections overlap with positive
+//     area and whose planes lie within EPS of each other over that overlap
+//     (a gap or an overlap of at most EPS). A facet with a touching triangle
+//     is a contact facet.
+//  3. Directions, across all parts: facets are clustered by normal (and its
+//     opposite) within max_angle, largest facets first, each joining the
+//     first cluster whose first facet's line it is within max_angle of.
+//     Every facet of a cluster gets the same exact normal, so parallel faces
+//     stay exactly parallel and opposite walls stay opposite. The frame: if
+//     every cluster's mean direction is within its tilt bound (below) of an
+//     integer vector with entries of at most 8 (or the cluster is exactly
+//     one direction already), the model's own axes; otherwise, if two
+//     clusters are perpendicular within max_angle, the frame they span,
+//     rounded to an exact rational rotation (from an integer quaternion,
+//     so it is exactly orthogonal) when more clusters are small integer
+//     vectors in it. All snapping below happens in that frame, with the
+//     origin at the first vertex of the first part, and the result is
+//     mapped back exactly: a rotated design keeps one rotated frame, shared
+//     by all its parts, and its right angles and incidences exactly.
+//     Each cluster's exact normal is the integer vector with the smallest
+//     largest entry whose direction is within min(max_angle, EPS / (2 r))
+//     of the cluster's area-weighted mean (r: the largest distance of a
+//     vertex from its facet's centroid), so a tilt moves no vertex by more
+//     than EPS / 2; a cluster that is exactly one direction keeps it.
+//  4. Offsets, per cluster: facets whose offsets along the cluster's normal
+//     differ by at most EPS (sorted, in chains), facets that touch, and
+//     facets of one part that share a vertex (one surface bent by rounded
+//     vertices) form one plane; its offset is the simplest rational (the
+//     smallest denominator) within EPS / 2 of the area-weighted mean, or the
+//     exact offset if all its vertices lay on one such plane already.
+//     Coplanar faces of different parts thus become one exact plane.
+//  5. Vertices: each moves to the nearest point of the intersection of the
+//     planes of its facets (exact orthogonal projection). Where those have
+//     no common point, or it is farther than max_move_factor * EPS (four or
+//     more planes that met at a point in the design but no longer do), only
+//     the planes of its contact facets are used; if these fail too, it is an
+//     error. A vertex of one part within EPS of a contact plane of another
+//     part, over that plane's facet, is also moved onto it where that still
+//     leaves a common point (contacts along lines and points), and only
+//     vertices with no plane left stay as they were.
 //  6. Each face is output as it was (with the vertices of step 1) if its
 //     vertices are still exactly coplanar, otherwise as its triangles
-//     (counted in triangulated_faces). Faces that were not exactly planar
-//     (float noise) thus become triangles even where nothing moved.
+//     (counted in triangulated_faces).
 //
 // Choosing EPS: above the largest gap or overlap between faces meant to
 // touch (the data's noise; the report's largest_gap and largest_overlap say
@@ -60,14 +74,15 @@
 // Guarantees. The output meshes have the parts, names and sources of the
 // input, exact rational coordinates and exactly planar faces; they are
 // closed and consistently oriented if the input was, up to the T-junctions
-// closed in step 1. Every pair of faces found touching lies on one exact
-// plane. No vertex moves farther than max_move_factor * EPS. Exactly
-// coplanar touching faces stay as they are, so exact input gives the same
-// contacts as exact mode. Faces farther apart than EPS are left as they are:
-// an overlap deeper than EPS stays an interpenetration, which the exact
-// analysis reports naming both parts. Not guaranteed: moves (at most
-// max_move_factor * EPS) may create or remove contacts elsewhere at that
-// scale, and triangles much smaller than EPS may fold over.
+// closed in step 1. Faces of one cluster are exactly parallel; touching
+// faces lie on one exact plane. No vertex moves farther than
+// max_move_factor * EPS. Exact input whose clusters are each exactly one
+// direction and whose planes are exact stays as it is, so it gives the same
+// contacts as exact mode. An overlap deeper than EPS stays an
+// interpenetration, which the exact analysis reports naming both parts. Not
+// guaranteed: moves (at most max_move_factor * EPS) may create or remove
+// contacts elsewhere at that scale, and triangles much smaller than EPS may
+// fold over.
 #pragma once
 
 #include <cstddef>
@@ -75,6 +90,7 @@
 #include <vector>
 
 #include "interlock/contact/mesh.h"
+#include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
 
 namespace interlock {
@@ -85,10 +101,60 @@ struct ToleranceOptions {
   double max_move_factor = 10;  // a vertex moving farther than this times EPS is an error
 };
 
+// What snapping changed between two input faces (parts and faces are input
+// indices).
+enum class ToleranceChange {
+  made_parallel,    // two faces in one normal cluster, on different planes; before: the angle (radians)
+  made_coplanar,    // two faces put on one plane; before: their distance along the normal
+  gap_closed,       // touching faces of different parts; before: the largest gap
+  overlap_removed,  // touching faces of different parts; before: the largest penetration
+  moved_onto_face,  // a vertex of part_b (face_b: one of its faces) moved onto face_a of part_a; before: its distance
+};
+
+const char* to_string(ToleranceChange change);  // "made_parallel", ...
+
+struct ToleranceRelation {
+  ToleranceChange change = ToleranceChange::made_coplanar;
+  std::size_t part_a = 0, face_a = 0, part_b = 0, face_b = 0;
+  double before = 0;
+};
+
+struct NormalCluster {
+  Vector normal;             // exact direction shared by the cluster's faces, world frame, primitive integer
+  std::size_t faces = 0;     // input faces in the cluster
+  std::size_t planes = 0;    // distinct planes of the cluster
+  bool given = false;        // its faces had exactly this direction already
+  double largest_angle_change = 0;  // radians, over its faces
+};
+
+struct TolerancePlane {
+  std::size_t cluster = 0;          // index into normal_clusters
+  Vector normal;                    // normal . x = offset, world frame (a multiple of the cluster's normal)
+  Rational offset;
+  std::vector<std::size_t> parts;   // parts with faces on it, sorted
+  std::size_t faces = 0;            // input faces on it
+  bool touching = false;            // faces of different parts touch on it
+  bool given = false;               // all its vertices lay exactly on it already
+  double largest_offset_change = 0;  // largest distance of a face's mean plane from it
+  std::size_t moved_vertices = 0;   // vertices moved onto it
+};
+
+struct PartRepairs {
+  std::size_t part = 0;
+  std::size_t merged_vertices = 0;    // duplicated vertices (equal coordinates) merged
+  std::size_t inserted_vertices = 0;  // T-junctions closed (step 1)
+  std::size_t dropped_faces = 0;      // faces of zero area dropped
+};
+
 struct ToleranceReport {
   Rational distance;
   double max_angle = 0;
-  std::size_t contact_planes = 0;       // clusters given a common exact plane
+  bool rotated_frame = false;           // directions were snapped in a rotated frame (step 3)
+  std::vector<NormalCluster> normal_clusters;
+  std::vector<TolerancePlane> planes;
+  std::vector<ToleranceRelation> changes;
+  std::vector<PartRepairs> repairs;     // parts that needed one
+  std::size_t contact_planes = 0;       // planes on which faces of different parts touch
   std::size_t snapped_face_pairs = 0;   // pairs of input faces of different parts found touching
   std::size_t moved_vertices = 0;       // distinct vertices (after merging equal ones) that moved
   std::size_t t_junction_vertices = 0;  // vertices inserted into face edges (step 1)
@@ -96,12 +162,8 @@ struct ToleranceReport {
   double largest_gap = 0;               // largest positive distance between two faces that were snapped together
   double largest_overlap = 0;           // largest penetration depth that was snapped away
   double largest_move = 0;              // largest vertex displacement
-  // A human-readable account, one line each: a summary, one line per
-  // snapped face pair (faces numbered from 1 in input order, with its gap or
-  // overlap), one per plane (its equation, parts, vertices moved), then the
-  // repairs (duplicated vertices merged, T-junctions closed, faces dropped,
-  // clusters merged).
-  std::vector<std::string> lines;
+  double largest_angle_change = 0;      // largest turn of a face's normal (radians)
+  double largest_offset_change = 0;     // largest shift of a face's mean plane
 };
 
 // The snapped meshes, in input order with the same names and sources, exact
@@ -109,10 +171,9 @@ struct ToleranceReport {
 // std::invalid_argument (what() one line, naming the part and vertex or
 // face) when the snapping cannot be done consistently: a vertex on contact
 // planes that have no common point (parallel, or four or more not through one
-// point) or whose common point is farther than max_move_factor * EPS, when
-// step 5 finds no clusters to merge there; a face whose projection cannot be
-// triangulated; invalid options (distance <= 0, max_angle outside
-// (0, pi/2), max_move_factor < 1).
+// point) or whose common point is farther than max_move_factor * EPS; a face
+// whose projection cannot be triangulated; invalid options (distance <= 0,
+// max_angle outside (0, pi/2), max_move_factor < 1).
 std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& parts, const ToleranceOptions& options,
                                         ToleranceReport& report);
 
