@@ -488,9 +488,14 @@ std::optional<Vec3> given_direction(const DirectionCluster& cluster, const std::
   return direction;
 }
 
-// How far a cluster's normal may turn: min(max_angle, eps / (2 r)).
+// How far snapping may shift a plane or the origin and turn a normal, in
+// units of eps: little, since where three or more planes meet at small
+// angles their common point moves many times as far.
+constexpr double kOffsetWindow = 1.0 / 8, kOriginWindow = 1.0 / 16, kTiltWindow = 1.0 / 8;
+
+// How far a cluster's normal may turn: min(max_angle, kTiltWindow eps / r).
 double tilt_bound(const DirectionCluster& cluster, double eps, double max_angle) {
-  return std::min(max_angle, eps / (2 * std::max(cluster.radius, eps)));
+  return std::min(max_angle, kTiltWindow * eps / std::max(cluster.radius, eps));
 }
 
 // The integer vector with the smallest largest entry (at most `limit`) whose
@@ -693,7 +698,8 @@ std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const st
       area += facets[group.facets[i]].area;
     }
     const double length = norm(approx(group.normal));
-    group.offset = simplest_between(length * (weighted / area - eps / 2), length * (weighted / area + eps / 2));
+    group.offset = simplest_between(length * (weighted / area - kOffsetWindow * eps),
+                                    length * (weighted / area + kOffsetWindow * eps));
     if (frame.rotated) continue;
     // All vertices exactly on one plane with this normal already: that plane.
     std::optional<Rational> exact;
@@ -823,8 +829,10 @@ VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vec
       std::optional<Vec3> placed;
       std::set<std::size_t> used;
       std::string why;
-      for (const std::set<std::size_t>* base : {&at.all, &at.contact})
-        for (const bool with_near : {true, false}) {
+      // Touching another part's face matters more than keeping a face of
+      // its own planar (that face is then triangulated).
+      for (const bool with_near : {true, false})
+        for (const std::set<std::size_t>* base : {&at.all, &at.contact}) {
           if (placed || (with_near && near.empty())) continue;
           std::set<std::size_t> ids = *base;
           if (with_near) ids.insert(near.begin(), near.end());
@@ -909,7 +917,8 @@ Vec3 frame_origin(const PreparedPart& first, double eps) {
   for (int k = 0; k < 3; ++k)
     origin[k] = first.points.front()[k].is_integer()
                     ? first.points.front()[k]
-                    : simplest_between(first.approx_points.front()[k] - eps / 4, first.approx_points.front()[k] + eps / 4);
+                    : simplest_between(first.approx_points.front()[k] - kOriginWindow * eps,
+                                       first.approx_points.front()[k] + kOriginWindow * eps);
   return origin;
 }
 
@@ -1095,10 +1104,13 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
     if (group.touching) ++report.contact_planes;
     if (first_group_of_cluster[group.cluster] == groups.size()) {
       first_group_of_cluster[group.cluster] = g;
-    } else if (!clusters[group.cluster].given || frame.rotated) {
-      const std::size_t a = groups[first_group_of_cluster[group.cluster]].facets.front(), b = group.facets.front();
-      report.changes.push_back({ToleranceChange::made_parallel, facets[a].part, face_of(a), facets[b].part, face_of(b),
-                                line_angle(facets[a].normal, facets[b].normal)});
+    } else {
+      DirectionCluster pair;
+      pair.facets = {groups[first_group_of_cluster[group.cluster]].facets.front(), group.facets.front()};
+      const std::size_t a = pair.facets[0], b = pair.facets[1];
+      if (!given_direction(pair, facets, triangles, parts))  // not exactly parallel before
+        report.changes.push_back({ToleranceChange::made_parallel, facets[a].part, face_of(a), facets[b].part,
+                                  face_of(b), line_angle(facets[a].normal, facets[b].normal)});
     }
     ++report.normal_clusters[group.cluster].planes;
     report.planes.push_back(std::move(out));

@@ -167,20 +167,23 @@ void check(const ExampleCase& c, const Outcome& exact, const Outcome& snapped, M
                 << (same_answer ? ", direction " + to_text_twist(snapped.twist) + " not the design's" : "");
 }
 
-TEST(FloatExports, GiveTheExactExamplesAnswerAtEveryTolerance) {
+// Every case exported with each seed, both placements and both kinds, at
+// each EPS and motion, checked against the exact example.
+Tally run_exports(const std::vector<MotionKind>& motions, const std::vector<unsigned>& seeds,
+                  const std::vector<double>& epsilons) {
   Tally tally;
   for (const ExampleCase& c : cases())
-    for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+    for (const MotionKind motion : motions) {
       const Outcome exact = solve(c, c.parts, motion, nullptr);
-      ASSERT_FALSE(exact.error) << c.name << ": " << *exact.error;
+      EXPECT_FALSE(exact.error) << c.name << ": " << *exact.error;
       for (const bool rotated : {false, true})
         for (const ExportKind kind : {ExportKind::float32, ExportKind::noisy})
-          for (unsigned seed = 1; seed <= 2; ++seed) {
+          for (const unsigned seed : seeds) {
             std::mt19937 rng(seed);
             const Placement placement = rotated ? test::random_placement(rng, 10) : test::identity_placement(rng, 10);
             double noise = 0;
             const std::vector<PartMesh> exported = test::float_export(c.parts, placement, kind, rng, noise);
-            for (const double eps : {1e-5, 1e-4, 1e-3}) {
+            for (const double eps : epsilons) {
               ToleranceOptions options;
               options.distance = Rational::from_double(eps);
               const Outcome snapped = solve(c, exported, motion, &options);
@@ -196,6 +199,20 @@ TEST(FloatExports, GiveTheExactExamplesAnswerAtEveryTolerance) {
     }
   std::cout << "float exports: " << tally.runs << " runs, " << tally.right << " the exact answer, " << tally.refused
             << " refused, " << tally.wrong << " wrong\n";
+  return tally;
+}
+
+TEST(FloatExports, GiveTheExactExamplesAnswerAtEveryTolerance) {
+  const Tally tally = run_exports({MotionKind::translation, MotionKind::rigid}, {1, 2}, {1e-5, 1e-4, 1e-3});
+  EXPECT_EQ(tally.runs, 240u);
+  EXPECT_GE(tally.right, 200u);  // refusals only where EPS is near the noise (checked in each run)
+}
+
+// Monotone in practice: a finer grid of EPS from just above the noise to
+// 1e-3 on other exports gives the exact answer at every step.
+TEST(FloatExports, GiveOneAnswerFromJustAboveTheNoiseTo1em3) {
+  const Tally tally = run_exports({MotionKind::translation}, {3, 4}, {2e-5, 5e-5, 1e-4, 2e-4, 5e-4, 1e-3});
+  EXPECT_EQ(tally.refused, 0u);
 }
 
 }  // namespace

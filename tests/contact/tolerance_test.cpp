@@ -154,6 +154,50 @@ TEST(TolerancePlanes, TiltedContactPlaneSnaps) {
   EXPECT_LT(report.largest_overlap, 1e-12);
 }
 
+TEST(TolerancePlanes, RotatedDesignKeepsOneExactlyOrthogonalFrame) {
+  const double a = 0.3, b = 0.5;
+  const std::vector<PartMesh> parts = {rotated_box("top", {0.25, 0.25, 1.000000001}, {0.75, 0.75, 1.5}, a, b),
+                                       rotated_box("bottom", {0, 0, 0}, {1, 1, 1}, a, b)};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  EXPECT_TRUE(report.rotated_frame);
+  ASSERT_EQ(report.normal_clusters.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j)
+      EXPECT_EQ(dot(report.normal_clusters[i].normal, report.normal_clusters[j].normal), Rational(0));
+  // Every face of both boxes lies on a plane with one of the three normals.
+  for (const PartMesh& part : snapped)
+    for (const std::vector<std::size_t>& face : part.faces) {
+      bool on_one = false;
+      for (const NormalCluster& cluster : report.normal_clusters) {
+        const Rational offset = dot(cluster.normal, part.vertices[face[0]]);
+        bool all = true;
+        for (const std::size_t v : face) all = all && dot(cluster.normal, part.vertices[v]) == offset;
+        on_one = on_one || all;
+      }
+      EXPECT_TRUE(on_one);
+    }
+  EXPECT_LT(report.largest_move, 1e-6);
+}
+
+TEST(TolerancePlanes, OppositeWallsNotQuiteParallelBecomeParallel) {
+  std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
+  corners[1][0] = corners[5][0] = 1 + 2e-7;  // the edge y = 0 of the face x = 1 moves out: the face tilts
+  const std::vector<PartMesh> parts = {float_mesh("a", corners, kBoxFaces), float_box("b", {1, 0, 0}, {2, 1, 1})};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  for (const Vector& p : snapped[0].vertices) EXPECT_TRUE(p[0] == Rational(0) || p[0] == Rational(1));
+  bool parallel = false;  // face 5 (x = 0) and face 6 (x = 1) of "a"
+  for (const ToleranceRelation& r : report.changes)
+    if (r.change == ToleranceChange::made_parallel) {
+      parallel = true;
+      EXPECT_NEAR(r.before, 2e-7, 1e-8);
+    }
+  EXPECT_TRUE(parallel);
+  EXPECT_NEAR(report.largest_angle_change, 2e-7, 1e-8);
+  expect_four_contacts_along(analyse(snapped), Vector{Rational(-1), Rational(0), Rational(0)});
+}
+
 TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   // The front of "a" is two quads, y = 0 for x in [0, 1] and then turning
   // by 2e-6 rad (2 eps over its length, too much to join them as one
@@ -192,6 +236,41 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   const ContactAnalysis c = analyse(snapped);
   ASSERT_EQ(c.assembly.contacts.size(), 8u);
   for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, c.assembly.contacts[0].normal);
+}
+
+// A triangular prism along y balanced on its lower edge on a unit box, the
+// edge `depth` below the box's top (negative: above). Its sloped faces have
+// no small integer normals, so only snapping the edge onto the top makes
+// the contact exact.
+PartMesh prism_on_edge(double depth) {
+  const std::vector<Point> points = {{0.5, 0, 1 - depth}, {0.13, 0, 1.41}, {0.79, 0, 1.43},
+                                     {0.5, 1, 1 - depth}, {0.13, 1, 1.41}, {0.79, 1, 1.43}};
+  return float_mesh("prism", points, {{0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}});
+}
+
+TEST(ToleranceLines, EdgeWithinTheToleranceOfAFaceTouchesIt) {
+  const PartMesh box = float_box("box", {0, 0, 0}, {1, 1, 1});
+  for (const double depth : {3e-8, -3e-8}) {
+    const std::vector<PartMesh> parts = {prism_on_edge(depth), box};
+    if (depth > 0) {
+      EXPECT_THROW(analyse(parts), ContactError);  // exactly, the edge cuts into the box
+    }
+    ToleranceReport report;
+    const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+    EXPECT_EQ(snapped[0].vertices[0][2], Rational(1)) << depth;
+    EXPECT_EQ(snapped[0].vertices[3][2], Rational(1)) << depth;
+    std::size_t onto = 0;
+    for (const ToleranceRelation& r : report.changes)
+      if (r.change == ToleranceChange::moved_onto_face) {
+        ++onto;
+        EXPECT_EQ(std::make_pair(r.part_a, r.part_b), std::make_pair(std::size_t{1}, std::size_t{0}));
+        EXPECT_NEAR(r.before, 3e-8, 1e-9);
+      }
+    EXPECT_EQ(onto, 2u) << depth;
+    const ContactAnalysis c = analyse(snapped);
+    ASSERT_FALSE(c.assembly.contacts.empty()) << depth;
+    for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, kUp);
+  }
 }
 
 TEST(ToleranceFaces, NonPlanarQuadIsSnappedFlat) {

@@ -37,20 +37,22 @@
 //     rounded to an exact rational rotation (from an integer quaternion,
 //     so it is exactly orthogonal) when more clusters are small integer
 //     vectors in it. All snapping below happens in that frame, with the
-//     origin at the first vertex of the first part, and the result is
-//     mapped back exactly: a rotated design keeps one rotated frame, shared
+//     origin at the simplest point within EPS / 16 of the first vertex of
+//     the first part, and the result is mapped back exactly: a rotated design keeps one rotated frame, shared
 //     by all its parts, and its right angles and incidences exactly.
 //     Each cluster's exact normal is the integer vector with the smallest
-//     largest entry whose direction is within min(max_angle, EPS / (2 r))
+//     largest entry whose direction is within min(max_angle, EPS / (8 r))
 //     of the cluster's area-weighted mean (r: the largest distance of a
 //     vertex from its facet's centroid), so a tilt moves no vertex by more
-//     than EPS / 2; a cluster that is exactly one direction keeps it.
+//     than EPS / 8; a cluster that is exactly one direction keeps it.
 //  4. Offsets, per cluster: facets whose offsets along the cluster's normal
 //     differ by at most EPS (sorted, in chains), facets that touch, and
 //     facets of one part that share a vertex (one surface bent by rounded
 //     vertices) form one plane; its offset is the simplest rational (the
-//     smallest denominator) within EPS / 2 of the area-weighted mean, or the
-//     exact offset if all its vertices lay on one such plane already.
+//     smallest denominator) within EPS / 8 of the area-weighted mean, or the
+//     exact offset if all its vertices lay on one such plane already. (The
+//     shifts are kept small because where planes meet at small angles their
+//     common point moves many times as far.)
 //     Coplanar faces of different parts thus become one exact plane.
 //  5. Vertices: each moves to the nearest point of the intersection of the
 //     planes of its facets (exact orthogonal projection). Where those have
