@@ -651,13 +651,13 @@ double facet_offset(const Facet& facet, const Vec3& normal) {
   return dot((1 / norm(n)) * n, facet.centroid);
 }
 
-std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const std::vector<DirectionCluster>& clusters,
-                                      const std::vector<std::size_t>& cluster_of,
-                                      const std::vector<std::pair<std::size_t, std::size_t>>& touching_facets,
-                                      const std::vector<PreparedPart>& parts, const Frame& frame, double eps,
-                                      double max_move) {
-  std::vector<double> offset(facets.size());
-  for (std::size_t f = 0; f < facets.size(); ++f) offset[f] = facet_offset(facets[f], clusters[cluster_of[f]].normal);
+// Facets that share a plane: offsets in chains within eps, touching
+// facets, and one part's surface bent by rounded vertices (facets sharing a
+// vertex whose offsets differ by at most max_move).
+UnionFind join_offsets(const std::vector<Facet>& facets, const std::vector<DirectionCluster>& clusters,
+                       const std::vector<std::size_t>& cluster_of, const std::vector<double>& offset,
+                       const std::vector<std::pair<std::size_t, std::size_t>>& touching_facets, double eps,
+                       double max_move) {
   UnionFind joined(facets.size());
   for (const DirectionCluster& cluster : clusters) {
     std::vector<std::size_t> sorted = cluster.facets;
@@ -667,7 +667,6 @@ std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const st
   }
   for (const auto& [a, b] : touching_facets)
     if (cluster_of[a] == cluster_of[b]) joined.join(a, b);
-  // One surface of a part bent by rounded vertices: facets sharing a vertex.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> facets_at;
   for (std::size_t f = 0; f < facets.size(); ++f)
     for (const std::size_t v : facets[f].points) facets_at[{facets[f].part, v}].push_back(f);
@@ -676,7 +675,42 @@ std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const st
       for (std::size_t j = i + 1; j < at.size(); ++j)
         if (cluster_of[at[i]] == cluster_of[at[j]] && std::abs(offset[at[i]] - offset[at[j]]) <= max_move)
           joined.join(at[i], at[j]);
+  return joined;
+}
 
+// A group's offset: the exact one if all its vertices lie on one plane with
+// its normal already (the model's frame only), else the simplest rational
+// near the area-weighted mean.
+void snap_offset(PlaneGroup& group, const std::vector<Facet>& facets, const std::vector<PreparedPart>& parts,
+                 const Frame& frame, double eps) {
+  double weighted = 0, area = 0;
+  for (std::size_t i = 0; i < group.facets.size(); ++i) {
+    weighted += facets[group.facets[i]].area * group.facet_offsets[i];
+    area += facets[group.facets[i]].area;
+  }
+  const double length = norm(approx(group.normal));
+  group.offset = simplest_between(length * (weighted / area - kOffsetWindow * eps),
+                                  length * (weighted / area + kOffsetWindow * eps));
+  if (frame.rotated) return;
+  std::optional<Rational> exact;
+  for (const std::size_t f : group.facets)
+    for (const std::size_t v : facets[f].points) {
+      const Rational value = dot(group.normal, parts[facets[f].part].points[v] - frame.origin);
+      if (!exact) exact = value;
+      if (value != *exact) return;
+    }
+  group.offset = *exact;
+  group.given = true;
+}
+
+std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const std::vector<DirectionCluster>& clusters,
+                                      const std::vector<std::size_t>& cluster_of,
+                                      const std::vector<std::pair<std::size_t, std::size_t>>& touching_facets,
+                                      const std::vector<PreparedPart>& parts, const Frame& frame, double eps,
+                                      double max_move) {
+  std::vector<double> offset(facets.size());
+  for (std::size_t f = 0; f < facets.size(); ++f) offset[f] = facet_offset(facets[f], clusters[cluster_of[f]].normal);
+  UnionFind joined = join_offsets(facets, clusters, cluster_of, offset, touching_facets, eps, max_move);
   std::vector<PlaneGroup> groups;
   std::map<std::size_t, std::size_t> group_of_root;
   for (std::size_t f = 0; f < facets.size(); ++f) {
@@ -691,30 +725,7 @@ std::vector<PlaneGroup> group_offsets(const std::vector<Facet>& facets, const st
   }
   for (const auto& [a, b] : touching_facets)
     if (joined.find(a) == joined.find(b)) groups[group_of_root[joined.find(a)]].touching = true;
-  for (PlaneGroup& group : groups) {
-    double weighted = 0, area = 0;
-    for (std::size_t i = 0; i < group.facets.size(); ++i) {
-      weighted += facets[group.facets[i]].area * group.facet_offsets[i];
-      area += facets[group.facets[i]].area;
-    }
-    const double length = norm(approx(group.normal));
-    group.offset = simplest_between(length * (weighted / area - kOffsetWindow * eps),
-                                    length * (weighted / area + kOffsetWindow * eps));
-    if (frame.rotated) continue;
-    // All vertices exactly on one plane with this normal already: that plane.
-    std::optional<Rational> exact;
-    bool on_one = true;
-    for (const std::size_t f : group.facets)
-      for (const std::size_t v : facets[f].points) {
-        const Rational value = dot(group.normal, parts[facets[f].part].points[v] - frame.origin);
-        if (!exact) exact = value;
-        on_one = on_one && value == *exact;
-      }
-    if (on_one) {
-      group.offset = *exact;
-      group.given = true;
-    }
-  }
+  for (PlaneGroup& group : groups) snap_offset(group, facets, parts, frame, eps);
   return groups;
 }
 
@@ -748,9 +759,14 @@ std::optional<Vec3> project_onto(const Vec3& x, const std::vector<const PlaneGro
 
 // Step 5's input for one vertex: the planes of its facets, of its contact
 // facets, and of other parts' facets it lies near (line and point contacts).
+struct NearPlane {
+  std::size_t part = 0, face = 0;  // an input face of another part on the plane
+  double distance = 0;
+};
 struct VertexPlanes {
-  std::set<std::size_t> all, contact;
-  std::map<std::size_t, std::pair<std::size_t, double>> near;  // group -> (facet, distance)
+  std::set<std::size_t> all, contact;  // plane groups
+  std::map<std::size_t, NearPlane> near;
+  std::size_t own_face = 0;  // an input face of its own, for the report
 };
 
 // Is p within eps of the facet, seen along its normal?
@@ -798,7 +814,8 @@ void add_near_planes(std::vector<std::vector<VertexPlanes>>& planes_at, const st
     const double distance = (dot(n, x) - groups[g].offset.to_double()) / length;
     if (std::abs(distance) > eps || !over_facet(facets[f], x - (distance / length) * n, triangles, parts, eps))
       continue;
-    planes_at[p][v].near.emplace(g, std::make_pair(f, distance));
+    const std::size_t face = parts[facets[f].part].faces[triangles[facets[f].triangles.front()].face].input_index;
+    planes_at[p][v].near.emplace(g, NearPlane{facets[f].part, face, distance});
   }
 }
 
@@ -809,10 +826,50 @@ struct VertexMoves {
   std::vector<ToleranceRelation> onto_faces;  // moved_onto_face entries
 };
 
-VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vector<Facet>& facets,
+// Where one vertex goes: the planes used, or why none fit.
+struct VertexPlacement {
+  std::optional<Vec3> world;
+  std::set<std::size_t> used;
+  std::string why;
+};
+
+// Touching another part's face matters more than keeping a face of its own
+// planar (that face is then triangulated), and its contact planes more than
+// its other planes.
+VertexPlacement place_vertex(const Vec3& start, const Vec3& original, const VertexPlanes& at,
+                             const std::vector<PlaneGroup>& groups, const Frame& frame, double max_move) {
+  VertexPlacement out;
+  std::set<std::size_t> near;
+  for (const auto& [g, where] : at.near) near.insert(g);
+  for (const bool with_near : {true, false})
+    for (const std::set<std::size_t>* base : {&at.all, &at.contact}) {
+      if (out.world || (with_near && near.empty())) continue;
+      std::set<std::size_t> ids = *base;
+      if (with_near) ids.insert(near.begin(), near.end());
+      if (ids.empty()) continue;
+      std::vector<const PlaneGroup*> on;
+      for (const std::size_t id : ids) on.push_back(&groups[id]);
+      const std::optional<Vec3> moved = project_onto(start, on);
+      if (!moved) {
+        out.why = "lies on " + std::to_string(on.size()) + " contact planes without a common point";
+        continue;
+      }
+      const Vec3 world = frame.to_world(*moved);
+      const double distance = norm(approx(world - original));
+      if (distance > max_move) {
+        out.why = "would move by " + number(distance) + " onto the common point of its " +
+                  std::to_string(on.size()) + " contact planes";
+        continue;
+      }
+      out.world = world;
+      out.used = ids;
+    }
+  return out;
+}
+
+VertexMoves move_vertices(const std::vector<PreparedPart>& parts,
                           const std::vector<std::vector<VertexPlanes>>& planes_at, std::vector<PlaneGroup>& groups,
-                          const Frame& frame, const std::vector<PartMesh>& input, const std::vector<Triangle>& triangles,
-                          double eps, double max_move) {
+                          const Frame& frame, const std::vector<PartMesh>& input, double eps, double max_move) {
   VertexMoves moves;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     std::vector<Vec3> points = parts[p].points;
@@ -820,63 +877,25 @@ VertexMoves move_vertices(const std::vector<PreparedPart>& parts, const std::vec
       const VertexPlanes& at = planes_at[p][v];
       if (at.all.empty()) continue;
       // In the model's frame the exact vertex, otherwise its rounded image.
-      const Vec3 start = frame.rotated ? Vec3{Rational::from_double(parts[p].approx_points[v][0]),
-                                              Rational::from_double(parts[p].approx_points[v][1]),
-                                              Rational::from_double(parts[p].approx_points[v][2])}
+      const Double3& x = parts[p].approx_points[v];
+      const Vec3 start = frame.rotated ? Vec3{Rational::from_double(x[0]), Rational::from_double(x[1]),
+                                              Rational::from_double(x[2])}
                                        : points[v] - frame.origin;
-      std::set<std::size_t> near;
-      for (const auto& [g, where] : at.near) near.insert(g);
-      std::optional<Vec3> placed;
-      std::set<std::size_t> used;
-      std::string why;
-      // Touching another part's face matters more than keeping a face of
-      // its own planar (that face is then triangulated).
-      for (const bool with_near : {true, false})
-        for (const std::set<std::size_t>* base : {&at.all, &at.contact}) {
-          if (placed || (with_near && near.empty())) continue;
-          std::set<std::size_t> ids = *base;
-          if (with_near) ids.insert(near.begin(), near.end());
-          if (ids.empty()) continue;
-          std::vector<const PlaneGroup*> on;
-          for (const std::size_t id : ids) on.push_back(&groups[id]);
-          const std::optional<Vec3> moved = project_onto(start, on);
-          if (!moved) {
-            why = "lies on " + std::to_string(on.size()) + " contact planes without a common point";
-            continue;
-          }
-          const Vec3 world = frame.to_world(*moved);
-          const double distance = norm(approx(world - points[v]));
-          if (distance > max_move) {
-            why = "would move by " + number(distance) + " onto the common point of its " + std::to_string(on.size()) +
-                  " contact planes";
-            continue;
-          }
-          placed = world;
-          used = ids;
-        }
-      if (!placed && !at.contact.empty())
+      const VertexPlacement placed = place_vertex(start, points[v], at, groups, frame, max_move);
+      if (!placed.world && !at.contact.empty())
         throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) +
-                                    " " + point_text(approx(points[v])) + " " + why + " (tolerance " + number(eps) +
-                                    ", at most " + number(max_move) + " allowed)");
-      if (!placed || *placed == points[v]) continue;
-      const double distance = norm(approx(*placed - points[v]));
-      points[v] = *placed;
+                                    " " + point_text(approx(points[v])) + " " + placed.why + " (tolerance " +
+                                    number(eps) + ", at most " + number(max_move) + " allowed)");
+      if (!placed.world || *placed.world == points[v]) continue;
+      const double distance = norm(approx(*placed.world - points[v]));
+      points[v] = *placed.world;
       ++moves.moved;
       moves.largest = std::max(moves.largest, distance);
-      for (const std::size_t id : used) ++groups[id].moved;
-      for (const auto& [g, where] : at.near)
-        if (used.count(g)) {
-          const Facet& facet = facets[where.first];
-          std::size_t own_face = 0;
-          for (const Triangle& t : triangles)
-            if (t.part == p && std::find(t.vertices.begin(), t.vertices.end(), v) != t.vertices.end()) {
-              own_face = parts[p].faces[t.face].input_index;
-              break;
-            }
-          moves.onto_faces.push_back({ToleranceChange::moved_onto_face, facet.part,
-                                      parts[facet.part].faces[triangles[facet.triangles.front()].face].input_index, p,
-                                      own_face, std::abs(where.second)});
-        }
+      for (const std::size_t id : placed.used) ++groups[id].moved;
+      for (const auto& [g, near] : at.near)
+        if (placed.used.count(g))
+          moves.onto_faces.push_back(
+              {ToleranceChange::moved_onto_face, near.part, near.face, p, at.own_face, std::abs(near.distance)});
     }
     moves.points.push_back(std::move(points));
   }
@@ -912,7 +931,9 @@ void check_options(const ToleranceOptions& options) {
 // The origin of the snapping frame: the simplest point within eps / 4 of
 // the first vertex, so that offsets measured from it are the design's own
 // (whatever the export's translation) and a simple origin stays simple.
-Vec3 frame_origin(const PreparedPart& first, double eps) {
+Vec3 frame_origin(const std::vector<PreparedPart>& parts, double eps) {
+  const PreparedPart& first =
+      *std::find_if(parts.begin(), parts.end(), [](const PreparedPart& part) { return !part.points.empty(); });
   Vec3 origin;
   for (int k = 0; k < 3; ++k)
     origin[k] = first.points.front()[k].is_integer()
@@ -925,7 +946,7 @@ Vec3 frame_origin(const PreparedPart& first, double eps) {
 // Step 3: the frame.
 Frame choose_frame(const std::vector<PreparedPart>& parts, const std::vector<DirectionCluster>& clusters, double eps,
                    double max_angle) {
-  Frame frame = identity_frame(frame_origin(parts.front(), eps));
+  Frame frame = identity_frame(frame_origin(parts, eps));
   const std::size_t small_here = small_directions(clusters, eps, max_angle);
   const std::optional<std::array<Double3, 3>> axes = perpendicular_frame(clusters, max_angle);
   if (small_here == clusters.size() || !axes) return frame;
@@ -967,6 +988,189 @@ void snap_directions(std::vector<DirectionCluster>& clusters, double eps, double
   }
 }
 
+// Steps 2 to 5 as they went, for the output and the report.
+struct Snapping {
+  std::vector<PreparedPart> parts;
+  std::vector<Triangle> triangles;
+  Touching touching;
+  std::vector<std::size_t> facet_of;  // per triangle
+  std::vector<Facet> facets;
+  std::vector<std::size_t> cluster_of;  // per facet
+  std::vector<DirectionCluster> clusters;
+  Frame frame;
+  std::vector<PlaneGroup> groups;
+  std::vector<std::size_t> group_of_facet;
+
+  std::size_t input_face(std::size_t facet) const {
+    return parts[facets[facet].part].faces[triangles[facets[facet].triangles.front()].face].input_index;
+  }
+  std::size_t faces_in(std::size_t facet) const {
+    std::set<std::size_t> faces;
+    for (const std::size_t t : facets[facet].triangles) faces.insert(triangles[t].face);
+    return faces.size();
+  }
+};
+
+// Step 1 for every part, with what it repaired.
+std::vector<PreparedPart> prepare_parts(const std::vector<PartMesh>& input, double eps, ToleranceReport& report) {
+  std::vector<PreparedPart> parts;
+  for (std::size_t p = 0; p < input.size(); ++p) {
+    parts.push_back(prepare(input[p], eps));
+    const PartRepairs repairs{p, input[p].vertices.size() - parts.back().points.size(),
+                              parts.back().inserted_vertices, parts.back().dropped_faces};
+    report.t_junction_vertices += repairs.inserted_vertices;
+    if (repairs.merged_vertices + repairs.inserted_vertices + repairs.dropped_faces > 0)
+      report.repairs.push_back(repairs);
+  }
+  return parts;
+}
+
+// Steps 2 to 4: facets, directions, the frame and the planes.
+void find_planes(Snapping& s, double eps, double max_angle, double max_move) {
+  s.triangles = collect_triangles(s.parts);
+  const ToleranceTests tests(s.parts, eps, max_angle);
+  s.touching = find_touching(s.parts, s.triangles, tests, eps);
+  s.facets = make_facets(s.parts, s.triangles, s.touching.touches, tests, s.facet_of);
+  for (Facet& facet : s.facets) measure(facet, s.triangles, s.parts);
+  s.clusters = cluster_directions(s.facets, std::cos(max_angle), s.cluster_of);
+  for (DirectionCluster& cluster : s.clusters) {
+    measure(cluster, s.facets);
+    cluster.given = given_direction(cluster, s.facets, s.triangles, s.parts);
+  }
+  s.frame = choose_frame(s.parts, s.clusters, eps, max_angle);
+  move_to_frame(s.frame, s.parts, s.triangles, s.facets, s.clusters);
+  snap_directions(s.clusters, eps, max_angle);
+  std::vector<std::pair<std::size_t, std::size_t>> touching_facets;
+  for (const auto& [a, b] : s.touching.pairs) touching_facets.emplace_back(s.facet_of[a], s.facet_of[b]);
+  s.groups = group_offsets(s.facets, s.clusters, s.cluster_of, touching_facets, s.parts, s.frame, eps, max_move);
+  s.group_of_facet.assign(s.facets.size(), 0);
+  for (std::size_t g = 0; g < s.groups.size(); ++g)
+    for (const std::size_t f : s.groups[g].facets) s.group_of_facet[f] = g;
+}
+
+// Step 5's planes at every vertex.
+std::vector<std::vector<VertexPlanes>> vertex_planes(const Snapping& s, double eps) {
+  std::vector<std::vector<VertexPlanes>> planes_at(s.parts.size());
+  for (std::size_t p = 0; p < s.parts.size(); ++p) planes_at[p].resize(s.parts[p].points.size());
+  for (std::size_t f = 0; f < s.facets.size(); ++f)
+    for (const std::size_t v : s.facets[f].points) {
+      planes_at[s.facets[f].part][v].all.insert(s.group_of_facet[f]);
+      planes_at[s.facets[f].part][v].own_face = s.input_face(f);
+      if (s.facets[f].contact) planes_at[s.facets[f].part][v].contact.insert(s.group_of_facet[f]);
+    }
+  add_near_planes(planes_at, s.parts, s.facets, s.triangles, s.groups, s.group_of_facet, eps);
+  return planes_at;
+}
+
+// Step 6 for one part: faces that stayed planar as they were, the others as triangles.
+PartMesh output_mesh(const PartMesh& input, const PreparedPart& part, const std::vector<Vec3>& points,
+                     ToleranceReport& report) {
+  PartMesh mesh;
+  mesh.name = input.name;
+  mesh.source = input.source;
+  for (const Vec3& point : points) mesh.vertices.push_back(to_vector(point));
+  for (const PreparedFace& face : part.faces) {
+    if (exactly_planar(points, face.loop)) {
+      mesh.faces.push_back(face.loop);
+      continue;
+    }
+    if (face.loop.size() > 3) ++report.triangulated_faces;
+    for (const std::array<std::size_t, 3>& corners : face.triangles) {
+      // A triangle collinear after the moves adds nothing: its edges cancel.
+      if (is_zero(cross(points[corners[1]] - points[corners[0]], points[corners[2]] - points[corners[0]]))) continue;
+      mesh.faces.push_back({corners[0], corners[1], corners[2]});
+    }
+  }
+  return mesh;
+}
+
+void report_clusters(const Snapping& s, ToleranceReport& report) {
+  report.rotated_frame = s.frame.rotated;
+  for (const DirectionCluster& cluster : s.clusters) {
+    NormalCluster out;
+    out.normal = to_vector(primitive(s.frame.rotate(cluster.normal)));
+    out.given = cluster.given.has_value() && !s.frame.rotated;
+    const Double3 n = approx(cluster.normal);
+    for (const std::size_t f : cluster.facets) {
+      out.faces += s.faces_in(f);
+      out.largest_angle_change = std::max(out.largest_angle_change, line_angle(s.facets[f].normal, n));
+    }
+    report.largest_angle_change = std::max(report.largest_angle_change, out.largest_angle_change);
+    report.normal_clusters.push_back(out);
+  }
+}
+
+TolerancePlane plane_entry(const Snapping& s, const PlaneGroup& group) {
+  TolerancePlane out;
+  out.cluster = group.cluster;
+  Vector normal = to_vector(s.frame.rotate(group.normal));
+  Rational offset = group.offset + dot(s.frame.rotate(group.normal), s.frame.origin);
+  make_primitive(normal, offset);
+  out.normal = normal;
+  out.offset = offset;
+  std::set<std::size_t> parts_on;
+  for (const std::size_t f : group.facets) parts_on.insert(s.facets[f].part);
+  out.parts.assign(parts_on.begin(), parts_on.end());
+  out.touching = group.touching;
+  out.given = group.given;
+  out.moved_vertices = group.moved;
+  const double length = norm(approx(group.normal));
+  for (std::size_t i = 0; i < group.facets.size(); ++i) {
+    out.faces += s.faces_in(group.facets[i]);
+    if (!group.given)
+      out.largest_offset_change = std::max(out.largest_offset_change,
+                                           std::abs(group.facet_offsets[i] - group.offset.to_double() / length));
+  }
+  return out;
+}
+
+// The planes, and the faces each made coplanar with its plane's first and
+// parallel with its cluster's first plane.
+void report_planes(const Snapping& s, ToleranceReport& report) {
+  std::vector<std::size_t> first_group_of_cluster(s.clusters.size(), s.groups.size());
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    const PlaneGroup& group = s.groups[g];
+    report.planes.push_back(plane_entry(s, group));
+    report.largest_offset_change = std::max(report.largest_offset_change, report.planes.back().largest_offset_change);
+    if (group.touching) ++report.contact_planes;
+    ++report.normal_clusters[group.cluster].planes;
+    const std::size_t first = group.facets.front();
+    for (std::size_t i = 1; i < group.facets.size() && !group.given; ++i)
+      report.changes.push_back({ToleranceChange::made_coplanar, s.facets[first].part, s.input_face(first),
+                                s.facets[group.facets[i]].part, s.input_face(group.facets[i]),
+                                std::abs(group.facet_offsets[i] - group.facet_offsets[0])});
+    if (first_group_of_cluster[group.cluster] == s.groups.size()) {
+      first_group_of_cluster[group.cluster] = g;
+      continue;
+    }
+    DirectionCluster pair;
+    pair.facets = {s.groups[first_group_of_cluster[group.cluster]].facets.front(), first};
+    const std::size_t a = pair.facets[0];
+    if (!given_direction(pair, s.facets, s.triangles, s.parts))  // not exactly parallel before
+      report.changes.push_back({ToleranceChange::made_parallel, s.facets[a].part, s.input_face(a),
+                                s.facets[first].part, s.input_face(first),
+                                line_angle(s.facets[a].normal, s.facets[first].normal)});
+  }
+}
+
+void report_touching(const Snapping& s, ToleranceReport& report) {
+  for (const auto& [key, gap] : s.touching.face_pairs) {
+    // On a plane given exactly, the floating-point heights are rounding noise.
+    if (s.groups[s.group_of_facet[s.facet_of[gap.triangle]]].given) continue;
+    if (gap.highest > 0) {
+      report.changes.push_back(
+          {ToleranceChange::gap_closed, key.part_a, key.face_a, key.part_b, key.face_b, gap.highest});
+      report.largest_gap = std::max(report.largest_gap, gap.highest);
+    }
+    if (gap.lowest < 0) {
+      report.changes.push_back(
+          {ToleranceChange::overlap_removed, key.part_a, key.face_a, key.part_b, key.face_b, -gap.lowest});
+      report.largest_overlap = std::max(report.largest_overlap, -gap.lowest);
+    }
+  }
+  report.snapped_face_pairs = s.touching.face_pairs.size();
+}
+
 }  // namespace
 
 std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, const ToleranceOptions& options,
@@ -977,158 +1181,20 @@ std::vector<PartMesh> snap_to_tolerance(const std::vector<PartMesh>& input, cons
   report = ToleranceReport{};
   report.distance = options.distance;
   report.max_angle = options.max_angle;
-
-  std::vector<PreparedPart> parts;
-  for (std::size_t p = 0; p < input.size(); ++p) {
-    parts.push_back(prepare(input[p], eps));
-    const PartRepairs repairs{p, input[p].vertices.size() - parts.back().points.size(),
-                              parts.back().inserted_vertices, parts.back().dropped_faces};
-    report.t_junction_vertices += repairs.inserted_vertices;
-    if (repairs.merged_vertices + repairs.inserted_vertices + repairs.dropped_faces > 0)
-      report.repairs.push_back(repairs);
-  }
-  std::vector<PartMesh> output;
-  if (parts.empty() || parts.front().points.empty()) return input;
-
-  // Step 2: touching triangles and facets.
-  std::vector<Triangle> triangles = collect_triangles(parts);
-  const ToleranceTests tests(parts, eps, options.max_angle);
-  const Touching touching = find_touching(parts, triangles, tests, eps);
-  std::vector<std::size_t> facet_of;
-  std::vector<Facet> facets = make_facets(parts, triangles, touching.touches, tests, facet_of);
-  for (Facet& facet : facets) measure(facet, triangles, parts);
-
-  // Step 3: directions.
-  std::vector<std::size_t> cluster_of;
-  std::vector<DirectionCluster> clusters = cluster_directions(facets, std::cos(options.max_angle), cluster_of);
-  for (DirectionCluster& cluster : clusters) {
-    measure(cluster, facets);
-    cluster.given = given_direction(cluster, facets, triangles, parts);
-  }
-  const Frame frame = choose_frame(parts, clusters, eps, options.max_angle);
-  move_to_frame(frame, parts, triangles, facets, clusters);
-  snap_directions(clusters, eps, options.max_angle);
-
-  // Step 4: offsets.
-  std::vector<std::pair<std::size_t, std::size_t>> touching_facets;
-  for (const auto& [a, b] : touching.pairs) touching_facets.emplace_back(facet_of[a], facet_of[b]);
-  std::vector<PlaneGroup> groups =
-      group_offsets(facets, clusters, cluster_of, touching_facets, parts, frame, eps, max_move);
-  std::vector<std::size_t> group_of_facet(facets.size());
-  for (std::size_t g = 0; g < groups.size(); ++g)
-    for (const std::size_t f : groups[g].facets) group_of_facet[f] = g;
-
-  // Step 5: vertices.
-  std::vector<std::vector<VertexPlanes>> planes_at(parts.size());
-  for (std::size_t p = 0; p < parts.size(); ++p) planes_at[p].resize(parts[p].points.size());
-  for (std::size_t f = 0; f < facets.size(); ++f)
-    for (const std::size_t v : facets[f].points) {
-      planes_at[facets[f].part][v].all.insert(group_of_facet[f]);
-      if (facets[f].contact) planes_at[facets[f].part][v].contact.insert(group_of_facet[f]);
-    }
-  add_near_planes(planes_at, parts, facets, triangles, groups, group_of_facet, eps);
-  VertexMoves moves = move_vertices(parts, facets, planes_at, groups, frame, input, triangles, eps, max_move);
+  Snapping s;
+  s.parts = prepare_parts(input, eps, report);
+  if (std::all_of(s.parts.begin(), s.parts.end(), [](const PreparedPart& part) { return part.points.empty(); }))
+    return input;  // nothing to snap
+  find_planes(s, eps, options.max_angle, max_move);
+  VertexMoves moves = move_vertices(s.parts, vertex_planes(s, eps), s.groups, s.frame, input, eps, max_move);
   report.moved_vertices = moves.moved;
   report.largest_move = moves.largest;
-
-  // Step 6: faces that stayed planar as they were, the others as triangles.
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    const std::vector<Vec3>& points = moves.points[p];
-    PartMesh mesh;
-    mesh.name = input[p].name;
-    mesh.source = input[p].source;
-    for (const Vec3& point : points) mesh.vertices.push_back(to_vector(point));
-    for (const PreparedFace& face : parts[p].faces) {
-      if (exactly_planar(points, face.loop)) {
-        mesh.faces.push_back(face.loop);
-        continue;
-      }
-      if (face.loop.size() > 3) ++report.triangulated_faces;
-      for (const std::array<std::size_t, 3>& corners : face.triangles) {
-        // A triangle collinear after the moves adds nothing: its edges cancel.
-        if (is_zero(cross(points[corners[1]] - points[corners[0]], points[corners[2]] - points[corners[0]]))) continue;
-        mesh.faces.push_back({corners[0], corners[1], corners[2]});
-      }
-    }
-    output.push_back(std::move(mesh));
-  }
-
-  // The report.
-  const auto face_of = [&](std::size_t f) {
-    return parts[facets[f].part].faces[triangles[facets[f].triangles.front()].face].input_index;
-  };
-  report.rotated_frame = frame.rotated;
-  for (const DirectionCluster& cluster : clusters) {
-    NormalCluster out;
-    out.normal = to_vector(primitive(frame.rotate(cluster.normal)));
-    out.given = cluster.given.has_value() && !frame.rotated;
-    const Double3 n = approx(cluster.normal);
-    for (const std::size_t f : cluster.facets)
-      out.largest_angle_change = std::max(out.largest_angle_change, line_angle(facets[f].normal, n));
-    report.largest_angle_change = std::max(report.largest_angle_change, out.largest_angle_change);
-    report.normal_clusters.push_back(out);
-  }
-  const auto faces_in = [&](std::size_t f) {
-    std::set<std::size_t> faces;
-    for (const std::size_t t : facets[f].triangles) faces.insert(triangles[t].face);
-    return faces.size();
-  };
-  for (std::size_t f = 0; f < facets.size(); ++f) report.normal_clusters[cluster_of[f]].faces += faces_in(f);
-  std::vector<std::size_t> first_group_of_cluster(clusters.size(), groups.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    const PlaneGroup& group = groups[g];
-    TolerancePlane out;
-    out.cluster = group.cluster;
-    Vector normal = to_vector(frame.rotate(group.normal));
-    Rational offset = group.offset + dot(frame.rotate(group.normal), frame.origin);
-    make_primitive(normal, offset);
-    out.normal = normal;
-    out.offset = offset;
-    std::set<std::size_t> parts_on;
-    for (const std::size_t f : group.facets) parts_on.insert(facets[f].part);
-    out.parts.assign(parts_on.begin(), parts_on.end());
-    out.touching = group.touching;
-    out.given = group.given;
-    out.moved_vertices = group.moved;
-    const double length = norm(approx(group.normal));
-    for (std::size_t i = 0; i < group.facets.size(); ++i) {
-      out.faces += faces_in(group.facets[i]);
-      const double change = std::abs(group.facet_offsets[i] - group.offset.to_double() / length);
-      if (!group.given) out.largest_offset_change = std::max(out.largest_offset_change, change);
-      if (i > 0 && !group.given)
-        report.changes.push_back({ToleranceChange::made_coplanar, facets[group.facets[0]].part, face_of(group.facets[0]),
-                                  facets[group.facets[i]].part, face_of(group.facets[i]),
-                                  std::abs(group.facet_offsets[i] - group.facet_offsets[0])});
-    }
-    report.largest_offset_change = std::max(report.largest_offset_change, out.largest_offset_change);
-    if (group.touching) ++report.contact_planes;
-    if (first_group_of_cluster[group.cluster] == groups.size()) {
-      first_group_of_cluster[group.cluster] = g;
-    } else {
-      DirectionCluster pair;
-      pair.facets = {groups[first_group_of_cluster[group.cluster]].facets.front(), group.facets.front()};
-      const std::size_t a = pair.facets[0], b = pair.facets[1];
-      if (!given_direction(pair, facets, triangles, parts))  // not exactly parallel before
-        report.changes.push_back({ToleranceChange::made_parallel, facets[a].part, face_of(a), facets[b].part,
-                                  face_of(b), line_angle(facets[a].normal, facets[b].normal)});
-    }
-    ++report.normal_clusters[group.cluster].planes;
-    report.planes.push_back(std::move(out));
-  }
-  for (const auto& [key, gap] : touching.face_pairs) {
-    // On a plane given exactly, the floating-point heights are rounding noise.
-    if (groups[group_of_facet[facet_of[gap.triangle]]].given) continue;
-    if (gap.highest > 0) {
-      report.changes.push_back({ToleranceChange::gap_closed, key.part_a, key.face_a, key.part_b, key.face_b, gap.highest});
-      report.largest_gap = std::max(report.largest_gap, gap.highest);
-    }
-    if (gap.lowest < 0) {
-      report.changes.push_back(
-          {ToleranceChange::overlap_removed, key.part_a, key.face_a, key.part_b, key.face_b, -gap.lowest});
-      report.largest_overlap = std::max(report.largest_overlap, -gap.lowest);
-    }
-  }
-  report.snapped_face_pairs = touching.face_pairs.size();
+  std::vector<PartMesh> output;
+  for (std::size_t p = 0; p < s.parts.size(); ++p)
+    output.push_back(output_mesh(input[p], s.parts[p], moves.points[p], report));
+  report_clusters(s, report);
+  report_planes(s, report);
+  report_touching(s, report);
   report.changes.insert(report.changes.end(), moves.onto_faces.begin(), moves.onto_faces.end());
   return output;
 }
