@@ -152,110 +152,144 @@ std::optional<int> error_free_plane_side(const SolidFace& f, const std::array<do
 
 }  // namespace
 
-Solid make_solid(const PartMesh& mesh) {
-  Solid solid;
-  solid.name = mesh.name;
-  solid.source = mesh.source;
+MergedMesh merge_equal_vertices(const PartMesh& mesh) {
+  const std::string part = "part \"" + mesh.name + "\" (" + mesh.source + ")";
+  MergedMesh out;
   std::map<Vec3, std::size_t, Vec3Less> index_of;
   std::vector<std::size_t> merged(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (mesh.vertices[i].size() != 3) throw MeshError("part \"" + mesh.name + "\": vertex without 3 coordinates");
+    if (mesh.vertices[i].size() != 3)
+      throw MeshError(part + ": vertex " + std::to_string(i + 1) + " has not 3 coordinates");
     const Vec3 p{mesh.vertices[i][0], mesh.vertices[i][1], mesh.vertices[i][2]};
-    const auto [it, added] = index_of.emplace(p, solid.vertices.size());
-    if (added) solid.vertices.push_back(p);
+    const auto [it, added] = index_of.emplace(p, out.points.size());
+    if (added) {
+      out.points.push_back(p);
+      out.input_vertex.push_back(i);
+    }
     merged[i] = it->second;
   }
-  // Exported polygon soups repeat vertices; merging them is what makes the
-  // faces share edges, but it changes the mesh, so say so.
-  const std::size_t duplicates = mesh.vertices.size() - solid.vertices.size();
-  if (duplicates > 0)
-    solid.notes.push_back("part \"" + mesh.name + "\": merged " + std::to_string(duplicates) +
-                          " duplicated vertex(es) (equal coordinates)");
-  std::size_t degenerate = 0;
+  out.merged_vertices = mesh.vertices.size() - out.points.size();
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     std::vector<std::size_t> loop;
     for (const std::size_t v : mesh.faces[f]) {
-      if (v >= merged.size()) throw MeshError(face_name(solid, f) + ": vertex index out of range");
+      if (v >= merged.size())
+        throw MeshError(part + ": face " + std::to_string(f + 1) + ": vertex index out of range");
       if (loop.empty() || loop.back() != merged[v]) loop.push_back(merged[v]);
     }
     while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
-    Vec3 normal{Rational(0), Rational(0), Rational(0)};
-    for (std::size_t i = 0; i < loop.size(); ++i)
-      normal = normal + cross(solid.vertices[loop[i]], solid.vertices[loop[(i + 1) % loop.size()]]);
-    if (loop.size() < 3 || is_zero(normal)) {
-      ++degenerate;
+    if (loop.size() < 3 || is_zero(newell_normal(out.points, loop))) {
+      ++out.dropped_faces;
       continue;
     }
+    out.loops.push_back(std::move(loop));
+    out.input_face.push_back(f);
+  }
+  return out;
+}
+
+Vec3 newell_normal(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop) {
+  Vec3 normal{Rational(0), Rational(0), Rational(0)};
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    normal = normal + cross(points[loop[i]], points[loop[(i + 1) % loop.size()]]);
+  return normal;
+}
+
+namespace {
+
+void grow(Vec3& lo, Vec3& hi, const Vec3& p) {
+  for (int k = 0; k < 3; ++k) {
+    if (p[k] < lo[k]) lo[k] = p[k];
+    if (p[k] > hi[k]) hi[k] = p[k];
+  }
+}
+
+// The merged mesh's faces, each checked planar, with its plane and view.
+void add_faces(Solid& solid, MergedMesh merged) {
+  for (std::size_t i = 0; i < merged.loops.size(); ++i) {
+    std::vector<std::size_t>& loop = merged.loops[i];
     SolidFace face;
-    face.normal = primitive(normal);
+    face.normal = primitive(newell_normal(solid.vertices, loop));
     face.offset = dot(face.normal, solid.vertices[loop[0]]);
     for (const std::size_t v : loop)
       if (dot(face.normal, solid.vertices[v]) != face.offset)
-        throw MeshError(face_name(solid, f) + ": not planar (vertex " + to_text(solid.vertices[v]) +
-                        " is off the plane of the others)");
+        throw MeshError(face_name(solid, merged.input_face[i]) + ": not planar (vertex " +
+                        to_text(solid.vertices[v]) + " is off the plane of the others)");
     face.drop_axis = 0;
     for (int k = 1; k < 3; ++k)
       if (face.normal[k].abs() > face.normal[face.drop_axis].abs()) face.drop_axis = k;
     face.loop = std::move(loop);
     solid.faces.push_back(std::move(face));
   }
-  if (solid.faces.empty()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
-  if (degenerate > 0)
-    solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(degenerate) + " face(s) of zero area");
-  solid.edges = check_closed(solid);
+}
 
+// Outward normals: a surface enclosing negative volume is flipped.
+void orient_outward(Solid& solid) {
   Rational volume6;
   for (const SolidFace& face : solid.faces)
     for (std::size_t i = 1; i + 1 < face.loop.size(); ++i)
       volume6 += dot(solid.vertices[face.loop[0]],
                      cross(solid.vertices[face.loop[i]], solid.vertices[face.loop[i + 1]]));
-  if (volume6.is_zero()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): encloses no volume");
-  if (volume6.sign() < 0) {
-    for (SolidFace& face : solid.faces) {
-      std::reverse(face.loop.begin(), face.loop.end());
-      face.normal = -face.normal;
-      face.offset = -face.offset;
-    }
-    solid.notes.push_back("part \"" + mesh.name + "\": faces were oriented inward; flipped all of them");
+  if (volume6.is_zero())
+    throw MeshError("part \"" + solid.name + "\" (" + solid.source + "): encloses no volume");
+  if (volume6.sign() > 0) return;
+  for (SolidFace& face : solid.faces) {
+    std::reverse(face.loop.begin(), face.loop.end());
+    face.normal = -face.normal;
+    face.offset = -face.offset;
   }
+  solid.notes.push_back("part \"" + solid.name + "\": faces were oriented inward; flipped all of them");
+}
 
+// Boxes (exact and outward-rounded doubles) and the double filters.
+void add_boxes_and_doubles(Solid& solid) {
   for (SolidFace& face : solid.faces) {
     face.box_lo = face.box_hi = solid.vertices[face.loop[0]];
-    for (std::size_t i = 0; i < face.loop.size(); ++i) {
-      const Vec3& p = solid.vertices[face.loop[i]];
-      for (int k = 0; k < 3; ++k) {
-        if (p[k] < face.box_lo[k]) face.box_lo[k] = p[k];
-        if (p[k] > face.box_hi[k]) face.box_hi[k] = p[k];
-      }
-    }
+    for (const std::size_t v : face.loop) grow(face.box_lo, face.box_hi, solid.vertices[v]);
+    solid.face_boxes.push_back(outer_box(face.box_lo, face.box_hi));
+    for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
+    face.approx_offset = face.offset.to_double();
+    face.exact_doubles = doubles_of(face.normal).exact && std::isfinite(face.approx_offset) &&
+                         Rational::from_double(face.approx_offset) == face.offset;
   }
   for (const Vec3& p : solid.vertices) {
     const Doubles3 doubles = doubles_of(p);
     solid.approx_vertices.push_back(doubles.approx);
     solid.exact_vertices.push_back(doubles.exact);
   }
-  for (SolidFace& face : solid.faces) {
-    for (int k = 0; k < 3; ++k) face.approx_normal[k] = face.normal[k].to_double();
-    face.approx_offset = face.offset.to_double();
-    face.exact_doubles = doubles_of(face.normal).exact && std::isfinite(face.approx_offset) &&
-                         Rational::from_double(face.approx_offset) == face.offset;
-  }
-  for (const SolidFace& face : solid.faces) solid.face_boxes.push_back(outer_box(face.box_lo, face.box_hi));
   for (const auto& [i, j] : solid.edges) {
     Vec3 lo = solid.vertices[i], hi = solid.vertices[i];
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], solid.vertices[j][k]);
-      hi[k] = std::max(hi[k], solid.vertices[j][k]);
-    }
+    grow(lo, hi, solid.vertices[j]);
     solid.edge_boxes.push_back(outer_box(lo, hi));
   }
   solid.box_lo = solid.faces[0].box_lo;
   solid.box_hi = solid.faces[0].box_hi;
-  for (const SolidFace& face : solid.faces)
-    for (int k = 0; k < 3; ++k) {
-      if (face.box_lo[k] < solid.box_lo[k]) solid.box_lo[k] = face.box_lo[k];
-      if (face.box_hi[k] > solid.box_hi[k]) solid.box_hi[k] = face.box_hi[k];
-    }
+  for (const SolidFace& face : solid.faces) {
+    grow(solid.box_lo, solid.box_hi, face.box_lo);
+    grow(solid.box_lo, solid.box_hi, face.box_hi);
+  }
+}
+
+}  // namespace
+
+Solid make_solid(const PartMesh& mesh) {
+  Solid solid;
+  solid.name = mesh.name;
+  solid.source = mesh.source;
+  MergedMesh merged = merge_equal_vertices(mesh);
+  solid.vertices = merged.points;
+  // Exported polygon soups repeat vertices; merging them is what makes the
+  // faces share edges, but it changes the mesh, so say so.
+  if (merged.merged_vertices > 0)
+    solid.notes.push_back("part \"" + mesh.name + "\": merged " + std::to_string(merged.merged_vertices) +
+                          " duplicated vertex(es) (equal coordinates)");
+  const std::size_t dropped = merged.dropped_faces;
+  add_faces(solid, std::move(merged));
+  if (solid.faces.empty()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
+  if (dropped > 0)
+    solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(dropped) + " face(s) of zero area");
+  solid.edges = check_closed(solid);
+  orient_outward(solid);
+  add_boxes_and_doubles(solid);
   return solid;
 }
 

@@ -54,6 +54,25 @@ class MeshError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A part's mesh over its distinct points (equal vertices merged), each face
+// as a loop without repeated consecutive vertices; faces of zero area (fewer
+// than three vertices or a zero Newell normal) are left out and counted.
+// make_solid and the tolerance mode both start from it. Throws MeshError for
+// a vertex without three coordinates or a vertex index out of range.
+struct MergedMesh {
+  std::vector<Vec3> points;
+  std::vector<std::size_t> input_vertex;  // an input index of each point
+  std::vector<std::vector<std::size_t>> loops;
+  std::vector<std::size_t> input_face;    // of each loop
+  std::size_t merged_vertices = 0;        // input vertices that repeated an earlier one
+  std::size_t dropped_faces = 0;
+};
+
+MergedMesh merge_equal_vertices(const PartMesh& mesh);
+
+// The sum of the loop's edge cross products: twice its area vector.
+Vec3 newell_normal(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop);
+
 Solid make_solid(const PartMesh& mesh);
 
 // p (on f's plane) lies in the closed polygon f.

@@ -11,6 +11,7 @@
 
 #include "broad_phase.h"
 #include "exact3.h"
+#include "solid.h"
 #include "triangulate.h"
 
 namespace interlock {
@@ -57,13 +58,6 @@ OuterBox grown_box(const std::vector<Vec3>& points, const Indices& indices, doub
     box.hi[k] += eps;
   }
   return box;
-}
-
-Vec3 newell_normal(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop) {
-  Vec3 normal{Rational(0), Rational(0), Rational(0)};
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    normal = normal + cross(points[loop[i]], points[loop[(i + 1) % loop.size()]]);
-  return normal;
 }
 
 bool exactly_planar(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop) {
@@ -151,36 +145,22 @@ void close_t_junctions(PreparedPart& part, double eps) {
 
 PreparedPart prepare(const PartMesh& mesh, double eps) {
   PreparedPart part;
-  std::map<Vec3, std::size_t, Vec3Less> index_of;
-  std::vector<std::size_t> merged(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (mesh.vertices[i].size() != 3)
-      throw std::invalid_argument(part_text(mesh) + ": vertex " + std::to_string(i + 1) + " has not 3 coordinates");
-    const Vec3 p{mesh.vertices[i][0], mesh.vertices[i][1], mesh.vertices[i][2]};
-    const auto [it, added] = index_of.emplace(p, part.points.size());
-    if (added) {
-      part.points.push_back(p);
-      part.approx_points.push_back(approx(p));
-      part.input_vertex.push_back(i);
-    }
-    merged[i] = it->second;
+  MergedMesh merged;
+  try {
+    merged = merge_equal_vertices(mesh);
+  } catch (const MeshError& e) {
+    throw std::invalid_argument(e.what());
   }
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+  part.points = std::move(merged.points);
+  part.input_vertex = std::move(merged.input_vertex);
+  for (const Vec3& p : part.points) part.approx_points.push_back(approx(p));
+  for (std::size_t f = 0; f < merged.loops.size(); ++f) {
     PreparedFace face;
-    face.input_index = f;
-    for (const std::size_t v : mesh.faces[f]) {
-      if (v >= merged.size())
-        throw std::invalid_argument(part_text(mesh) + ": face " + std::to_string(f + 1) +
-                                    ": vertex index out of range");
-      if (face.loop.empty() || face.loop.back() != merged[v]) face.loop.push_back(merged[v]);
-    }
-    while (face.loop.size() > 1 && face.loop.front() == face.loop.back()) face.loop.pop_back();
-    if (face.loop.size() < 3 || is_zero(newell_normal(part.points, face.loop))) {
-      ++part.dropped_faces;
-      continue;
-    }
+    face.input_index = merged.input_face[f];
+    face.loop = std::move(merged.loops[f]);
     part.faces.push_back(std::move(face));
   }
+  part.dropped_faces = merged.dropped_faces;
   close_t_junctions(part, eps);
   for (PreparedFace& face : part.faces) {
     std::optional<std::vector<std::array<std::size_t, 3>>> triangles = triangulate_face(part.points, face.loop);
