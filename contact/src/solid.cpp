@@ -284,7 +284,8 @@ Solid make_solid(const PartMesh& mesh) {
                           " duplicated vertex(es) (equal coordinates)");
   const std::size_t dropped = merged.dropped_faces;
   add_faces(solid, std::move(merged));
-  if (solid.faces.empty()) throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
+  if (solid.faces.empty())
+    throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
   if (dropped > 0)
     solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(dropped) + " face(s) of zero area");
   solid.edges = check_closed(solid);

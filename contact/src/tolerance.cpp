@@ -414,27 +414,45 @@ struct DirectionCluster {
   Vec3 normal;                // exact, in the snapping frame
 };
 
-std::vector<DirectionCluster> cluster_directions(const std::vector<Facet>& facets, double cos_max_angle,
+// Each facet, largest first, joins the first cluster whose first facet's
+// normal line is within max_angle of its own, or starts one. The first
+// facets are hashed on a grid of max_angle over the unit vectors (under
+// both orientations), so only the 27 cells around a normal are searched.
+std::vector<DirectionCluster> cluster_directions(const std::vector<Facet>& facets, double max_angle,
                                                  std::vector<std::size_t>& cluster_of) {
   std::vector<std::size_t> order(facets.size());
   for (std::size_t f = 0; f < facets.size(); ++f) order[f] = f;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return facets[a].area > facets[b].area; });
+  using Cell = std::array<long, 3>;
+  const auto cell_of = [&](const Double3& n) {
+    return Cell{static_cast<long>(std::floor(n[0] / max_angle)), static_cast<long>(std::floor(n[1] / max_angle)),
+                static_cast<long>(std::floor(n[2] / max_angle))};
+  };
+  std::map<Cell, std::vector<std::size_t>> seeds;
+  const double cos_max_angle = std::cos(max_angle);
   std::vector<DirectionCluster> clusters;
   cluster_of.assign(facets.size(), 0);
   for (const std::size_t f : order) {
-    std::size_t c = 0;
-    double along = 0;
-    for (; c < clusters.size(); ++c) {
-      along = dot(facets[clusters[c].facets.front()].normal, facets[f].normal);
-      if (std::abs(along) >= cos_max_angle) break;
-    }
+    const Double3& n = facets[f].normal;
+    std::size_t c = clusters.size();
+    const Cell at = cell_of(n);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto found = seeds.find({at[0] + dx, at[1] + dy, at[2] + dz});
+          if (found == seeds.end()) continue;
+          for (const std::size_t candidate : found->second)
+            if (candidate < c && std::abs(dot(facets[clusters[candidate].facets.front()].normal, n)) >= cos_max_angle)
+              c = candidate;
+        }
     if (c == clusters.size()) {
       clusters.emplace_back();
-      along = 1;
+      seeds[at].push_back(c);
+      seeds[cell_of(-1.0 * n)].push_back(c);
     }
     clusters[c].facets.push_back(f);
-    clusters[c].sides.push_back(along >= 0 ? 1 : -1);
+    clusters[c].sides.push_back(dot(facets[clusters[c].facets.front()].normal, n) >= 0 ? 1 : -1);
     cluster_of[f] = c;
   }
   return clusters;
@@ -964,7 +982,14 @@ void snap_directions(std::vector<DirectionCluster>& clusters, double eps, double
       if (dot(approx(cluster.normal), cluster.mean) < 0) cluster.normal = -cluster.normal;
       continue;
     }
-    cluster.normal = *integer_direction(cluster.mean, tilt_bound(cluster, eps, max_angle), kLargestEntry);
+    // Beyond kLargestEntry (a tilt bound below double precision), the
+    // finest rounding of the mean.
+    const std::optional<Vec3> direction =
+        integer_direction(cluster.mean, tilt_bound(cluster, eps, max_angle), kLargestEntry);
+    cluster.normal = direction ? *direction
+                               : primitive({Rational::from_double(std::nearbyint(kLargestEntry * cluster.mean[0])),
+                                            Rational::from_double(std::nearbyint(kLargestEntry * cluster.mean[1])),
+                                            Rational::from_double(std::nearbyint(kLargestEntry * cluster.mean[2]))});
   }
 }
 
@@ -1012,7 +1037,7 @@ void find_planes(Snapping& s, double eps, double max_angle, double max_move) {
   s.touching = find_touching(s.parts, s.triangles, tests, eps);
   s.facets = make_facets(s.parts, s.triangles, s.touching.touches, tests, s.facet_of);
   for (Facet& facet : s.facets) measure(facet, s.triangles, s.parts);
-  s.clusters = cluster_directions(s.facets, std::cos(max_angle), s.cluster_of);
+  s.clusters = cluster_directions(s.facets, max_angle, s.cluster_of);
   for (DirectionCluster& cluster : s.clusters) {
     measure(cluster, s.facets);
     cluster.given = given_direction(cluster, s.facets, s.triangles, s.parts);

@@ -208,6 +208,20 @@ TEST(FloatExports, GiveTheExactExamplesAnswerAtEveryTolerance) {
   EXPECT_GE(tally.right, 200u);  // refusals only where EPS is near the noise (checked in each run)
 }
 
+TEST(FloatExports, ExactExamplesStayAsTheyAre) {
+  for (const ExampleCase& c : cases()) {
+    ToleranceOptions options;
+    options.distance = Rational(1, 10000);
+    ToleranceReport report;
+    const std::vector<PartMesh> snapped = snap_to_tolerance(c.parts, options, report);
+    EXPECT_EQ(report.moved_vertices, 0u) << c.name;
+    EXPECT_FALSE(report.rotated_frame) << c.name;
+    for (std::size_t p = 0; p < c.parts.size(); ++p)
+      for (const Vector& v : snapped[p].vertices)
+        EXPECT_NE(std::find(c.parts[p].vertices.begin(), c.parts[p].vertices.end(), v), c.parts[p].vertices.end());
+  }
+}
+
 // Monotone in practice: a finer grid of EPS from just above the noise to
 // 1e-3 on other exports gives the exact answer at every step.
 TEST(FloatExports, GiveOneAnswerFromJustAboveTheNoiseTo1em3) {
