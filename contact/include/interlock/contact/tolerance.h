@@ -38,8 +38,10 @@
 //     so it is exactly orthogonal) when more clusters are small integer
 //     vectors in it. All snapping below happens in that frame, with the
 //     origin at the simplest point within EPS / 16 of the first vertex of
-//     the first part, and the result is mapped back exactly: a rotated design keeps one rotated frame, shared
-//     by all its parts, and its right angles and incidences exactly.
+//     the first part, and the result is mapped back exactly: a rotated
+//     design keeps one rotated frame, shared by all its parts, and its right
+//     angles and incidences exactly. (Clusters are found through a grid of
+//     max_angle over the unit vectors, not by comparing all pairs.)
 //     Each cluster's exact normal is the integer vector with the smallest
 //     largest entry whose direction is within min(max_angle, EPS / (8 r))
 //     of the cluster's area-weighted mean (r: the largest distance of a
@@ -54,15 +56,18 @@
 //     shifts are kept small because where planes meet at small angles their
 //     common point moves many times as far.)
 //     Coplanar faces of different parts thus become one exact plane.
-//  5. Vertices: each moves to the nearest point of the intersection of the
-//     planes of its facets (exact orthogonal projection). Where those have
-//     no common point, or it is farther than max_move_factor * EPS (four or
-//     more planes that met at a point in the design but no longer do), only
-//     the planes of its contact facets are used; if these fail too, it is an
-//     error. A vertex of one part within EPS of a contact plane of another
-//     part, over that plane's facet, is also moved onto it where that still
-//     leaves a common point (contacts along lines and points), and only
-//     vertices with no plane left stay as they were.
+//  5. Vertices: each moves to the nearest point of the intersection of a
+//     set of planes (exact orthogonal projection), the first of these sets
+//     whose planes have a common point within max_move_factor * EPS: (a)
+//     all its facets' planes plus the planes of other parts' facets it lies
+//     within EPS of (seen along their normal, over the facet, and not
+//     parallel to a facet of its own: contacts along lines and points, such
+//     as a tail standing proud of its socket); (b) its contact facets' planes plus those; (c) all its
+//     facets' planes; (d) its contact facets' planes. (Four or more planes
+//     that met at a point in the design may no longer do so; touching
+//     another part matters more than keeping a face of its own planar.) A
+//     vertex with contact facets and no such set is an error; one without
+//     stays as it was.
 //  6. Each face is output as it was (with the vertices of step 1) if its
 //     vertices are still exactly coplanar, otherwise as its triangles
 //     (counted in triangulated_faces).
@@ -76,8 +81,9 @@
 // Guarantees. The output meshes have the parts, names and sources of the
 // input, exact rational coordinates and exactly planar faces; they are
 // closed and consistently oriented if the input was, up to the T-junctions
-// closed in step 1. Faces of one cluster are exactly parallel; touching
-// faces lie on one exact plane. No vertex moves farther than
+// closed in step 1. Faces of one cluster are exactly parallel and touching
+// faces lie on one exact plane wherever step 5 kept all their vertices'
+// planes (it drops only planes that no longer meet). No vertex moves farther than
 // max_move_factor * EPS. Exact input whose clusters are each exactly one
 // direction and whose planes are exact stays as it is, so it gives the same
 // contacts as exact mode. An overlap deeper than EPS stays an
