@@ -1108,11 +1108,13 @@ void report_clusters(const Snapping& s, ToleranceReport& report) {
 TolerancePlane plane_entry(const Snapping& s, const PlaneGroup& group) {
   TolerancePlane out;
   out.cluster = group.cluster;
-  Vector normal = to_vector(s.frame.rotate(group.normal));
-  Rational offset = group.offset + dot(s.frame.rotate(group.normal), s.frame.origin);
-  make_primitive(normal, offset);
-  out.normal = normal;
-  out.offset = offset;
+  // normal . x = offset in the world, with the primitive integer normal.
+  const Vec3 world = s.frame.rotate(group.normal);
+  const Vec3 normal = primitive(world);
+  int k = 0;
+  while (world[k].is_zero()) ++k;
+  out.normal = to_vector(normal);
+  out.offset = normal[k] / world[k] * (group.offset + dot(world, s.frame.origin));
   std::set<std::size_t> parts_on;
   for (const std::size_t f : group.facets) parts_on.insert(s.facets[f].part);
   out.parts.assign(parts_on.begin(), parts_on.end());

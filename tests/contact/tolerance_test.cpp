@@ -75,7 +75,16 @@ TEST(TolerancePlanes, GapWithinTheToleranceSnapsToOnePlane) {
   EXPECT_EQ(report.largest_overlap, 0);
   EXPECT_LT(report.largest_move, 2e-9);
   EXPECT_EQ(report.distance, Rational::from_double(1e-6));
-  // The common plane is z = 1 exactly: the nearest coarse dyadic offset.
+  std::size_t touching = 0;  // z = 1, as a primitive normal and its offset
+  for (const TolerancePlane& plane : report.planes)
+    if (plane.touching) {
+      ++touching;
+      EXPECT_EQ(plane.offset * plane.normal[2], Rational(1));
+      EXPECT_EQ(plane.normal[2].abs(), Rational(1));
+      EXPECT_EQ(plane.parts, (std::vector<std::size_t>{0, 1}));
+    }
+  EXPECT_EQ(touching, 1u);
+  // The common plane is z = 1 exactly: the simplest offset.
   for (const PartMesh& part : snapped)
     for (const Vector& p : part.vertices)
       EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
