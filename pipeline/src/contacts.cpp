@@ -26,8 +26,8 @@ bool looks_like_float_export(const std::vector<PartMesh>& parts) {
 // Contact problems after snapping may come from the snap, and without it
 // from the rounding of a float export: say so.
 std::string contact_problem_hint(const Assembly& assembly) {
-  if (assembly.tolerance_distance)
-    return " (after snapping with --tolerance " + assembly.tolerance_distance->to_string() +
+  if (assembly.tolerance)
+    return " (after snapping with --tolerance " + assembly.tolerance->distance.to_string() +
            "; a tolerance well below the parts' sizes keeps their shapes)";
   if (looks_like_float_export(assembly.parts))
     return " (many vertices have coordinates with more than 4 decimal places, as float exports do: "
@@ -47,8 +47,7 @@ void apply_tolerance(Assembly& assembly, const ToleranceOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw InputError(assembly.source, "", std::string("--tolerance: ") + e.what());
   }
-  assembly.tolerance = std::move(report.lines);
-  assembly.tolerance_distance = options.distance;
+  assembly.tolerance = std::move(report);
 }
 
 ContactAnalysis analyse_contacts(const Assembly& assembly, ContactBound bound,

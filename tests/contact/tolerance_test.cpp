@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "interlock/contact/polyhedral_contacts.h"
 #include "support/meshes.h"
@@ -74,7 +75,16 @@ TEST(TolerancePlanes, GapWithinTheToleranceSnapsToOnePlane) {
   EXPECT_EQ(report.largest_overlap, 0);
   EXPECT_LT(report.largest_move, 2e-9);
   EXPECT_EQ(report.distance, Rational::from_double(1e-6));
-  // The common plane is z = 1 exactly: the nearest coarse dyadic offset.
+  std::size_t touching = 0;  // z = 1, as a primitive normal and its offset
+  for (const TolerancePlane& plane : report.planes)
+    if (plane.touching) {
+      ++touching;
+      EXPECT_EQ(plane.offset * plane.normal[2], Rational(1));
+      EXPECT_EQ(plane.normal[2].abs(), Rational(1));
+      EXPECT_EQ(plane.parts, (std::vector<std::size_t>{0, 1}));
+    }
+  EXPECT_EQ(touching, 1u);
+  // The common plane is z = 1 exactly: the simplest offset.
   for (const PartMesh& part : snapped)
     for (const Vector& p : part.vertices)
       EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
@@ -92,10 +102,15 @@ TEST(TolerancePlanes, PenetrationWithinTheToleranceSnapsToOnePlane) {
   EXPECT_GT(report.largest_overlap, 0.5e-9);
   EXPECT_LT(report.largest_overlap, 2e-9);
   EXPECT_EQ(report.moved_vertices, 4u);  // the top's corners: the common plane is z = 1
-  ASSERT_FALSE(report.lines.empty());
-  bool named = false;
-  for (const std::string& line : report.lines) named = named || line.find("\"top\" / \"bottom\"") != std::string::npos;
-  EXPECT_TRUE(named);
+  // One entry: the top's bottom face (face 1) and the bottom's top face (face 2).
+  std::size_t removed = 0;
+  for (const ToleranceRelation& r : report.changes)
+    if (r.change == ToleranceChange::overlap_removed) {
+      ++removed;
+      EXPECT_EQ(std::make_tuple(r.part_a, r.face_a, r.part_b, r.face_b), std::make_tuple(0u, 0u, 1u, 1u));
+      EXPECT_NEAR(r.before, 1e-9, 1e-10);
+    }
+  EXPECT_EQ(removed, 1u);
 }
 
 TEST(TolerancePlanes, DeepPenetrationStaysAnError) {
@@ -148,6 +163,50 @@ TEST(TolerancePlanes, TiltedContactPlaneSnaps) {
   EXPECT_LT(report.largest_overlap, 1e-12);
 }
 
+TEST(TolerancePlanes, RotatedDesignKeepsOneExactlyOrthogonalFrame) {
+  const double a = 0.3, b = 0.5;
+  const std::vector<PartMesh> parts = {rotated_box("top", {0.25, 0.25, 1.000000001}, {0.75, 0.75, 1.5}, a, b),
+                                       rotated_box("bottom", {0, 0, 0}, {1, 1, 1}, a, b)};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  EXPECT_TRUE(report.rotated_frame);
+  ASSERT_EQ(report.normal_clusters.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j)
+      EXPECT_EQ(dot(report.normal_clusters[i].normal, report.normal_clusters[j].normal), Rational(0));
+  // Every face of both boxes lies on a plane with one of the three normals.
+  for (const PartMesh& part : snapped)
+    for (const std::vector<std::size_t>& face : part.faces) {
+      bool on_one = false;
+      for (const NormalCluster& cluster : report.normal_clusters) {
+        const Rational offset = dot(cluster.normal, part.vertices[face[0]]);
+        bool all = true;
+        for (const std::size_t v : face) all = all && dot(cluster.normal, part.vertices[v]) == offset;
+        on_one = on_one || all;
+      }
+      EXPECT_TRUE(on_one);
+    }
+  EXPECT_LT(report.largest_move, 1e-6);
+}
+
+TEST(TolerancePlanes, OppositeWallsNotQuiteParallelBecomeParallel) {
+  std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
+  corners[1][0] = corners[5][0] = 1 + 2e-7;  // the edge y = 0 of the face x = 1 moves out: the face tilts
+  const std::vector<PartMesh> parts = {float_mesh("a", corners, kBoxFaces), float_box("b", {1, 0, 0}, {2, 1, 1})};
+  ToleranceReport report;
+  const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+  for (const Vector& p : snapped[0].vertices) EXPECT_TRUE(p[0] == Rational(0) || p[0] == Rational(1));
+  bool parallel = false;  // face 5 (x = 0) and face 6 (x = 1) of "a"
+  for (const ToleranceRelation& r : report.changes)
+    if (r.change == ToleranceChange::made_parallel) {
+      parallel = true;
+      EXPECT_NEAR(r.before, 2e-7, 1e-8);
+    }
+  EXPECT_TRUE(parallel);
+  EXPECT_NEAR(report.largest_angle_change, 2e-7, 1e-8);
+  expect_four_contacts_along(analyse(snapped), Vector{Rational(-1), Rational(0), Rational(0)});
+}
+
 TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   // The front of "a" is two quads, y = 0 for x in [0, 1] and then turning
   // by 2e-6 rad (2 eps over its length, too much to join them as one
@@ -178,17 +237,52 @@ TEST(TolerancePlanes, FaceBentByMoreThanTheToleranceBecomesOnePlane) {
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance({a, left, right}, tolerance(1e-6), report);
   EXPECT_EQ(report.contact_planes, 1u);
-  bool merged = false;
-  for (const std::string& line : report.lines)
-    merged = merged || line.find("merged two of them") != std::string::npos;
-  EXPECT_TRUE(merged);
+  bool one_plane = false;  // the two quads of "a" and both blocks
+  for (const TolerancePlane& plane : report.planes)
+    one_plane = one_plane || plane.parts == std::vector<std::size_t>{0, 1, 2};
+  EXPECT_TRUE(one_plane);
   EXPECT_LT(report.largest_move, 10e-6);
   const ContactAnalysis c = analyse(snapped);
   ASSERT_EQ(c.assembly.contacts.size(), 8u);
   for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, c.assembly.contacts[0].normal);
 }
 
-TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
+// A triangular prism along y balanced on its lower edge on a unit box, the
+// edge `depth` below the box's top (negative: above). Its sloped faces have
+// no small integer normals, so only snapping the edge onto the top makes
+// the contact exact.
+PartMesh prism_on_edge(double depth) {
+  const std::vector<Point> points = {{0.5, 0, 1 - depth}, {0.13, 0, 1.41}, {0.79, 0, 1.43},
+                                     {0.5, 1, 1 - depth}, {0.13, 1, 1.41}, {0.79, 1, 1.43}};
+  return float_mesh("prism", points, {{0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}});
+}
+
+TEST(ToleranceLines, EdgeWithinTheToleranceOfAFaceTouchesIt) {
+  const PartMesh box = float_box("box", {0, 0, 0}, {1, 1, 1});
+  for (const double depth : {3e-8, -3e-8}) {
+    const std::vector<PartMesh> parts = {prism_on_edge(depth), box};
+    if (depth > 0) {
+      EXPECT_THROW(analyse(parts), ContactError);  // exactly, the edge cuts into the box
+    }
+    ToleranceReport report;
+    const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
+    EXPECT_EQ(snapped[0].vertices[0][2], Rational(1)) << depth;
+    EXPECT_EQ(snapped[0].vertices[3][2], Rational(1)) << depth;
+    std::size_t onto = 0;
+    for (const ToleranceRelation& r : report.changes)
+      if (r.change == ToleranceChange::moved_onto_face) {
+        ++onto;
+        EXPECT_EQ(std::make_pair(r.part_a, r.part_b), std::make_pair(std::size_t{1}, std::size_t{0}));
+        EXPECT_NEAR(r.before, 3e-8, 1e-9);
+      }
+    EXPECT_EQ(onto, 2u) << depth;
+    const ContactAnalysis c = analyse(snapped);
+    ASSERT_FALSE(c.assembly.contacts.empty()) << depth;
+    for (const Contact& k : c.assembly.contacts) EXPECT_EQ(k.normal, kUp);
+  }
+}
+
+TEST(ToleranceFaces, NonPlanarQuadIsSnappedFlat) {
   std::vector<Point> corners = box_corners({0, 0, 0}, {1, 1, 1});
   corners[3][2] = 1e-10;  // a bottom corner moves up: the bottom face bends (the sides stay planar)
   const std::vector<PartMesh> parts = {float_box("top", {0, 0, 1}, {1, 1, 2}),
@@ -197,9 +291,11 @@ TEST(ToleranceFaces, NonPlanarQuadIsTriangulated) {
 
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
-  EXPECT_EQ(report.triangulated_faces, 1u);
-  EXPECT_EQ(report.moved_vertices, 0u);    // the top face was exactly in contact already
-  EXPECT_EQ(snapped[1].faces.size(), 7u);  // two triangles for the bottom
+  // The bottom face's cluster is the z axis and its plane z = 0: the corner moves back.
+  EXPECT_EQ(report.triangulated_faces, 0u);
+  EXPECT_EQ(report.moved_vertices, 1u);
+  EXPECT_EQ(snapped[1].faces, kBoxFaces);
+  EXPECT_EQ(snapped[1].vertices[3][2], Rational(0));
   expect_four_contacts_along(analyse(snapped), kUp);
 }
 
@@ -248,9 +344,9 @@ TEST(ToleranceFaces, DuplicatedVerticesAreMergedAndSaidSo) {
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance({top, float_box("bottom", {0, 0, 0}, {1, 1, 1})},
                                                           tolerance(1e-6), report);
-  EXPECT_NE(std::find(report.lines.begin(), report.lines.end(),
-                      "part \"top\" (test float mesh top): merged 4 duplicated vertex(es) (equal coordinates)"),
-            report.lines.end());
+  ASSERT_EQ(report.repairs.size(), 1u);
+  EXPECT_EQ(report.repairs[0].part, 0u);
+  EXPECT_EQ(report.repairs[0].merged_vertices, 4u);
   const ContactAnalysis c = analyse(snapped);
   EXPECT_TRUE(c.notes.empty());
   expect_four_contacts_along(c, kUp);
@@ -258,16 +354,17 @@ TEST(ToleranceFaces, DuplicatedVerticesAreMergedAndSaidSo) {
 
 TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
   // A wedge (apex angle about 0.1 rad) between a slab below and a block
-  // above its slope, both 0.9 eps away: the two contact planes meet about
-  // 9 eps from the apex.
-  const double eps = 1e-6, gap = 0.9 * eps;
+  // above its slope, both 0.7 eps away and nine times as wide as the wedge:
+  // the two contact planes lie nearer the slab and the block than the wedge
+  // and meet about 20 eps from the apex.
+  const double eps = 1e-6, gap = 0.7 * eps;
   const PartMesh wedge = float_mesh("wedge", {{0, 0, 0}, {10, 0, 0}, {10, 0, 1}, {0, 1, 0}, {10, 1, 0}, {10, 1, 1}},
                                     {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
-  const PartMesh slab = float_box("slab", {0, 0, -1}, {10, 1, -gap});
+  const PartMesh slab = float_box("slab", {0, -4, -1}, {10, 5, -gap});
   // Above the slope z = x / 10: a prism with its lower face parallel to it.
   const double lift = gap * std::sqrt(1.01);  // vertical offset of a plane gap away along the slope normal
   const PartMesh block =
-      float_mesh("block", {{0, 0, lift}, {10, 0, 1 + lift}, {0, 0, 2}, {0, 1, lift}, {10, 1, 1 + lift}, {0, 1, 2}},
+      float_mesh("block", {{0, -4, lift}, {10, -4, 1 + lift}, {0, -4, 2}, {0, 5, lift}, {10, 5, 1 + lift}, {0, 5, 2}},
                  {{0, 3, 4, 1}, {0, 2, 5, 3}, {1, 4, 5, 2}, {0, 1, 2}, {3, 5, 4}});
   ToleranceOptions options = tolerance(eps);
   options.max_move_factor = 2;
@@ -279,7 +376,7 @@ TEST(ToleranceErrors, VertexThatWouldMoveTooFarIsAnError) {
     EXPECT_NE(std::string(e.what()).find("\"wedge\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("would move"), std::string::npos) << e.what();
   }
-  options.max_move_factor = 20;
+  options.max_move_factor = 40;
   EXPECT_NO_THROW(snap_to_tolerance({wedge, slab, block}, options, report));
   EXPECT_GT(report.largest_move, 2 * eps);
 }

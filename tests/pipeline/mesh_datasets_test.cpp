@@ -152,8 +152,8 @@ TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
   Assembly input = read_assembly_file(dir);
   apply_tolerance(input, options);
   const ContactAnalysis contacts = analyse_contacts(input, ContactBound::outer);
-  ASSERT_FALSE(contacts.tolerance.empty());
-  EXPECT_NE(contacts.tolerance.front().find("largest overlap"), std::string::npos);
+  ASSERT_TRUE(contacts.tolerance);
+  EXPECT_GT(contacts.tolerance->largest_overlap, 0);
   PartitionOptions p;
   p.stationary = {index_of(input, "piece0"), index_of(input, "piece1"), index_of(input, "piece2"),
                   index_of(input, "piece3")};

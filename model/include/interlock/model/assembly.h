@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/kernel/rational.h"
 #include "interlock/model/mesh.h"
+#include "interlock/model/tolerance_report.h"
 #include "interlock/model/voxel_grid.h"
 
 namespace interlock {
@@ -24,9 +24,8 @@ struct Assembly {
   std::vector<std::string> fixed;                // part names glued together as the ground
   std::vector<std::string> notes;                // what loading changed or assumed, one line each
   std::string source;                            // what it was read from, for messages
-  // Meshes snapped to a tolerance: what snapping did (a summary line first).
-  std::vector<std::string> tolerance;
-  std::optional<Rational> tolerance_distance;  // the distance snapped to, if any
+  // Meshes snapped to a tolerance: what snapping did (its distance included).
+  std::optional<ToleranceReport> tolerance;
 };
 
 // The parts' names in the contact analysis' order.
