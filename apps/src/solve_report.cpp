@@ -1,60 +1,14 @@
-#include "interlock/apps/solve.h"
+#include "interlock/apps/solve_report.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "interlock/apps/report.h"
-#include "interlock/blocking/pair_cones.h"
-#include "interlock/blocking/verify.h"
+#include "interlock/io/writers.h"
 
 namespace interlock {
 namespace {
-
-// Segment union contacts between different bodies: where the bounds differ.
-std::vector<std::string> segment_contacts(const ContactAnalysis& contacts, const PartitionOptions& options) {
-  const Bodies bodies = glue(contacts.assembly.parts.size(), options.groups);
-  std::vector<std::string> out;
-  for (std::size_t u = 0; u < contacts.union_notes.size(); ++u) {
-    const UnionContact& c = contacts.assembly.union_contacts[u];
-    if (contacts.union_notes[u].from_segment && bodies.body_of_part[c.moving] != bodies.body_of_part[c.fixed])
-      out.push_back(contacts.union_notes[u].description);
-  }
-  return out;
-}
-
-// A twist whose rotation part (the components after the first `ambient`) is zero.
-bool is_translation(const Vector& twist, std::size_t ambient) {
-  return std::all_of(twist.begin() + static_cast<std::ptrdiff_t>(ambient), twist.end(),
-                     [](const Rational& x) { return x.is_zero(); });
-}
-
-std::string row_description(const ContactSet& a, std::size_t row) {
-  const Contact& c = a.contacts[row];
-  return "\"" + a.parts[c.moving] + "\" / \"" + a.parts[c.fixed] + "\": point contact " + join_exact(c.point) +
-         ", normal " + join_exact(c.normal);
-}
-
-// The contacts of the inner bound that the outer bound's separation breaks:
-// the bound must be loosened exactly there for that separation to count, so
-// these decide between the two answers. Checked exactly (verify_separation).
-std::vector<std::string> responsible_contacts(const ContactAnalysis& inner, MotionKind motion,
-                                              const Separation& tried) {
-  const MotionSpace space{inner.assembly.ambient, motion};
-  const VerifyResult check = verify_separation(inner.assembly, space, tried.subset, tried.twist);
-  std::vector<std::string> out;
-  for (std::size_t u : check.violated_unions)
-    out.push_back(u < inner.union_notes.size() ? inner.union_notes[u].description
-                                               : "union contact " + std::to_string(u) + " of the inner bound");
-  for (std::size_t row : check.violated) out.push_back(row_description(inner.assembly, row));
-  return out;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json kinds_json(const ContactKinds& k) {
   return {{"regions", k.regions},
@@ -132,89 +86,50 @@ void list_lines(std::ostringstream& out, const std::vector<std::string>& lines) 
   if (lines.size() > 10) out << "    ... and " << lines.size() - 10 << " more (see --json)\n";
 }
 
+std::string row_description(const ContactSet& a, std::size_t row) {
+  const Contact& c = a.contacts[row];
+  return "\"" + a.parts[c.moving] + "\" / \"" + a.parts[c.fixed] + "\": point contact " + join_exact(c.point) +
+         ", normal " + join_exact(c.normal);
+}
+
+// The descriptions of union contacts `unions` of `contacts`.
+std::vector<std::string> union_lines(const ContactAnalysis& contacts, const std::vector<std::size_t>& unions) {
+  std::vector<std::string> out;
+  for (std::size_t u : unions)
+    out.push_back(u < contacts.union_notes.size() ? contacts.union_notes[u].description
+                                                  : "union contact " + std::to_string(u) + " of the inner bound");
+  return out;
+}
+
+// Undecided: the inner-bound contacts the tried separation violates, one
+// line each. Never empty in theory (the inner run is complete); if it were,
+// the segment contacts are the only candidates left.
+std::vector<std::string> reason_lines(const SolveResult& result) {
+  std::vector<std::string> out = union_lines(result.inner, result.violated_unions);
+  for (std::size_t row : result.violated_contacts) out.push_back(row_description(result.inner.assembly, row));
+  if (out.empty()) out = union_lines(result.contacts, result.segment_contacts);
+  return out;
+}
+
 std::string undecided_text(const SolveResult& result, const MotionSpace& space) {
   const ContactSet& a = result.contacts.assembly;
   const Separation& tried = result.partition.separations.front();
+  const std::vector<std::string> reasons = reason_lines(result);
+  const std::vector<std::string> segments = union_lines(result.contacts, result.segment_contacts);
   std::ostringstream out;
   out << "UNDECIDED under infinitesimal rigid motion: interlocked with the inner bound of the segment contacts, "
          "separable with the outer bound\n";
   out << "  outer bound's separation: {";
   for (std::size_t i = 0; i < tried.subset.size(); ++i) out << (i ? ", " : "") << a.parts[tried.subset[i]];
   out << "} moves with twist " << join_exact(tried.twist) << " (" << describe_twist(space, tried.twist) << ")\n";
-  out << "  responsible: the " << result.reasons.size() << " inner-bound contacts it violates:\n";
-  list_lines(out, result.reasons);
-  out << "  segment contacts between different bodies (outer bound): " << result.segment_contacts.size() << "\n";
-  list_lines(out, result.segment_contacts);
+  out << "  responsible: the " << reasons.size() << " inner-bound contacts it violates:\n";
+  list_lines(out, reasons);
+  out << "  segment contacts between different bodies (outer bound): " << segments.size() << "\n";
+  list_lines(out, segments);
   return out.str();
 }
 
 }  // namespace
-
-const char* to_string(Answer answer) {
-  switch (answer) {
-    case Answer::separable:
-      return "separable";
-    case Answer::interlocked:
-      return "interlocked";
-    default:
-      return "undecided";
-  }
-}
-
-SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options) {
-  SolveResult result;
-  auto start = std::chrono::steady_clock::now();
-  ContactAnalysis outer = analyse(ContactBound::outer);
-  result.contact_seconds = seconds_since(start);
-  const std::vector<std::string> segments = segment_contacts(outer, options);
-  if (options.motion == MotionKind::translation || segments.empty()) {
-    start = std::chrono::steady_clock::now();
-    result.partition = partition(outer.assembly, options);
-    result.partition_seconds = seconds_since(start);
-    result.bound = "exact";
-    result.answer = result.partition.separable ? Answer::separable : Answer::interlocked;
-    result.contacts = std::move(outer);
-    return result;
-  }
-  // The outer bound first: interlocked there is interlocked, and separations
-  // that are all translations are exact (at zero rotation both bounds are the
-  // exact union), so the inner analysis is needed only for turning ones.
-  start = std::chrono::steady_clock::now();
-  PartitionResult outer_result = partition(outer.assembly, options);
-  result.partition_seconds = seconds_since(start);
-  const std::size_t ambient = static_cast<std::size_t>(outer.assembly.ambient);
-  if (!outer_result.separable || std::all_of(outer_result.separations.begin(), outer_result.separations.end(),
-                                             [ambient](const Separation& s) { return is_translation(s.twist, ambient); })) {
-    result.answer = outer_result.separable ? Answer::separable : Answer::interlocked;
-    result.bound = "outer";
-    result.partition = std::move(outer_result);
-    result.contacts = std::move(outer);
-    return result;
-  }
-  start = std::chrono::steady_clock::now();
-  ContactAnalysis inner = analyse(ContactBound::inner);
-  result.contact_seconds += seconds_since(start);
-  start = std::chrono::steady_clock::now();
-  PartitionResult inner_result = partition(inner.assembly, options);
-  result.partition_seconds += seconds_since(start);
-  if (inner_result.separable) {
-    result.answer = Answer::separable;
-    result.bound = "inner";
-    result.partition = std::move(inner_result);
-    result.contacts = std::move(inner);
-    return result;
-  }
-  result.answer = Answer::undecided;
-  result.bound = "outer";
-  result.partition = std::move(outer_result);
-  result.contacts = std::move(outer);
-  result.reasons = responsible_contacts(inner, options.motion, result.partition.separations.front());
-  // Never empty in theory (the inner run is complete); if it were, the
-  // segment contacts are the only candidates left.
-  if (result.reasons.empty()) result.reasons = segments;
-  result.segment_contacts = segments;
-  return result;
-}
 
 std::string analysis_text(const ContactAnalysis& contacts) {
   std::ostringstream out;
@@ -238,7 +153,7 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   std::ostringstream out;
   const ContactSet& a = result.contacts.assembly;
   out << "contacts: " << a.parts.size() << " parts, pairs in contact: " << result.contacts.pairs.size() << ", "
-      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << result.bound
+      << a.contacts.size() << " point contacts, " << a.union_contacts.size() << " union contacts (" << to_string(result.bound)
       << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
   if (!result.contacts.tolerance.empty())
@@ -248,7 +163,7 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   const std::vector<PairSummary>& pairs = result.contacts.pairs;
   for (std::size_t i = 0; i < pairs.size() && i < 10; ++i) out << pair_line(a, pairs[i]);
   if (pairs.size() > 10) out << "  ... and " << pairs.size() - 10 << " more pairs (interlock contacts --summary)\n";
-  if (result.answer == Answer::undecided) {
+  if (result.result == Result::undecided) {
     out << undecided_text(result, space);
     return out.str();
   }
@@ -259,14 +174,14 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
 std::string solve_json(const SolveResult& result, MotionKind motion) {
   const MotionSpace space{result.contacts.assembly.ambient, motion};
   nlohmann::json out = nlohmann::json::parse(partition_json(result.contacts.assembly, space, result.partition));
-  out["result"] = to_string(result.answer);
-  out["bound"] = result.bound;
-  if (result.answer == Answer::undecided) {
+  out["result"] = to_string(result.result);
+  out["bound"] = to_string(result.bound);
+  if (result.result == Result::undecided) {
     // The outer bound's separation is not an answer, only what was tried.
     out["tried"] = {{"subset", out["subset"]}, {"twist", out["twist"]}, {"description", out["description"]}};
     for (const char* key : {"subset", "twist", "description", "separations"}) out.erase(key);
-    out["reasons"] = result.reasons;
-    out["segment_contacts"] = result.segment_contacts;
+    out["reasons"] = reason_lines(result);
+    out["segment_contacts"] = union_lines(result.contacts, result.segment_contacts);
   }
   nlohmann::json contacts = {{"parts", result.contacts.assembly.parts.size()},
                              {"pairs_in_contact", result.contacts.pairs.size()},
