@@ -32,3 +32,28 @@ if(NOT INTERLOCK_PYTHON_INSTALL_DIR)
 endif()
 install(TARGETS _interlock LIBRARY DESTINATION ${INTERLOCK_PYTHON_INSTALL_DIR}/interlock COMPONENT python)
 install(FILES ${package_files} DESTINATION ${INTERLOCK_PYTHON_INSTALL_DIR}/interlock COMPONENT python)
+
+# tests/python (pytest) against this build's package. pytest may come from
+# another interpreter of the same version (Debian's python3-pytest when
+# Python_EXECUTABLE is, say, pyenv's): the extension loads in either.
+if(INTERLOCK_BUILD_TESTS)
+  set(version_check "import sys, pytest; sys.exit(sys.version_info[:2] != (${Python_VERSION_MAJOR}, ${Python_VERSION_MINOR}))")
+  if(NOT INTERLOCK_PYTEST_PYTHON)
+    foreach(candidate ${Python_EXECUTABLE} /usr/bin/python3)
+      execute_process(COMMAND ${candidate} -c "${version_check}" RESULT_VARIABLE failed OUTPUT_QUIET ERROR_QUIET)
+      if(NOT failed)
+        set(INTERLOCK_PYTEST_PYTHON ${candidate} CACHE FILEPATH "Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR} with pytest, for tests/python")
+        break()
+      endif()
+    endforeach()
+  endif()
+  if(NOT INTERLOCK_PYTEST_PYTHON)
+    message(FATAL_ERROR "No Python ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR} with pytest for tests/python "
+                        "(scripts/install-deps installs Debian's python3-pytest; or set INTERLOCK_PYTEST_PYTHON)")
+  endif()
+  add_test(NAME PythonModule.pytest
+           COMMAND ${INTERLOCK_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(PythonModule.pytest PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;INTERLOCK_CLI=$<TARGET_FILE:interlock>")
+endif()

@@ -74,18 +74,37 @@ def _fractions(values: Iterable[Number], place: str) -> tuple:
     return tuple(fraction(value, f"{place}/{index}") for index, value in enumerate(values))
 
 
+def _decimal(integer: int) -> str:
+    # str() refuses more than sys.get_int_max_str_digits() digits; exact values may have more.
+    if integer.bit_length() < 4096:
+        return str(integer)
+    digits, rest = [], abs(integer)
+    while rest:
+        rest, chunk = divmod(rest, 10**18)
+        digits.append(str(chunk).zfill(18))
+    return ("-" if integer < 0 else "") + "".join(reversed(digits)).lstrip("0")
+
+
 def _text(value: Number, place: str) -> str:
     # Strings go to the C++ reader as written, so that its messages name them.
     if isinstance(value, str):
         return value
     number = fraction(value, place)
-    return str(number.numerator) if number.denominator == 1 else f"{number.numerator}/{number.denominator}"
+    if number.denominator == 1:
+        return _decimal(number.numerator)
+    return f"{_decimal(number.numerator)}/{_decimal(number.denominator)}"
 
 
 def _texts(values: Iterable[Number], place: str) -> list:
     if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
         raise InputError.at("", place, f"expected a sequence of numbers, got {values!r}")
     return [_text(value, f"{place}/{index}") for index, value in enumerate(values)]
+
+
+def _require(value: Any, kind: type, name: str) -> Any:
+    if not isinstance(value, kind):
+        raise TypeError(f"{name} must be an interlock.{kind.__name__}, not {type(value).__name__}")
+    return value
 
 
 def _choice(value: str, allowed: Sequence[str], option: str) -> str:
@@ -241,7 +260,7 @@ def read_contacts(path: Any) -> ContactSet:
 
 def write_contacts(contacts: ContactSet, path: Any) -> None:
     """Writes an interlock-contacts/1 file that read_contacts reads back exactly."""
-    _native.write_contacts(contacts._native, str(path))
+    _native.write_contacts(_require(contacts, ContactSet, "contacts")._native, str(path))
 
 
 # ---------------------------------------------------------------------------
@@ -418,6 +437,7 @@ def find_contacts(assembly: Assembly, bound: str = "outer") -> ContactSet:
     """The exact contacts between the parts. ``bound`` ("outer" or "inner")
     chooses, for rigid motion, how segment contacts with several separating
     planes are bounded; ``solve`` uses both."""
+    _require(assembly, Assembly, "assembly")
     return ContactSet._wrap(_native.find_contacts(assembly._native, _choice(bound, ("outer", "inner"), "bound")))
 
 
@@ -508,6 +528,7 @@ def partition(contacts: ContactSet, motion: str = "translation", method: str = "
     side without them); each of ``groups`` moves as one body; ``method`` as
     the CLI's --method; ``all`` reports every movable subset found
     (``separations``). Exact; releases the GIL."""
+    _require(contacts, ContactSet, "contacts")
     _choice(motion, MOTIONS, "motion")
     glued, stationary = _options(contacts.parts, method, fixed, groups)
     raw = _native.partition(contacts._native, motion, method, all, glued, stationary, check_certificates, threads)
@@ -523,6 +544,7 @@ def solve(assembly: Assembly, motion: str = "translation", method: str = "auto",
     may be "undecided" (then ``tried_subset``, ``tried_twist``, ``inner``,
     ``violated_contacts``, ``violated_unions`` and ``segment_contacts`` say
     why). ``contacts`` holds the contacts that decided."""
+    _require(assembly, Assembly, "assembly")
     _choice(motion, MOTIONS, "motion")
     glued, stationary = _options(assembly.parts, method, fixed, groups)
     raw = _native.solve(assembly._native, motion, method, all, glued, stationary, check_certificates, threads)
@@ -532,6 +554,7 @@ def solve(assembly: Assembly, motion: str = "translation", method: str = "auto",
 def verify(contacts: ContactSet, motion: str, subset: Iterable[str], twist: Iterable[Number]) -> Verification:
     """Does ``subset`` (part names), moved with ``twist`` while the rest
     stays, violate no contact to first order? Exact."""
+    _require(contacts, ContactSet, "contacts")
     _choice(motion, MOTIONS, "motion")
     subset = [subset] if isinstance(subset, str) else list(subset)
     _indices(subset, contacts.parts, "subset")

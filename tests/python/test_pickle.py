@@ -1,0 +1,33 @@
+"""Results, contacts and assemblies pickle (for multiprocessing and Dask)."""
+
+import pickle
+
+import interlock
+
+
+def round_trip(value):
+    return pickle.loads(pickle.dumps(value))
+
+
+def test_results_pickle(root):
+    assembly = interlock.read_assembly(root / "examples/six_tetrahedra/assembly.json")
+    answer = interlock.solve(assembly, motion="rigid")
+    again = round_trip(answer)
+    assert again == answer or (again.result, again.subset, again.twist, again.stats) == (
+        answer.result, answer.subset, answer.twist, answer.stats)
+    assert again.contacts.contacts == answer.contacts.contacts
+    check = interlock.verify(answer.contacts, "rigid", answer.subset, answer.twist)
+    assert round_trip(check) == check
+
+
+def test_contact_sets_and_assemblies_pickle(root):
+    contacts = interlock.read_contacts(root / "examples/contacts/corner_touch_2d.json")
+    again = round_trip(contacts)
+    assert again.parts == contacts.parts and again.union_contacts == contacts.union_contacts
+    for path in ("examples/dovetail/assembly.json", "examples/polygons/pinwheel.json", "examples/voxels/burr3.puz"):
+        assembly = interlock.read_assembly(root / path)
+        copy = round_trip(assembly)
+        assert (copy.kind, copy.parts, copy.fixed, copy.groups) == (assembly.kind, assembly.parts, assembly.fixed,
+                                                                   assembly.groups)
+        a, b = interlock.solve(assembly), interlock.solve(copy)
+        assert (a.result, a.subset, a.twist) == (b.result, b.subset, b.twist)
