@@ -58,3 +58,17 @@ def test_twist_in_further_exact_computation(root):
     scaled = [Fraction(1, 3) * x for x in answer.twist]
     assert interlock.verify(contacts, "rigid", answer.subset, scaled).valid
     assert interlock.verify(contacts, "rigid", answer.subset, [float(x) / 3 for x in answer.twist]).valid
+
+
+def test_screw_axis_of_the_six_tetrahedra_as_the_cli_describes_it(root):
+    from conftest import cli_json
+    path = root / "examples/six_tetrahedra/assembly.json"
+    answer = interlock.solve(interlock.read_assembly(path), motion="rigid")
+    v, w = answer.twist[:3], answer.twist[3:]
+    dot = sum(a * b for a, b in zip(w, w))
+    through = ((w[1] * v[2] - w[2] * v[1]) / dot, (w[2] * v[0] - w[0] * v[2]) / dot, (w[0] * v[1] - w[1] * v[0]) / dot)
+    pitch = sum(a * b for a, b in zip(w, v)) / dot
+    axis = ", ".join(str(x) for x in w)
+    point = ", ".join(str(x) for x in through)
+    assert cli_json("solve", path, "--motion", "rigid")["description"] == \
+        f"screw about axis ({axis}) through ({point}), pitch {pitch}"
