@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "interlock/blocking/partition.h"
+#include "interlock/blocking/verify.h"
 #include "interlock/contact/tolerance.h"
 #include "interlock/io/input_error.h"
 #include "interlock/kernel/motion.h"
@@ -68,7 +69,7 @@ struct SolveOptions {
 
 struct Partition {
   Result result = Result::interlocked;
-  std::vector<std::string> subset;  // separable: parts that move (the side without the ground, else the smaller)
+  std::vector<std::string> subset;  // separable: parts that move (the side without the ground, if any)
   std::vector<Rational> twist;      // separable: exact, D components (a primitive integer vector)
   SolveBound bound = SolveBound::exact;  // which contacts decided (partition: always exact)
   PartitionMethod method = PartitionMethod::mcc;  // the engine's method that decided
@@ -90,13 +91,9 @@ struct Partition {
   double partition_seconds = 0;
 };
 
-struct Verification {
-  bool valid = false;                        // no violated contact and a nonzero twist
-  std::vector<std::size_t> violated;         // indices into contacts, increasing
-  std::vector<std::size_t> violated_unions;  // indices into union_contacts
-  bool zero_twist = false;
-  std::size_t contacts_checked = 0;  // contacts (regular and union) between the subset and the rest
-};
+// valid (no violated contact and a nonzero twist), violated (indices into
+// contacts, increasing), violated_unions, zero_twist, contacts_checked.
+using Verification = VerifyResult;
 
 // An interlock-contacts/1 file.
 ContactSet read_contacts(const std::filesystem::path& path);
@@ -105,7 +102,8 @@ ContactSet read_contacts(const std::filesystem::path& path);
 Assembly read_assembly(const std::filesystem::path& path, const ReadOptions& options = {});
 // The exact contacts, with their explanation (ContactSet::explanation).
 ContactSet find_contacts(const Assembly& assembly, const ContactOptions& options = {});
-// Throws std::invalid_argument for fewer than two bodies (and for what
+// `motion` decides (options.motion is ignored). Throws
+// std::invalid_argument for fewer than two bodies (and for what
 // partition.h lists).
 Partition partition(const ContactSet& contacts, Motion motion,
                     const PartitionOptions& options = default_partition_options());
