@@ -248,6 +248,15 @@ class ContactSet:
     def __reduce__(self):
         return (ContactSet.from_json, (self.to_json(), "<pickle>"))
 
+    def __eq__(self, other: object) -> bool:
+        # The same contacts (the analysis' explanation aside).
+        if not isinstance(other, ContactSet):
+            return NotImplemented
+        return (self.ambient, self.parts, self.contacts, self.union_contacts) == (
+            other.ambient, other.parts, other.contacts, other.union_contacts)
+
+    __hash__ = None
+
     def __repr__(self) -> str:
         return (f"ContactSet({len(self._native.parts)} parts, {len(self._native.contacts())} contacts, "
                 f"{len(self._native.union_contacts())} union contacts, ambient {self.ambient})")
@@ -393,6 +402,11 @@ class Assembly:
     @property
     def source(self) -> str:
         return self._native.source
+
+    @property
+    def tolerance(self) -> list:
+        """What snapping to ``read_assembly``'s tolerance did (a summary line first)."""
+        return list(self._native.tolerance)
 
     @property
     def meshes(self) -> list:

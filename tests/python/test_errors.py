@@ -102,3 +102,10 @@ def test_input_errors_pickle():
     error = InputError.at("f.json", "/a/0", "bad")
     again = pickle.loads(pickle.dumps(error))
     assert (str(again), again.file, again.place, again.problem) == ("f.json: /a/0: bad", "f.json", "/a/0", "bad")
+
+
+def test_tolerance_is_refused_where_it_cannot_apply(root):
+    polygons = root / "examples/polygons/pinwheel.json"
+    raises(interlock.read_assembly, polygons, tolerance="1/1000")
+    raises(interlock.read_assembly, root / "examples/dovetail/assembly.json", tolerance="-1")
+    raises(interlock.read_assembly, root / "examples/dovetail/assembly.json", tolerance="tiny", place="tolerance")

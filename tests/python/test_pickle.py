@@ -13,9 +13,7 @@ def test_results_pickle(root):
     assembly = interlock.read_assembly(root / "examples/six_tetrahedra/assembly.json")
     answer = interlock.solve(assembly, motion="rigid")
     again = round_trip(answer)
-    assert again == answer or (again.result, again.subset, again.twist, again.stats) == (
-        answer.result, answer.subset, answer.twist, answer.stats)
-    assert again.contacts.contacts == answer.contacts.contacts
+    assert again == answer and again.contacts == answer.contacts and again.contacts is not answer.contacts
     check = interlock.verify(answer.contacts, "rigid", answer.subset, answer.twist)
     assert round_trip(check) == check
 
