@@ -55,5 +55,5 @@ if(INTERLOCK_BUILD_TESTS)
            COMMAND ${INTERLOCK_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(PythonModule.pytest PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;INTERLOCK_CLI=$<TARGET_FILE:interlock>")
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;INTERLOCK_CLI=$<TARGET_FILE:interlock>;PYTHONDONTWRITEBYTECODE=1")
 endif()
