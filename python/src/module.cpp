@@ -43,9 +43,21 @@ ContactBound bound_named(const std::string& name) {
   throw py::value_error("unknown bound \"" + name + "\" (outer or inner)");
 }
 
-// The options partition and solve share; part indices are checked by the caller.
-PartitionOptions partition_options(const std::string& method, bool all, std::vector<Indices> groups,
-                                   Indices stationary, bool check_certificates, std::size_t threads) {
+// The pure-Python layer checks its arguments; these checks keep the
+// extension itself from indexing out of range whoever calls it.
+void check_parts(const std::vector<Indices>& groups, const Indices& stationary, std::size_t parts) {
+  for (const Indices& group : groups)
+    for (std::size_t part : group)
+      if (part >= parts) throw py::index_error("part index " + std::to_string(part) + " out of range");
+  for (std::size_t part : stationary)
+    if (part >= parts) throw py::index_error("part index " + std::to_string(part) + " out of range");
+}
+
+// The options partition and solve share.
+PartitionOptions partition_options(std::size_t parts, const std::string& method, bool all,
+                                   std::vector<Indices> groups, Indices stationary, bool check_certificates,
+                                   std::size_t threads) {
+  check_parts(groups, stationary, parts);
   PartitionOptions options;
   options.method = method_named(method);
   options.all = all;
@@ -159,13 +171,26 @@ const char* kind_of(const Assembly& assembly) {
 
 using MeshInput = std::tuple<std::string, std::vector<Vector>, std::vector<Indices>>;
 
-// Meshes checked by the pure-Python layer (indices in range, faces of at
-// least 3 vertices, only used vertices, unique names).
+// Meshes checked by the pure-Python layer (with places for its messages:
+// faces of at least 3 vertices, only used vertices, unique names, known
+// groups); here only what would index out of range.
+void check_mesh(const MeshInput& mesh) {
+  const auto& [name, vertices, faces] = mesh;
+  for (const Vector& vertex : vertices)
+    if (vertex.size() != 3) throw py::value_error(name + ": a vertex without 3 coordinates");
+  for (const Indices& face : faces)
+    for (std::size_t index : face)
+      if (index >= vertices.size()) throw py::index_error(name + ": vertex index out of range");
+}
+
 Assembly mesh_assembly(std::vector<MeshInput> meshes, std::vector<Names> groups, Names fixed, std::string source) {
   Assembly out;
   out.ambient = 3;
-  for (auto& [name, vertices, faces] : meshes)
+  for (auto& mesh : meshes) {
+    check_mesh(mesh);
+    auto& [name, vertices, faces] = mesh;
     out.parts.push_back({name, std::move(vertices), std::move(faces), source + " (part " + name + ")"});
+  }
   out.groups = std::move(groups);
   out.fixed = std::move(fixed);
   out.source = std::move(source);
@@ -262,8 +287,8 @@ void bind_functions(py::module_& m) {
       "partition",
       [](const ContactSet& contacts, const std::string& motion, const std::string& method, bool all,
          std::vector<Indices> groups, Indices stationary, bool check_certificates, std::size_t threads) {
-        const PartitionOptions options =
-            partition_options(method, all, std::move(groups), std::move(stationary), check_certificates, threads);
+        const PartitionOptions options = partition_options(contacts.parts.size(), method, all, std::move(groups),
+                                                           std::move(stationary), check_certificates, threads);
         const Motion kind = motion_named(motion);
         const Partition answer = without_gil([&] { return partition(contacts, kind, options); });
         return partition_dict(answer, contacts);
@@ -275,8 +300,8 @@ void bind_functions(py::module_& m) {
       [](const Assembly& assembly, const std::string& motion, const std::string& method, bool all,
          std::vector<Indices> groups, Indices stationary, bool check_certificates, std::size_t threads) {
         SolveOptions options;
-        options.partition =
-            partition_options(method, all, std::move(groups), std::move(stationary), check_certificates, threads);
+        options.partition = partition_options(part_names(assembly).size(), method, all, std::move(groups),
+                                              std::move(stationary), check_certificates, threads);
         const Motion kind = motion_named(motion);
         Partition answer = without_gil([&] { return solve(assembly, kind, options); });
         py::dict out = partition_dict(answer, answer.contacts);

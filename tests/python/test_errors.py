@@ -109,3 +109,18 @@ def test_tolerance_is_refused_where_it_cannot_apply(root):
     raises(interlock.read_assembly, polygons, tolerance="1/1000")
     raises(interlock.read_assembly, root / "examples/dovetail/assembly.json", tolerance="-1")
     raises(interlock.read_assembly, root / "examples/dovetail/assembly.json", tolerance="tiny", place="tolerance")
+
+
+def test_the_extension_guards_itself_without_the_package():
+    from interlock import _interlock
+    contacts = ContactSet(["a", "b"], [Contact("a", "b", (0, 0, 0), (0, 0, 1))])
+    with pytest.raises(IndexError):
+        _interlock.partition(contacts._native, "translation", "auto", False, [[0, 7]], [], False, 0)
+    with pytest.raises(IndexError):
+        _interlock.mesh_assembly([("a", [[0, 0, 0]], [[0, 0, 3]])], [], [], "<test>")
+    with pytest.raises(ValueError):
+        _interlock.mesh_assembly([("a", [[0, 0]], [[0, 0, 0]])], [], [], "<test>")
+    with pytest.raises(TypeError):
+        _interlock.verify(contacts._native, "translation", ["a"], [0, 0, 0.5])  # floats only via the package
+    with pytest.raises(ValueError):
+        _interlock.partition(contacts._native, "screw", "auto", False, [], [], False, 0)
