@@ -78,6 +78,7 @@ def main(argv=None) -> int:
     parser.add_argument("--scheduler", help="address of a running dask scheduler, e.g. tcp://host:8786")
     parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (no --scheduler)")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--chunk", type=int, default=8, help="assemblies per Dask task")
     args = parser.parse_args(argv)
 
     from distributed import Client, LocalCluster
@@ -91,7 +92,8 @@ def main(argv=None) -> int:
         client = Client(cluster)
     try:
         start = time.perf_counter()
-        records = batch.run(inputs, args.output, motion=args.motion, method=args.method, client=client)
+        records = batch.run(inputs, args.output, motion=args.motion, method=args.method, client=client,
+                            chunk=args.chunk)
         seconds = time.perf_counter() - start
     finally:
         client.close()

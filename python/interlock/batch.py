@@ -107,24 +107,33 @@ class _Progress:
             self.stream.flush()
 
 
-def _computed(todo: list, settings: dict, client: Any) -> Iterable[dict]:
+def decide_all(pairs: list, settings: dict) -> list:
+    """decide for each (key, item), in order: one Dask task."""
+    return [decide(key, item, **settings) for key, item in pairs]
+
+
+def _computed(todo: list, settings: dict, client: Any, chunk: int) -> Iterable[dict]:
     if client is None:
-        for key, item in todo:
-            yield decide(key, item, **settings)
+        yield from decide_all(todo, settings)
         return
     from distributed import as_completed
-    futures = [client.submit(decide, key, item, **settings, pure=False) for key, item in todo]
+    # Several inputs per task: small assemblies take milliseconds, about what a task costs the scheduler.
+    futures = [client.submit(decide_all, todo[start:start + chunk], settings, pure=False)
+               for start in range(0, len(todo), chunk)]
     for future in as_completed(futures):
-        yield future.result()
+        yield from future.result()
 
 
 def run(inputs: Union[Mapping[str, Item], Iterable[Any]], output: Union[str, os.PathLike], motion: str = "translation",
         method: str = "auto", check_certificates: bool = False, client: Any = None,
-        progress: Union[bool, Callable[[int, int], None]] = True) -> list:
+        progress: Union[bool, Callable[[int, int], None]] = True, chunk: int = 8) -> list:
     """Decides every input not yet in ``output`` (JSON Lines), on ``client``
     (a dask.distributed Client) or here; returns the records of ``inputs``
     in their order. ``inputs``: a mapping key -> item, or items (paths,
-    keyed by their text) or (key, item) pairs."""
+    keyed by their text) or (key, item) pairs. On a client, ``chunk``
+    inputs make one task."""
+    if chunk < 1:
+        raise interlock.InputError.at("", "chunk", f"{chunk} inputs per task (at least 1)")
     pairs = _keyed(inputs)
     settings = dict(motion=motion, method=method, check_certificates=check_certificates)
     output = os.fspath(output)
@@ -135,7 +144,7 @@ def run(inputs: Union[Mapping[str, Item], Iterable[Any]], output: Union[str, os.
     todo = [(key, item) for key, item in pairs if wanted[key] not in kept]
     bar = _Progress(len(todo), progress is True)
     with open(output, "a", encoding="utf-8") as file:
-        for record in _computed(todo, settings, client):
+        for record in _computed(todo, settings, client, chunk):
             file.write(_line(record))
             file.flush()
             kept[_settings(record)] = record
