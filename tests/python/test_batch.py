@@ -42,8 +42,9 @@ def test_cluster_gives_the_file_of_a_local_run(client, tmp_path):
     here, there = tmp_path / "here.jsonl", tmp_path / "there.jsonl"
     local = batch.run(inputs(), here, motion="rigid", progress=False)
     distributed = batch.run(inputs(), there, motion="rigid", client=client, progress=False)
-    assert local == distributed
-    assert here.read_bytes() == there.read_bytes()
+    one_each = batch.run(inputs(), tmp_path / "one.jsonl", motion="rigid", client=client, progress=False, chunk=1)
+    assert local == distributed == one_each
+    assert here.read_bytes() == there.read_bytes() == (tmp_path / "one.jsonl").read_bytes()
     by_key = {record["input"]: record for record in local}
     six = by_key["six tetrahedra"]
     direct = interlock.solve(interlock.read_assembly(ROOT / "examples/six_tetrahedra/assembly.json"), motion="rigid")
