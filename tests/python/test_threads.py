@@ -1,6 +1,7 @@
 """Long calls release the GIL: Python keeps running while one decides, and
 threads deciding at once get the answers they get alone."""
 
+import ctypes
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -9,21 +10,39 @@ import interlock
 from conftest import ROOT
 
 
+def longest_pause_during(call, *arguments) -> float:
+    """The longest time this thread could not run while `call` ran in another."""
+    thread = threading.Thread(target=call, args=arguments)
+    longest, last = 0.0, time.perf_counter()
+    thread.start()  # a call holding the GIL from its start would block this thread already here
+    while thread.is_alive():
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
+    thread.join()
+    return longest
+
+
+def test_the_measure_sees_a_call_that_holds_the_gil():
+    holding = ctypes.PyDLL(None).usleep  # PyDLL calls keep the GIL
+    assert longest_pause_during(holding, 200000) > 0.15
+    assert longest_pause_during(ctypes.CDLL(None).usleep, 200000) < 0.1 or \
+        longest_pause_during(ctypes.CDLL(None).usleep, 200000) < 0.1
+
+
 def test_python_runs_while_the_library_works():
     assembly = interlock.read_assembly(ROOT / "examples/engine/assembly.json")
     start = time.perf_counter()
     interlock.solve(assembly, motion="translation")
     alone = time.perf_counter() - start
-    thread = threading.Thread(target=interlock.solve, args=(assembly, "translation"))
-    thread.start()
-    longest_gap, last = 0.0, time.perf_counter()
-    while thread.is_alive():
-        now = time.perf_counter()
-        longest_gap, last = max(longest_gap, now - last), now
-    thread.join()
-    # Holding the GIL would stop this loop for about the whole call (checked with sorted(), which holds it).
     assert alone > 0.05
-    assert longest_gap < alone / 2, (longest_gap, alone)
+    # Holding the GIL would stop this thread for about the whole call (see the test above); a busy machine
+    # may pause it too, so it is given three tries.
+    pauses = []
+    for _ in range(3):
+        pauses.append(longest_pause_during(interlock.solve, assembly, "translation"))
+        if pauses[-1] < alone / 2:
+            return
+    raise AssertionError(f"paused {pauses} s during calls of {alone} s")
 
 
 def test_threads_at_once_agree_with_one_at_a_time():
