@@ -34,7 +34,7 @@ __version__: str = _native.__version__
 
 __all__ = [
     "Assembly", "Contact", "ContactSet", "InputError", "Mesh", "Partition", "PointPlane", "Separation",
-    "UnionContact", "Verification", "find_contacts", "fraction", "partition", "read_assembly",
+    "UnionContact", "Verification", "MOTIONS", "METHODS", "find_contacts", "fraction", "partition", "read_assembly",
     "read_contacts", "solve", "twist_components", "verify", "write_contacts", "__version__",
 ]
 
