@@ -68,10 +68,17 @@ def fraction(value: Number, place: str = "") -> Fraction:
     raise InputError.at("", place, f"not a number: {value!r} ({type(value).__name__})")
 
 
-def _fractions(values: Iterable[Number], place: str) -> tuple:
+def _sequence(values: Any, place: str) -> list:
+    # numpy arrays (and any other sequences) become lists of Python objects.
+    if hasattr(values, "tolist"):
+        values = values.tolist()
     if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-        raise InputError.at("", place, f"expected a sequence of numbers, got {values!r}")
-    return tuple(fraction(value, f"{place}/{index}") for index, value in enumerate(values))
+        raise InputError.at("", place, f"expected a sequence, got {values!r}")
+    return list(values)
+
+
+def _fractions(values: Any, place: str) -> tuple:
+    return tuple(fraction(value, f"{place}/{index}") for index, value in enumerate(_sequence(values, place)))
 
 
 def _decimal(integer: int) -> str:
@@ -95,10 +102,8 @@ def _text(value: Number, place: str) -> str:
     return f"{_decimal(number.numerator)}/{_decimal(number.denominator)}"
 
 
-def _texts(values: Iterable[Number], place: str) -> list:
-    if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-        raise InputError.at("", place, f"expected a sequence of numbers, got {values!r}")
-    return [_text(value, f"{place}/{index}") for index, value in enumerate(values)]
+def _texts(values: Any, place: str) -> list:
+    return [_text(value, f"{place}/{index}") for index, value in enumerate(_sequence(values, place))]
 
 
 def _require(value: Any, kind: type, name: str) -> Any:
@@ -111,11 +116,6 @@ def _choice(value: str, allowed: Sequence[str], option: str) -> str:
     if value not in allowed:
         raise InputError.at("", option, f"unknown {option} {value!r} (one of {', '.join(allowed)})")
     return value
-
-
-def _listed(value: Any) -> list:
-    # numpy arrays (and any other sequences) become lists of Python objects.
-    return value.tolist() if hasattr(value, "tolist") else list(value)
 
 
 # ---------------------------------------------------------------------------
@@ -150,36 +150,43 @@ class UnionContact:
 
 
 def _part_key(part: Any, place: str) -> Any:
-    if isinstance(part, str) or (isinstance(part, numbers.Integral) and not isinstance(part, bool)):
-        return part if isinstance(part, str) else operator.index(part)
+    if isinstance(part, str):
+        return part
+    if isinstance(part, numbers.Integral) and not isinstance(part, bool):
+        return operator.index(part)
     raise InputError.at(PYTHON_SOURCE, place, f"a part is a name or an index, not {part!r}")
 
 
+def _fields(value: Any, names: tuple) -> dict:
+    # Dicts keep their keys, so that the reader names unknown or missing ones.
+    if isinstance(value, Mapping):
+        return dict(value)
+    if isinstance(value, tuple) and not hasattr(value, names[0]):
+        return dict(zip(names, value))
+    return {name: getattr(value, name) for name in names}
+
+
+def _plane_json(fields: dict, place: str) -> dict:
+    for key in ("point", "normal"):
+        if key in fields:
+            fields[key] = _texts(fields[key], f"{place}/{key}")
+    for key in ("moving", "fixed"):
+        if key in fields:
+            fields[key] = _part_key(fields[key], f"{place}/{key}")
+    return fields
+
+
 def _contact_json(contact: Any, place: str) -> dict:
-    if isinstance(contact, Mapping):
-        contact = Contact(**contact)
-    return {"moving": _part_key(contact.moving, place + "/moving"), "fixed": _part_key(contact.fixed, place + "/fixed"),
-            "point": _texts(_listed(contact.point), place + "/point"),
-            "normal": _texts(_listed(contact.normal), place + "/normal")}
+    return _plane_json(_fields(contact, ("moving", "fixed", "point", "normal")), place)
 
 
 def _union_json(contact: Any, place: str) -> dict:
-    if isinstance(contact, Mapping):
-        contact = UnionContact(**contact)
-    alternatives = []
-    for a, alternative in enumerate(contact.any_of):
-        planes = []
-        for p, plane in enumerate(alternative):
-            if isinstance(plane, Mapping):
-                plane = PointPlane(**plane)
-            elif not isinstance(plane, PointPlane):
-                plane = PointPlane(*plane)
-            where = f"{place}/any_of/{a}/{p}"
-            planes.append({"point": _texts(_listed(plane.point), where + "/point"),
-                           "normal": _texts(_listed(plane.normal), where + "/normal")})
-        alternatives.append(planes)
-    return {"moving": _part_key(contact.moving, place + "/moving"), "fixed": _part_key(contact.fixed, place + "/fixed"),
-            "any_of": alternatives}
+    fields = _plane_json(_fields(contact, ("moving", "fixed", "any_of")), place)
+    if "any_of" in fields:
+        fields["any_of"] = [[_plane_json(_fields(plane, ("point", "normal")), f"{place}/any_of/{a}/{p}")
+                             for p, plane in enumerate(_sequence(alternative, f"{place}/any_of/{a}"))]
+                            for a, alternative in enumerate(_sequence(fields["any_of"], f"{place}/any_of"))]
+    return fields
 
 
 class ContactSet:
@@ -300,13 +307,13 @@ def _check_names(names: list, groups: Iterable[Iterable[str]], fixed: Iterable[s
 
 
 def _mesh_input(mesh: Mesh, place: str) -> tuple:
-    vertices = [_fractions(_listed(v), f"{place}/vertices/{i}") for i, v in enumerate(_listed(mesh.vertices))]
+    vertices = [_fractions(v, f"{place}/vertices/{i}") for i, v in enumerate(_sequence(mesh.vertices, place + "/vertices"))]
     for i, vertex in enumerate(vertices):
         if len(vertex) != 3:
             raise InputError.at(PYTHON_SOURCE, f"{place}/vertices/{i}", f"{len(vertex)} coordinates (3 needed)")
     faces, used = [], {}
-    for f, face in enumerate(_listed(mesh.faces)):
-        face = _listed(face)
+    for f, face in enumerate(_sequence(mesh.faces, place + "/faces")):
+        face = _sequence(face, f"{place}/faces/{f}")
         if len(face) < 3:
             raise InputError.at(PYTHON_SOURCE, f"{place}/faces/{f}", f"face with {len(face)} vertices (at least 3 needed)")
         renumbered = []
@@ -368,8 +375,8 @@ class Assembly:
         exact numbers). Checked as an interlock-polygons/1 file is (simple,
         made counter-clockwise, names), errors placed as in that document."""
         document = {"format": "interlock-polygons/1",
-                    "parts": [{"name": name, "polygon": [_texts(_listed(p), f"/parts/{i}/polygon/{k}")
-                                                         for k, p in enumerate(_listed(points))]}
+                    "parts": [{"name": name, "polygon": [_texts(p, f"/parts/{i}/polygon/{k}")
+                                                         for k, p in enumerate(_sequence(points, f"/parts/{i}/polygon"))]}
                               for i, (name, points) in enumerate(polygons.items())],
                     "groups": [list(group) for group in groups], "fixed": list(fixed)}
         return cls._wrap(_native.parse_assembly_json(json.dumps(document), source))
@@ -572,7 +579,7 @@ def verify(contacts: ContactSet, motion: str, subset: Iterable[str], twist: Iter
     _choice(motion, MOTIONS, "motion")
     subset = [subset] if isinstance(subset, str) else list(subset)
     _indices(subset, contacts.parts, "subset")
-    values = _fractions(_listed(twist), "twist")
+    values = _fractions(twist, "twist")
     expected = len(twist_components(contacts.ambient, motion))
     if len(values) != expected:
         raise InputError.at("", "twist", f"{len(values)} components given, {expected} expected")

@@ -124,3 +124,14 @@ def test_the_extension_guards_itself_without_the_package():
         _interlock.verify(contacts._native, "translation", ["a"], [0, 0, 0.5])  # floats only via the package
     with pytest.raises(ValueError):
         _interlock.partition(contacts._native, "screw", "auto", False, [], [], False, 0)
+
+
+@pytest.mark.parametrize("contact,place", [
+    ({"moving": "a", "fixed": "b", "point": [0, 0, 0], "normals": [0, 0, 1]}, "/contacts/0/normals"),
+    ({"moving": "a", "fixed": "b", "point": [0, 0, 0]}, "/contacts/0"),
+    ({"moving": "a", "fixed": "b", "point": 5, "normal": [0, 0, 1]}, "/contacts/0/point"),
+    (("a", "b", (0, 0, 0), (0, 0, 1.5, 2)), "/contacts/0/normal"),
+    ({"moving": True, "fixed": "b", "point": [0, 0, 0], "normal": [0, 0, 1]}, "/contacts/0/moving"),
+])
+def test_contacts_as_dicts_and_tuples_are_checked_like_files(contact, place):
+    raises(ContactSet, ["a", "b"], [contact], place=place)
