@@ -189,7 +189,7 @@ Assembly mesh_assembly(std::vector<MeshInput> meshes, std::vector<Names> groups,
   for (auto& mesh : meshes) {
     check_mesh(mesh);
     auto& [name, vertices, faces] = mesh;
-    out.parts.push_back({name, std::move(vertices), std::move(faces), source + " (part " + name + ")"});
+    out.parts.push_back({name, std::move(vertices), std::move(faces), source});
   }
   out.groups = std::move(groups);
   out.fixed = std::move(fixed);

@@ -77,3 +77,12 @@ def test_polygons_from_python_match_the_file(root):
         a, b = interlock.solve(built, motion=motion), interlock.solve(file, motion=motion)
         assert (a.result, a.subset, a.twist) == (b.result, b.subset, b.twist)
     assert interlock.solve(built, motion="rigid").subset == ["A"]
+
+
+def test_broken_or_overlapping_meshes_are_input_errors():
+    cube = unit_cube(0)
+    triangle = ([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [[0, 1, 2]])
+    for meshes, problem in [({"a": cube, "b": cube}, "overlap"), ({"a": triangle, "b": unit_cube(1)}, "not closed")]:
+        with pytest.raises(interlock.InputError) as caught:
+            interlock.solve(interlock.Assembly.from_meshes(meshes))
+        assert caught.value.file == "<python>" and problem in caught.value.problem
