@@ -35,6 +35,7 @@ add_subdirectory(arrangement)
 add_subdirectory(blocking)
 add_subdirectory(contact)
 add_subdirectory(apps)
+add_subdirectory(check)
 add_subdirectory(examples)
 
 if(INTERLOCK_BUILD_TESTS)

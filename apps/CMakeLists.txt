@@ -18,12 +18,13 @@ add_library(interlock_app
   src/polygon_reader.cpp
   src/dot_output.cpp
   src/chart_svg.cpp
-  src/solve.cpp)
+  src/solve.cpp
+  src/certificate_json.cpp)
 add_library(interlock::app ALIAS interlock_app)
 target_include_directories(interlock_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(interlock_app PUBLIC interlock::blocking interlock::contact PRIVATE nlohmann_json::nlohmann_json)
 target_sources(interlock_app PRIVATE src/report.cpp)
 
-add_executable(interlock src/main.cpp)
+add_executable(interlock src/main.cpp src/certificate_commands.cpp)
 target_compile_definitions(interlock PRIVATE INTERLOCK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(interlock PRIVATE interlock::app CLI11::CLI11)
+target_link_libraries(interlock PRIVATE interlock::app interlock::check CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(interlock_blocking
   src/blocking_graph.cpp
   src/partition.cpp
   src/nonzero_cone.cpp
+  src/certificate.cpp
   src/side_search.cpp
   src/locked_bodies.cpp
   src/verify.cpp)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 
+#include "certificate_commands.h"
 #include "interlock/apps/assembly_input.h"
 #include "interlock/apps/chart_svg.h"
 #include "interlock/apps/dot_output.h"
@@ -125,6 +126,7 @@ struct Arguments {
   std::string svg;
   int svg_chart = -1;  // -1: the chart of the separating twist, else 0
   std::size_t threads = 0;  // 0: as the machine allows
+  std::string certificate;
 };
 
 Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
@@ -262,6 +264,7 @@ int run_partition(const Arguments& args) {
   } catch (const std::invalid_argument& e) {
     throw InputError(args.file + ": " + e.what());
   }
+  write_certificate(args.certificate, assembly, options, result);
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
   std::cout << (args.json ? partition_json(assembly, space, result) : partition_text(assembly, space, result));
@@ -333,7 +336,10 @@ int run_solve(const Arguments& args) {
     throw InputError(args.file + ": " + e.what());
   }
   progress.clear();
-  if (result.answer != Answer::undecided) write_dot(args, result.contacts.assembly, options, result.partition);
+  if (result.answer != Answer::undecided) {
+    write_certificate(args.certificate, result.contacts.assembly, options, result.partition);
+    write_dot(args, result.contacts.assembly, options, result.partition);
+  }
   write_svg(args, result.contacts.assembly, options, result.partition,
             args.file + ", " + to_string(options.motion) + ", " + result.bound + " contacts");
   std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
@@ -388,6 +394,7 @@ int run(int argc, char** argv) {
   partition_cmd->add_flag("--json", args.json, "JSON output");
   partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
   partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_certificate_option(partition_cmd, args.certificate);
   add_dot_options(partition_cmd, args);
   add_svg_options(partition_cmd, args);
 
@@ -422,9 +429,13 @@ int run(int argc, char** argv) {
   solve_cmd->add_flag("--json", args.json, "JSON output");
   solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_certificate_option(solve_cmd, args.certificate);
   add_dot_options(solve_cmd, args);
   add_svg_options(solve_cmd, args);
   add_tolerance_options(solve_cmd, args);
+
+  CheckArguments check_args;
+  CLI::App* check_cmd = add_check_command(app, check_args);
 
   try {
     app.parse(argc, argv);
@@ -439,6 +450,7 @@ int run(int argc, char** argv) {
     if (verify_cmd->parsed()) return run_verify(args);
     if (contacts_cmd->parsed()) return run_contacts(args);
     if (solve_cmd->parsed()) return run_solve(args);
+    if (check_cmd->parsed()) return run_check(check_args);
     return run_cells(args);
   } catch (const InputError& e) {
     std::cerr << "interlock: error: " << e.what() << "\n";

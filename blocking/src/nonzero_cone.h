@@ -17,4 +17,17 @@ namespace interlock {
 // (counted in `lps`), whose Farkas certificate is always checked.
 std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension, std::size_t& lps);
 
+// The proof that the cone is {0}: weights w_i >= 0 with sum w_i g_i = 0,
+// positive on D independent rows (the basis); then any X of the cone has
+// g . X = 0 for every row of positive weight, so X = 0. nullopt if the cone
+// is more than {0}. With s the sum of the basis rows, the cone is {0} iff
+// { X : rows . X >= 0, s . X = 1 } is empty (s . X = 0 forces each basis
+// row to 0); that LP's Farkas certificate, plus its multiplier of s on the
+// basis rows, is the proof (sparse: the LP's final basis).
+struct ZeroProof {
+  Vector weights;                  // one per row
+  std::vector<std::size_t> basis;  // D independent rows, each of positive weight
+};
+std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimension, std::size_t& lps);
+
 }  // namespace interlock

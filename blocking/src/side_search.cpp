@@ -29,7 +29,8 @@ class SideSearch {
  public:
   SideSearch(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
              const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
-             const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress)
+             const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
+             SearchRecorder* recorder)
       : cones_(cones),
         body_count_(body_count),
         dimension_(static_cast<std::size_t>(space.dimension())),
@@ -38,6 +39,7 @@ class SideSearch {
         lp_budget_(lp_budget),
         cancelled_(cancelled),
         progress_(progress),
+        recorder_(recorder),
         pairs_of_body_(body_count) {
     for (std::size_t p = 0; p < cones.size(); ++p) {
       pairs_of_body_[cones[p].first].push_back(p);
@@ -107,6 +109,7 @@ class SideSearch {
         row_owner_.resize(range.second, RowOwner{constraint_rows_.size(), forward});
       }
       constraint_rows_.push_back(ranges);
+      pair_of_constraint_.push_back(piece_ids_.size());  // the pair being added
       return constraint_rows_.size() - 1;
     };
     for (const PairCone& cone : cones_) {
@@ -166,6 +169,15 @@ class SideSearch {
     return std::nullopt;
   }
 
+  // The pairs whose constraints lock `lock` uses (for the recorder).
+  std::vector<std::size_t> pairs_of_lock(std::size_t lock) const {
+    std::vector<std::size_t> pairs;
+    for (std::size_t key : locks_[lock]) pairs.push_back(pair_of_constraint_[key / 2]);
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  }
+
   // The constraints whose rows a Farkas certificate of half-chart h combines.
   std::vector<std::size_t> certificate_keys(const RowCombination& farkas, bool negative) const {
     std::vector<std::size_t> keys;
@@ -184,6 +196,7 @@ class SideSearch {
     std::sort(lock.begin(), lock.end());
     lock.erase(std::unique(lock.begin(), lock.end()), lock.end());
     for (std::size_t key : lock) locks_with_key_[key].push_back(locks_.size());
+    last_lock_ = locks_.size();
     locks_.push_back(std::move(lock));
   }
 
@@ -198,6 +211,7 @@ class SideSearch {
         for (std::size_t key : locks_[lock]) inside = inside && node.has_key[key];
         if (inside) {
           ++stats_.lock_hits;
+          last_lock_ = lock;
           return true;
         }
       }
@@ -294,10 +308,12 @@ class SideSearch {
     visit();
     if (!feasible_half_chart(node, first_new)) {
       ++stats_.pruned;
+      if (recorder_) recorder_->leaf(pairs_of_lock(last_lock_));
       return;
     }
     if (stopped_) return;
     const std::optional<std::size_t> body = next_body(node);
+    if (recorder_) body ? recorder_->split(*body) : recorder_->leaf({});
     if (!body) {
       if (node.moving > 0) decide_pieces(node, cut_unions(node), 0);
       return;
@@ -351,6 +367,7 @@ class SideSearch {
   std::optional<std::size_t> lp_budget_;
   const std::atomic<bool>* cancelled_;
   const std::function<void(const PartitionStats&)>& progress_;
+  SearchRecorder* recorder_;
   std::vector<std::vector<std::size_t>> pairs_of_body_;
   std::vector<std::vector<Halfspace>> tables_;  // per chart
   std::vector<ConstraintRows> constraint_rows_;
@@ -362,6 +379,8 @@ class SideSearch {
   std::vector<RowOwner> row_owner_;  // per table row (the same layout in every chart)
   std::vector<std::vector<std::size_t>> locks_;  // sorted constraint keys allowing only the zero twist
   std::unordered_map<std::size_t, std::vector<std::size_t>> locks_with_key_;
+  std::size_t last_lock_ = 0;  // the lock of the latest pruning
+  std::vector<std::size_t> pair_of_constraint_;      // per constraint rows id
   std::vector<std::size_t> shared_id_;               // per pair
   std::vector<std::vector<std::size_t>> piece_ids_;  // per pair; empty for single-piece cones
   bool stopped_ = false;
@@ -372,8 +391,8 @@ class SideSearch {
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
                  std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
                  std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
-                 const std::function<void(const PartitionStats&)>& progress) {
-  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress).run(root);
+                 const std::function<void(const PartitionStats&)>& progress, SearchRecorder* recorder) {
+  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress, recorder).run(root);
 }
 
 }  // namespace interlock

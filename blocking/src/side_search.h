@@ -38,6 +38,19 @@ namespace interlock {
 // returns false to stop the search.
 using SeparationSink = std::function<bool(const std::vector<std::size_t>& moving, const Vector& twist)>;
 
+// Observes the search tree in depth-first order (certificate.h builds its
+// proof from it): split(body) opens a node whose two subtrees follow, the
+// body moving, then staying; leaf() is a node not split: pruned (then
+// `lock_pairs` are the pairs, indices into the cones, whose cut rows the
+// pruning LPs' certificates used), or with every body decided (whose pieces
+// the search then tries; `lock_pairs` empty).
+class SearchRecorder {
+ public:
+  virtual ~SearchRecorder() = default;
+  virtual void split(std::size_t body) = 0;
+  virtual void leaf(const std::vector<std::size_t>& lock_pairs) = 0;
+};
+
 // Adds its counts to `stats` (candidates = search nodes, pruned = subtrees
 // whose cut pairs allow no twist, covering_sets = blocking graphs tested).
 // Throws LpBudgetExhausted (covered_cells.h) rather than let stats.lps pass
@@ -46,6 +59,6 @@ using SeparationSink = std::function<bool(const std::vector<std::size_t>& moving
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
                  std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
                  std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
-                 const std::function<void(const PartitionStats&)>& progress);
+                 const std::function<void(const PartitionStats&)>& progress, SearchRecorder* recorder = nullptr);
 
 }  // namespace interlock

@@ -1,0 +1,291 @@
+#include "interlock/blocking/certificate.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include "interlock/blocking/pair_cones.h"
+#include "nonzero_cone.h"
+#include "side_search.h"
+
+namespace interlock {
+namespace {
+
+enum class Side : signed char { undecided, staying, moving };
+
+// The rows of a leaf: at most one per direction (a parallel row adds
+// nothing), each kept primitive for the LP (small numbers) with the factor
+// from the contact's row to it.
+struct LeafRows {
+  std::vector<CertificateRow> refs;
+  Matrix rows;    // primitive
+  Vector scales;  // rows[i] = scales[i] * (the row of refs[i])
+  std::set<Vector> directions;
+
+  void add(const CertificateRow& ref, const Vector& row) {
+    Vector direction = row;
+    make_primitive(direction);
+    if (!directions.insert(direction).second) return;
+    std::size_t l = 0;
+    while (row[l].sign() == 0) ++l;
+    refs.push_back(ref);
+    scales.push_back(direction[l] / row[l]);
+    rows.push_back(std::move(direction));
+  }
+  bool has(const Vector& row) const {
+    Vector direction = row;
+    make_primitive(direction);
+    return directions.count(direction) > 0;
+  }
+};
+
+// The rows of positive weight of `proof` (on the primitive rows), and its
+// basis among them.
+ZeroCombination sparse_combination(const LeafRows& rows, const ZeroProof& proof) {
+  ZeroCombination out;
+  std::vector<std::size_t> position(rows.refs.size());
+  for (std::size_t i = 0; i < rows.refs.size(); ++i) {
+    if (proof.weights[i].sign() <= 0) continue;
+    position[i] = out.rows.size();
+    out.rows.push_back(rows.refs[i]);
+    out.weights.push_back(proof.weights[i] * rows.scales[i]);
+  }
+  for (std::size_t b : proof.basis) out.basis.push_back(position[b]);
+  return out;
+}
+
+// Proves a leaf of the side search: the contacts cut by a side assignment
+// allow only the zero twist.
+class LeafProver {
+ public:
+  LeafProver(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
+             const std::vector<PairCone>& cones)
+      : assembly_(assembly), bodies_(bodies), dimension_(static_cast<std::size_t>(space.dimension())) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> pair_index;
+    for (std::size_t p = 0; p < cones.size(); ++p) pair_index[{cones[p].first, cones[p].second}] = p;
+    contacts_of_pair_.resize(cones.size());
+    for (std::size_t k = 0; k < assembly.contacts.size(); ++k) {
+      const Contact& c = assembly.contacts[k];
+      contact_rows_.push_back(contact_row(space, c.point, c.normal));
+      const std::size_t i = bodies.body_of_part[c.moving], j = bodies.body_of_part[c.fixed];
+      if (i != j) contacts_of_pair_[pair_index.at({std::min(i, j), std::max(i, j)})].push_back(k);
+    }
+    for (const UnionContact& u : assembly.union_contacts) {
+      std::vector<Matrix> alternatives;
+      for (const std::vector<PointPlane>& alternative : u.alternatives) {
+        Matrix rows;
+        for (const PointPlane& c : alternative) rows.push_back(contact_row(space, c.point, c.normal));
+        alternatives.push_back(std::move(rows));
+      }
+      union_rows_.push_back(std::move(alternatives));
+    }
+  }
+
+  // The leaf at `side`; the search pruned it with the rows of `lock_pairs`
+  // (pairs of bodies), which are tried alone first.
+  CertificateNode prove(const std::vector<Side>& side, const std::vector<std::size_t>& lock_pairs) {
+    side_ = &side;
+    bool moves = false, decided = true;
+    for (Side s : side) moves = moves || s == Side::moving, decided = decided && s != Side::undecided;
+    if (!moves && decided) return CertificateNode{};  // no_mover
+    if (!lock_pairs.empty()) {
+      LeafRows rows;
+      for (std::size_t p : lock_pairs)
+        for (std::size_t k : contacts_of_pair_[p]) add_contact(rows, k);
+      if (const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_))
+        return zero_node(rows, *proof);
+    }
+    LeafRows rows;
+    for (std::size_t k = 0; k < assembly_.contacts.size(); ++k) add_contact(rows, k);
+    std::vector<std::size_t> unions;
+    for (std::size_t u = 0; u < assembly_.union_contacts.size(); ++u)
+      if (orientation(assembly_.union_contacts[u].moving, assembly_.union_contacts[u].fixed) != 0) unions.push_back(u);
+    return prove_rows(rows, unions);
+  }
+
+  std::size_t lps() const { return lps_; }
+
+ private:
+  // +1 if the contact's moving part moves and its fixed part stays, -1 the
+  // other way round, 0 unless they are decided on opposite sides.
+  int orientation(std::size_t moving, std::size_t fixed) const {
+    const Side a = (*side_)[bodies_.body_of_part[moving]], b = (*side_)[bodies_.body_of_part[fixed]];
+    if (a == Side::undecided || b == Side::undecided || a == b) return 0;
+    return a == Side::moving ? 1 : -1;
+  }
+
+  void add_contact(LeafRows& rows, std::size_t k) const {
+    const Contact& c = assembly_.contacts[k];
+    if (const int sign = orientation(c.moving, c.fixed))
+      rows.add(CertificateRow{false, k, 0}, sign > 0 ? contact_rows_[k] : -contact_rows_[k]);
+  }
+
+  static CertificateNode zero_node(const LeafRows& rows, const ZeroProof& proof) {
+    CertificateNode node;
+    node.kind = CertificateNode::Kind::zero;
+    node.zero = sparse_combination(rows, proof);
+    return node;
+  }
+
+  Vector oriented_union_row(std::size_t u, std::size_t alternative, std::size_t c) const {
+    const Vector& row = union_rows_[u][alternative][c];
+    return orientation(assembly_.union_contacts[u].moving, assembly_.union_contacts[u].fixed) > 0 ? row : -row;
+  }
+
+  // A union contact none of whose alternatives the rows already imply.
+  std::optional<std::size_t> union_to_choose(const LeafRows& rows, std::vector<std::size_t>& unions) const {
+    for (std::size_t i = 0; i < unions.size(); ++i) {
+      const std::size_t u = unions[i];
+      bool implied = false;
+      for (std::size_t a = 0; a < union_rows_[u].size() && !implied; ++a) {
+        implied = true;
+        for (std::size_t c = 0; c < union_rows_[u][a].size(); ++c)
+          implied = implied && rows.has(oriented_union_row(u, a, c));
+      }
+      if (implied) continue;
+      unions.erase(unions.begin() + static_cast<std::ptrdiff_t>(i));
+      return u;
+    }
+    return std::nullopt;
+  }
+
+  CertificateNode prove_rows(const LeafRows& rows, std::vector<std::size_t> unions) {
+    CertificateNode node;
+    if (const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_))
+      return zero_node(rows, *proof);
+    const std::optional<std::size_t> u = union_to_choose(rows, unions);
+    if (!u) throw std::logic_error("certificate: a leaf of the side search allows a nonzero twist");
+    node.kind = CertificateNode::Kind::choose;
+    node.index = *u;
+    for (std::size_t a = 0; a < union_rows_[*u].size(); ++a) {
+      LeafRows chosen = rows;
+      for (std::size_t c = 0; c < union_rows_[*u][a].size(); ++c)
+        chosen.add(CertificateRow{true, *u, c}, oriented_union_row(*u, a, c));
+      node.children.push_back(prove_rows(chosen, unions));
+    }
+    return node;
+  }
+
+  const Assembly& assembly_;
+  const Bodies& bodies_;
+  std::size_t dimension_;
+  Matrix contact_rows_;
+  std::vector<std::vector<std::size_t>> contacts_of_pair_;  // regular contacts, per pair cone
+  std::vector<std::vector<Matrix>> union_rows_;  // per union contact, per alternative
+  const std::vector<Side>* side_ = nullptr;
+  std::size_t lps_ = 0;
+};
+
+// Builds the certificate tree from the search's depth-first events.
+class TreeRecorder : public SearchRecorder {
+ public:
+  TreeRecorder(LeafProver& prover, std::size_t body_count, std::size_t root)
+      : prover_(prover), body_count_(body_count), root_(root) {}
+
+  void split(std::size_t body) override {
+    CertificateNode node;
+    node.kind = CertificateNode::Kind::split;
+    node.index = body;
+    open_.push_back(std::move(node));
+  }
+
+  void leaf(const std::vector<std::size_t>& lock_pairs) override {
+    attach(prover_.prove(current_sides(), lock_pairs));
+  }
+
+  CertificateNode take_tree() {
+    if (!tree_ || !open_.empty()) throw std::logic_error("certificate: the side search ended inside its tree");
+    return std::move(*tree_);
+  }
+
+ private:
+  // An open split node's body moves until its first subtree is complete.
+  std::vector<Side> current_sides() const {
+    std::vector<Side> side(body_count_, Side::undecided);
+    side[root_] = Side::staying;
+    for (const CertificateNode& node : open_) side[node.index] = node.children.empty() ? Side::moving : Side::staying;
+    return side;
+  }
+
+  void attach(CertificateNode node) {
+    while (!open_.empty()) {
+      open_.back().children.push_back(std::move(node));
+      if (open_.back().children.size() < 2) return;
+      node = std::move(open_.back());
+      open_.pop_back();
+    }
+    tree_ = std::move(node);
+  }
+
+  LeafProver& prover_;
+  std::size_t body_count_;
+  std::size_t root_;
+  std::vector<CertificateNode> open_;
+  std::optional<CertificateNode> tree_;
+};
+
+// The bodies of `groups`, the root of the search first: the ground body,
+// else (as the engine's sides search) the body with the most contacts.
+Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const PartitionOptions& options) {
+  std::vector<std::vector<std::size_t>> groups = options.groups;
+  groups.push_back(options.stationary);  // the ground is one body
+  const Bodies bodies = glue(assembly.parts.size(), groups);
+  std::size_t root = 0;
+  if (!options.stationary.empty()) {
+    root = bodies.body_of_part[options.stationary.front()];
+  } else {
+    std::vector<std::size_t> degree(bodies.members.size(), 0);
+    for (const PairCone& cone : pair_cones(assembly, space, bodies)) ++degree[cone.first], ++degree[cone.second];
+    root = static_cast<std::size_t>(std::max_element(degree.begin(), degree.end()) - degree.begin());
+  }
+  Bodies ordered = bodies;
+  std::rotate(ordered.members.begin(), ordered.members.begin() + static_cast<std::ptrdiff_t>(root),
+              ordered.members.begin() + static_cast<std::ptrdiff_t>(root) + 1);
+  for (std::size_t b = 0; b < ordered.members.size(); ++b)
+    for (std::size_t p : ordered.members[b]) ordered.body_of_part[p] = b;
+  return ordered;
+}
+
+CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOptions& options, const Bodies& bodies,
+                                 std::size_t& lps) {
+  const MotionSpace space{assembly.ambient, options.motion};
+  const std::size_t root = 0;
+  const std::vector<PairCone> cones = pair_cones(assembly, space, bodies);
+  LeafProver prover(assembly, space, bodies, cones);
+  TreeRecorder recorder(prover, bodies.members.size(), root);
+  PartitionStats stats;
+  side_search(
+      cones, bodies.members.size(), space, root,
+      [](const std::vector<std::size_t>&, const Vector&) -> bool {
+        throw std::logic_error("certificate: the certifying search separates an interlocked assembly");
+      },
+      stats, std::nullopt, nullptr, nullptr, &recorder);
+  lps = stats.lps + prover.lps();
+  return recorder.take_tree();
+}
+
+}  // namespace
+
+const char* to_string(CertificateClaim claim) {
+  return claim == CertificateClaim::interlocked ? "interlocked" : "separable";
+}
+
+Certificate make_certificate(const Assembly& assembly, const PartitionOptions& options, const PartitionResult& result) {
+  Certificate certificate;
+  certificate.motion = options.motion;
+  const Bodies bodies = ordered_bodies(assembly, MotionSpace{assembly.ambient, options.motion}, options);
+  certificate.bodies = bodies.members;
+  certificate.fixed = options.stationary;
+  if (result.separable) {
+    certificate.claim = CertificateClaim::separable;
+    certificate.separation = result.separations.front();
+    return certificate;
+  }
+  certificate.claim = CertificateClaim::interlocked;
+  certificate.tree = interlocked_tree(assembly, options, bodies, certificate.lps);
+  return certificate;
+}
+
+}  // namespace interlock
