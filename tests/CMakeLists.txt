@@ -5,14 +5,30 @@ function(interlock_module_test module)
   add_executable(${module}_tests ${sources})
   target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main)
   target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module} FIXTURES_SETUP certificates)
 endfunction()
 
 interlock_module_test(kernel interlock::kernel interlock::kernel_gmp)
 # The lp tests also compare covered-cells searches with and without the float LP.
 interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
-interlock_module_test(blocking interlock::blocking)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The certificate tests (any module may make some) write every certificate
+# into certificates/, mutated ones into certificates/mutated/; after all
+# module tests (the fixture "certificates") the Python checker checks them.
+interlock_module_test(blocking interlock::blocking interlock::check interlock::app)
+interlock_module_test(check interlock::check interlock::app nlohmann_json::nlohmann_json)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/certificates/mutated)
+add_test(NAME PythonChecker.AcceptsEveryCertificateTheTestsMake
+         COMMAND sh -c "'${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/python/check_certificate.py' '${CMAKE_CURRENT_BINARY_DIR}'/certificates/*.json")
+set_tests_properties(PythonChecker.AcceptsEveryCertificateTheTestsMake PROPERTIES FIXTURES_REQUIRED certificates LABELS check)
+foreach(target blocking_tests check_tests)
+  target_compile_definitions(${target} PRIVATE INTERLOCK_CERTIFICATE_DIR="${CMAKE_CURRENT_BINARY_DIR}/certificates"
+                             INTERLOCK_PYTHON="${Python3_EXECUTABLE}" INTERLOCK_CLI="$<TARGET_FILE:interlock>"
+                             INTERLOCK_PYTHON_CHECKER="${CMAKE_SOURCE_DIR}/python/check_certificate.py"
+                             INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
+add_dependencies(check_tests interlock)
 interlock_module_test(contact interlock::contact)
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 

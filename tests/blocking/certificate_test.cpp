@@ -1,0 +1,117 @@
+#include "interlock/blocking/certificate.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/assemblies.h"
+#include "support/certificates.h"
+
+namespace interlock {
+namespace {
+
+using testing::add_contact;
+using testing::certify;
+using testing::ints;
+
+// Square A in a channel of B: walls left and right, a floor, and a union
+// contact on top (vy <= 0, or vx - vy >= 0). Each alternative locks A, the
+// regular contacts alone do not (A rises): the proof must choose.
+Assembly channel_with_union() {
+  Assembly a;
+  a.ambient = 2;
+  a.parts = {"A", "B"};
+  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
+  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
+  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
+  a.union_contacts.push_back(
+      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
+  return a;
+}
+
+std::size_t count(const CertificateNode& node, CertificateNode::Kind kind) {
+  std::size_t n = node.kind == kind ? 1 : 0;
+  for (const CertificateNode& c : node.children) n += count(c, kind);
+  return n;
+}
+
+TEST(Certificate, UnionContactsThatLockAreChosen) {
+  PartitionOptions options;
+  const Certificate c = certify("channel_with_union", channel_with_union(), options);
+  ASSERT_EQ(c.claim, CertificateClaim::interlocked);
+  EXPECT_EQ(count(c.tree, CertificateNode::Kind::choose), 1u);
+  EXPECT_EQ(count(c.tree, CertificateNode::Kind::zero), 2u);
+  EXPECT_EQ(count(c.tree, CertificateNode::Kind::no_mover), 1u);
+}
+
+// B1 and B2 are pinned (the engine glues them as locked); the certificate
+// keeps them apart and proves it.
+TEST(Certificate, LockedBodiesAreSplitNotGlued) {
+  PartitionOptions options;
+  const Certificate c = certify("rotation_only_planar_translation", testing::rotation_only_planar(), options);
+  ASSERT_EQ(c.claim, CertificateClaim::interlocked);
+  EXPECT_EQ(c.bodies.size(), 3u);
+  EXPECT_GE(count(c.tree, CertificateNode::Kind::split), 2u);  // B1 and B2 split apart too
+}
+
+TEST(Certificate, SeparableAnswersCarryTheirSeparation) {
+  PartitionOptions options;
+  options.motion = MotionKind::rigid;
+  const Certificate c = certify("rotation_only_planar_rigid", testing::rotation_only_planar(), options);
+  ASSERT_EQ(c.claim, CertificateClaim::separable);
+  EXPECT_EQ(c.separation.twist.size(), 3u);
+}
+
+TEST(Certificate, GroupsAndTheGroundAreGlued) {
+  PartitionOptions options;
+  options.groups = {{1, 2}};
+  options.stationary = {0};
+  const Certificate c = certify("rotation_only_planar_grouped", testing::rotation_only_planar(), options);
+  ASSERT_EQ(c.bodies.size(), 2u);
+  EXPECT_EQ(c.bodies[0], (std::vector<std::size_t>{0}));  // the ground body is the root
+  EXPECT_EQ(c.fixed, (std::vector<std::size_t>{0}));
+}
+
+// Some regular contacts become unions with a random second alternative.
+Assembly with_random_unions(Assembly a, std::mt19937& rng) {
+  std::vector<Contact> kept;
+  for (const Contact& c : a.contacts) {
+    if (rng() % 3 != 0) {
+      kept.push_back(c);
+      continue;
+    }
+    Vector other = c.normal;
+    other[rng() % other.size()] += Rational(static_cast<long>(rng() % 3) - 1);
+    if (is_zero(other)) other = c.normal;
+    a.union_contacts.push_back(
+        UnionContact{c.moving, c.fixed, {{PointPlane{c.point, c.normal}}, {PointPlane{c.point, other}}}});
+  }
+  a.contacts = kept;
+  return a;
+}
+
+// Every answer of every method, on random assemblies with and without
+// unions, gets a certificate both checkers accept; interlocked ones occur.
+TEST(Certificate, RandomAssembliesAllMethods) {
+  std::mt19937 rng(13);
+  std::size_t interlocked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    testing::RandomAssemblyOptions random;
+    random.ambient = trial % 4 == 0 ? 2 : 3;
+    random.max_parts = 6;
+    random.max_contacts_per_pair = 5;
+    random.degenerate = trial % 2 == 0;
+    Assembly a = testing::random_assembly(rng, random);
+    if (trial % 3 == 0) a = with_random_unions(a, rng);
+    PartitionOptions options;
+    options.motion = trial % 5 < 2 ? MotionKind::rigid : MotionKind::translation;
+    options.method = std::array{PartitionMethod::automatic, PartitionMethod::mcc, PartitionMethod::sides}[trial % 3];
+    if (trial % 7 == 0) options.stationary = {a.parts.size() - 1};
+    const Certificate c = certify("random_" + std::to_string(trial), a, options);
+    if (c.claim == CertificateClaim::interlocked) ++interlocked;
+  }
+  EXPECT_GE(interlocked, 5u);
+}
+
+}  // namespace
+}  // namespace interlock
