@@ -62,7 +62,7 @@ class LeafProver {
  public:
   LeafProver(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
              const std::vector<PairCone>& cones)
-      : assembly_(assembly), bodies_(bodies), dimension_(static_cast<std::size_t>(space.dimension())) {
+      : assembly_(assembly), bodies_(bodies), cones_(cones), dimension_(static_cast<std::size_t>(space.dimension())) {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> pair_index;
     for (std::size_t p = 0; p < cones.size(); ++p) pair_index[{cones[p].first, cones[p].second}] = p;
     contacts_of_pair_.resize(cones.size());
@@ -90,13 +90,8 @@ class LeafProver {
     bool moves = false, decided = true;
     for (Side s : side) moves = moves || s == Side::moving, decided = decided && s != Side::undecided;
     if (!moves && decided) return CertificateNode{};  // no_mover
-    if (!lock_pairs.empty()) {
-      LeafRows rows;
-      for (std::size_t p : lock_pairs)
-        for (std::size_t k : contacts_of_pair_[p]) add_contact(rows, k);
-      if (const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_))
-        return zero_node(rows, *proof);
-    }
+    if (!lock_pairs.empty())
+      if (std::optional<CertificateNode> node = prove_lock(lock_pairs)) return std::move(*node);
     LeafRows rows;
     for (std::size_t k = 0; k < assembly_.contacts.size(); ++k) add_contact(rows, k);
     std::vector<std::size_t> unions;
@@ -108,6 +103,22 @@ class LeafProver {
   std::size_t lps() const { return lps_; }
 
  private:
+  // The rows of the pairs the search's pruning used, if they lock alone.
+  // Leaves pruned by the same lock with the same sides of its pairs have
+  // the same rows: their proof is remembered.
+  std::optional<CertificateNode> prove_lock(const std::vector<std::size_t>& lock_pairs) {
+    std::vector<std::pair<std::size_t, bool>> key;
+    for (std::size_t p : lock_pairs) key.emplace_back(p, (*side_)[cones_[p].first] == Side::moving);
+    const auto known = proofs_of_locks_.find(key);
+    if (known != proofs_of_locks_.end()) return known->second;
+    LeafRows rows;
+    for (std::size_t p : lock_pairs)
+      for (std::size_t k : contacts_of_pair_[p]) add_contact(rows, k);
+    const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_);
+    if (!proof) return std::nullopt;
+    return proofs_of_locks_.emplace(std::move(key), zero_node(rows, *proof)).first->second;
+  }
+
   // +1 if the contact's moving part moves and its fixed part stays, -1 the
   // other way round, 0 unless they are decided on opposite sides.
   int orientation(std::size_t moving, std::size_t fixed) const {
@@ -170,7 +181,9 @@ class LeafProver {
 
   const Assembly& assembly_;
   const Bodies& bodies_;
+  const std::vector<PairCone>& cones_;
   std::size_t dimension_;
+  std::map<std::vector<std::pair<std::size_t, bool>>, CertificateNode> proofs_of_locks_;
   Matrix contact_rows_;
   std::vector<std::vector<std::size_t>> contacts_of_pair_;  // regular contacts, per pair cone
   std::vector<std::vector<Matrix>> union_rows_;  // per union contact, per alternative
