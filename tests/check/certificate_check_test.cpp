@@ -226,13 +226,28 @@ TEST(CertificateCheck, CliExitStatuses) {
   EXPECT_NE(missing.out.find("/nonexistent/c.json: cannot read file"), std::string::npos) << missing.out;
 }
 
-TEST(CertificateCheck, CliWritesCertificatesBothCheckersAccept) {
+// Interlocked and separable answers of examples and data sets, unions under
+// rigid motion (the outer bound's contacts) included; the Python checker's
+// test checks them too.
+TEST(CertificateCheck, CliCertificatesOfExamplesAndDataSets) {
   const std::string source = INTERLOCK_SOURCE_DIR;
-  const std::string path = std::string(INTERLOCK_CERTIFICATE_DIR) + "/cli_square_in_frame.json";
-  const testing::CliRun run =
-      testing::run_cli("partition " + source + "/examples/contacts/square_in_frame_2d.json --certificate " + path);
-  ASSERT_EQ(run.status, 0) << run.out;
-  EXPECT_EQ(testing::run_cli("check " + path).status, 0);
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"square_in_frame", "partition " + source + "/examples/contacts/square_in_frame_2d.json"},
+      {"burr3_rigid", "solve " + source + "/examples/voxels/burr3.puz --motion rigid"},
+      {"six_tetrahedra", "solve " + source + "/examples/six_tetrahedra/assembly.json"},
+      {"ti_plate_rigid", "solve " + source + "/examples/ti_plate/assembly.json --motion rigid"},
+      {"desia_cube_rigid", "solve " + source + "/tests/data/datasets/desia/Cube_4x4x4_K9.puz --motion rigid"}};
+  for (const auto& [name, command] : runs) {
+    const std::string path = std::string(INTERLOCK_CERTIFICATE_DIR) + "/cli_" + name + ".json";
+    const testing::CliRun run = testing::run_cli(command + " --quiet --certificate " + path);
+    ASSERT_EQ(run.status, 0) << run.out;
+    const testing::CliRun check = testing::run_cli("check " + path);
+    EXPECT_EQ(check.status, 0) << check.out;
+    const bool interlocked = run.out.find("INTERLOCKED") != std::string::npos;
+    EXPECT_NE(check.out.find(interlocked ? "valid certificate: interlocked" : "valid certificate: separable"),
+              std::string::npos)
+        << name << ": " << check.out;
+  }
 }
 
 }  // namespace
