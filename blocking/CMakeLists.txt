@@ -7,6 +7,7 @@ add_library(interlock_blocking
   src/partition.cpp
   src/nonzero_cone.cpp
   src/certificate.cpp
+  src/multi_hand.cpp
   src/side_search.cpp
   src/locked_bodies.cpp
   src/verify.cpp)

@@ -5,7 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "interlock/apps/certificate_json.h"
+#include <chrono>
+
 #include "interlock/apps/input_error.h"
+#include "interlock/apps/report.h"
+#include "interlock/blocking/multi_hand.h"
+#include "interlock/blocking/pair_cones.h"
 #include "interlock/blocking/certificate.h"
 #include "interlock/check/certificate_check.h"
 
@@ -23,6 +28,119 @@ void write_certificate(const std::string& path, const Assembly& assembly, const 
   std::ofstream file(path);
   file << text;
   if (!file) throw InputError("--certificate: cannot write " + path);
+}
+
+void add_hands_option(CLI::App* command, std::string& hands) {
+  command
+      ->add_option("--hands", hands,
+                   "two (default: a subset moves, the rest stays) or any (each part its own twist, the fixed parts "
+                   "staying: LOCKED or MOBILE)")
+      ->check(CLI::IsMember({"two", "any"}));
+}
+
+namespace {
+
+enum class MultiHandAnswer { locked, mobile, undecided };
+
+const char* to_string(MultiHandAnswer answer) {
+  return answer == MultiHandAnswer::locked ? "locked" : answer == MultiHandAnswer::mobile ? "mobile" : "undecided";
+}
+
+struct MultiHandRun {
+  MultiHandAnswer answer = MultiHandAnswer::locked;
+  MultiHandResult result;  // of the deciding contacts
+  Assembly assembly;       // those contacts
+  std::string bound = "exact";
+  double seconds = 0;
+};
+
+std::string print_multi_hand(const MultiHandRun& run, bool json) {
+  const Certificate& c = run.result.certificate;
+  const MotionSpace space{run.assembly.ambient, c.motion};
+  std::vector<std::string> moving;
+  for (std::size_t p = 0; p < c.motion_field.size(); ++p)
+    if (!is_zero(c.motion_field[p])) moving.push_back(run.assembly.parts[p]);
+  if (json) {
+    nlohmann::json out = {{"result", to_string(run.answer)}, {"motion", to_string(c.motion)}, {"hands", "any"},
+                          {"bound", run.bound}, {"twist_components", space.component_names()}};
+    if (run.answer == MultiHandAnswer::mobile) {
+      out["moving"] = moving;
+      out["motion_field"] = nlohmann::json::parse(motion_field_json(c.motion_field, run.assembly));
+    }
+    out["stats"] = {{"bodies", c.bodies.size()}, {"lps", run.result.lps}, {"seconds", run.seconds}};
+    return out.dump() + "\n";
+  }
+  std::string out;
+  const std::string motion = to_string(c.motion);
+  if (run.answer == MultiHandAnswer::locked) {
+    out = "LOCKED under infinitesimal " + motion +
+          ", multi-handed: no part can move, each with its own twist, without all moving together\n";
+  } else if (run.answer == MultiHandAnswer::undecided) {
+    out = "UNDECIDED under infinitesimal " + motion +
+          ", multi-handed: mobile with the outer bound of the segment contacts, locked with the inner bound\n";
+  } else {
+    out = "MOBILE under infinitesimal " + motion + ", multi-handed: " + std::to_string(moving.size()) +
+          " parts move (twists relative to the ground):\n";
+    for (std::size_t p = 0; p < c.motion_field.size(); ++p)
+      if (!is_zero(c.motion_field[p])) out += "  " + run.assembly.parts[p] + ": " + join_exact(c.motion_field[p]) + "\n";
+  }
+  return out + "stats: bodies " + std::to_string(c.bodies.size()) + ", LPs " + std::to_string(run.result.lps) +
+         ", contacts " + run.bound + "\n";
+}
+
+MultiHandRun decide_multi_hand(const Assembly& assembly, const PartitionOptions& options) {
+  MultiHandRun run;
+  const auto start = std::chrono::steady_clock::now();
+  run.result = multi_hand(assembly, options);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.answer = run.result.certificate.claim == CertificateClaim::locked ? MultiHandAnswer::locked
+                                                                          : MultiHandAnswer::mobile;
+  run.assembly = assembly;
+  return run;
+}
+
+int finish(const MultiHandRun& run, bool json, const std::string& certificate_path) {
+  if (!certificate_path.empty() && run.answer != MultiHandAnswer::undecided) {
+    std::ofstream file(certificate_path);
+    file << certificate_json(run.result.certificate, run.assembly);
+    if (!file) throw InputError("--certificate: cannot write " + certificate_path);
+  }
+  std::cout << print_multi_hand(run, json);
+  return 0;
+}
+
+bool has_segment_contacts_between_bodies(const ContactAnalysis& contacts, const PartitionOptions& options) {
+  std::vector<std::vector<std::size_t>> groups = options.groups;
+  groups.push_back(options.stationary);
+  const Bodies bodies = glue(contacts.assembly.parts.size(), groups);
+  for (std::size_t u = 0; u < contacts.union_notes.size(); ++u) {
+    const UnionContact& c = contacts.assembly.union_contacts[u];
+    if (contacts.union_notes[u].from_segment && bodies.body_of_part[c.moving] != bodies.body_of_part[c.fixed])
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int run_hands_any(const Assembly& assembly, const PartitionOptions& options, bool json,
+                  const std::string& certificate_path) {
+  return finish(decide_multi_hand(assembly, options), json, certificate_path);
+}
+
+int run_hands_any(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options,
+                  bool json, const std::string& certificate_path) {
+  const ContactAnalysis outer = analyse(ContactBound::outer);
+  MultiHandRun run = decide_multi_hand(outer.assembly, options);
+  if (options.motion == MotionKind::translation || !has_segment_contacts_between_bodies(outer, options))
+    return finish(run, json, certificate_path);
+  run.bound = "outer";
+  if (run.answer == MultiHandAnswer::locked) return finish(run, json, certificate_path);
+  MultiHandRun inner = decide_multi_hand(analyse(ContactBound::inner).assembly, options);
+  inner.bound = "inner";
+  inner.seconds += run.seconds;
+  if (inner.answer == MultiHandAnswer::locked) inner.answer = MultiHandAnswer::undecided;
+  return finish(inner, json, certificate_path);
 }
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& args) {

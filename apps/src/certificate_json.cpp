@@ -49,7 +49,18 @@ json node_json(const CertificateNode& node) {
   return {{"no_mover", true}};
 }
 
+json motion_field_object(const std::vector<Vector>& field, const Assembly& assembly) {
+  json out = json::object();
+  for (std::size_t p = 0; p < field.size(); ++p)
+    if (!is_zero(field[p])) out[assembly.parts[p]] = exact_strings(field[p]);
+  return out;
+}
+
 }  // namespace
+
+std::string motion_field_json(const std::vector<Vector>& field, const Assembly& assembly) {
+  return motion_field_object(field, assembly).dump();
+}
 
 std::string certificate_json(const Certificate& certificate, const Assembly& assembly) {
   json bodies = json::array();
@@ -57,13 +68,15 @@ std::string certificate_json(const Certificate& certificate, const Assembly& ass
   json out = {{"format", "interlock-certificate/1"},
               {"claim", to_string(certificate.claim)},
               {"motion", to_string(certificate.motion)},
-              {"hands", "two"},
+              {"hands", certificate.any_hands ? "any" : "two"},
               {"contacts", json::parse(contacts_json(assembly))},
               {"bodies", std::move(bodies)},
               {"fixed", part_names(assembly, certificate.fixed)}};
   if (certificate.claim == CertificateClaim::separable)
     out["separation"] = {{"subset", part_names(assembly, certificate.separation.subset)},
                          {"twist", exact_strings(certificate.separation.twist)}};
+  else if (certificate.claim == CertificateClaim::mobile)
+    out["motion_field"] = motion_field_object(certificate.motion_field, assembly);
   else
     out["tree"] = node_json(certificate.tree);
   return out.dump() + "\n";

@@ -127,6 +127,7 @@ struct Arguments {
   int svg_chart = -1;  // -1: the chart of the separating twist, else 0
   std::size_t threads = 0;  // 0: as the machine allows
   std::string certificate;
+  std::string hands = "two";
 };
 
 Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
@@ -256,6 +257,7 @@ int run_partition(const Arguments& args) {
   PartitionOptions options = partition_options(args, assembly);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
+  if (args.hands == "any") return run_hands_any(assembly, options, args.json, args.certificate);
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
@@ -328,6 +330,7 @@ int run_solve(const Arguments& args) {
   Progress progress(args.quiet);
   const AssemblyInput input = open_assembly(args, progress);
   PartitionOptions options = partition_options(args, input);
+  if (args.hands == "any") return run_hands_any(input.analyse, options, args.json, args.certificate);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
@@ -395,6 +398,7 @@ int run(int argc, char** argv) {
   partition_cmd->add_flag("--quiet", args.quiet, "No progress display");
   partition_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_certificate_option(partition_cmd, args.certificate);
+  add_hands_option(partition_cmd, args.hands);
   add_dot_options(partition_cmd, args);
   add_svg_options(partition_cmd, args);
 
@@ -430,6 +434,7 @@ int run(int argc, char** argv) {
   solve_cmd->add_flag("--quiet", args.quiet, "No progress display");
   solve_cmd->add_flag("--check", args.check, "Re-verify every LP certificate");
   add_certificate_option(solve_cmd, args.certificate);
+  add_hands_option(solve_cmd, args.hands);
   add_dot_options(solve_cmd, args);
   add_svg_options(solve_cmd, args);
   add_tolerance_options(solve_cmd, args);

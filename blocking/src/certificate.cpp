@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "interlock/blocking/pair_cones.h"
+#include "certificate_rows.h"
 #include "nonzero_cone.h"
 #include "side_search.h"
 
@@ -14,47 +15,6 @@ namespace interlock {
 namespace {
 
 enum class Side : signed char { undecided, staying, moving };
-
-// The rows of a leaf: at most one per direction (a parallel row adds
-// nothing), each kept primitive for the LP (small numbers) with the factor
-// from the contact's row to it.
-struct LeafRows {
-  std::vector<CertificateRow> refs;
-  Matrix rows;    // primitive
-  Vector scales;  // rows[i] = scales[i] * (the row of refs[i])
-  std::set<Vector> directions;
-
-  void add(const CertificateRow& ref, const Vector& row) {
-    Vector direction = row;
-    make_primitive(direction);
-    if (!directions.insert(direction).second) return;
-    std::size_t l = 0;
-    while (row[l].sign() == 0) ++l;
-    refs.push_back(ref);
-    scales.push_back(direction[l] / row[l]);
-    rows.push_back(std::move(direction));
-  }
-  bool has(const Vector& row) const {
-    Vector direction = row;
-    make_primitive(direction);
-    return directions.count(direction) > 0;
-  }
-};
-
-// The rows of positive weight of `proof` (on the primitive rows), and its
-// basis among them.
-ZeroCombination sparse_combination(const LeafRows& rows, const ZeroProof& proof) {
-  ZeroCombination out;
-  std::vector<std::size_t> position(rows.refs.size());
-  for (std::size_t i = 0; i < rows.refs.size(); ++i) {
-    if (proof.weights[i].sign() <= 0) continue;
-    position[i] = out.rows.size();
-    out.rows.push_back(rows.refs[i]);
-    out.weights.push_back(proof.weights[i] * rows.scales[i]);
-  }
-  for (std::size_t b : proof.basis) out.basis.push_back(position[b]);
-  return out;
-}
 
 // Proves a leaf of the side search: the contacts cut by a side assignment
 // allow only the zero twist.
@@ -131,13 +91,6 @@ class LeafProver {
     const Contact& c = assembly_.contacts[k];
     if (const int sign = orientation(c.moving, c.fixed))
       rows.add(CertificateRow{false, k, 0}, sign > 0 ? contact_rows_[k] : -contact_rows_[k]);
-  }
-
-  static CertificateNode zero_node(const LeafRows& rows, const ZeroProof& proof) {
-    CertificateNode node;
-    node.kind = CertificateNode::Kind::zero;
-    node.zero = sparse_combination(rows, proof);
-    return node;
   }
 
   Vector oriented_union_row(std::size_t u, std::size_t alternative, std::size_t c) const {
@@ -282,7 +235,17 @@ CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOption
 }  // namespace
 
 const char* to_string(CertificateClaim claim) {
-  return claim == CertificateClaim::interlocked ? "interlocked" : "separable";
+  switch (claim) {
+    case CertificateClaim::interlocked:
+      return "interlocked";
+    case CertificateClaim::separable:
+      return "separable";
+    case CertificateClaim::locked:
+      return "locked";
+    case CertificateClaim::mobile:
+      break;
+  }
+  return "mobile";
 }
 
 Certificate make_certificate(const Assembly& assembly, const PartitionOptions& options, const PartitionResult& result) {

@@ -72,15 +72,21 @@ class Checker {
                                 "separation", "motion_field", "tree"},
                     "a certificate");
     doc_.check_description();
-    verdict_.claim = choice("/claim", "claim", {"interlocked", "separable"});
+    verdict_.claim = choice("/claim", "claim", {"interlocked", "separable", "locked", "mobile"});
     rigid_ = choice("/motion", "motion", {"translation", "rigid"}) == "rigid";
-    choice("/hands", "hands", {"two"});
+    any_hands_ = choice("/hands", "hands", {"two", "any"}) == "any";
+    if (any_hands_ != (verdict_.claim == "locked" || verdict_.claim == "mobile"))
+      doc_.fail("/claim", "claim " + in_quotes(verdict_.claim) + " does not go with hands " +
+                              in_quotes(any_hands_ ? "any" : "two") +
+                              " (two: interlocked or separable; any: locked or mobile)");
     read_contacts(doc_.require_key(root_, "", "contacts", "the interlock-contacts/1 document"));
     read_bodies();
     try {
       check_bodies();
       if (verdict_.claim == "separable") {
         check_separation();
+      } else if (verdict_.claim == "mobile") {
+        check_motion_field();
       } else {
         side_.assign(body_count_, 0);
         side_[ground_] = -1;
@@ -208,10 +214,13 @@ class Checker {
     if (ambient_ == 0) ambient_ = 3;
   }
 
-  std::size_t dimension() const {
+  std::size_t motion_dimension() const {
     const std::size_t a = ambient_ == 0 ? 3 : ambient_;
     return rigid_ ? (a == 2 ? 3 : 6) : a;
   }
+
+  // D: one twist (two hands), or one per body but the ground (any).
+  std::size_t dimension() const { return any_hands_ ? motion_dimension() * (body_count_ - 1) : motion_dimension(); }
 
   // normal . velocity(point) for the twist (v, w): the row of the contact.
   Numbers row_of(const PointPlaneIn& c) const {
@@ -279,7 +288,7 @@ class Checker {
     std::vector<bool> in_subset(parts_.size(), false);
     for (std::size_t i = 0; i < subset.size(); ++i) in_subset[part(subset[i], child("/separation/subset", i))] = true;
     const Numbers twist = numbers(doc_.require_key(s, "/separation", "twist", "the twist"), "/separation/twist",
-                                  dimension(), "the twist");
+                                  motion_dimension(), "the twist");
     for (std::size_t p = 0; p < parts_.size(); ++p) {
       if (in_subset[p]) side[body_of_part_[p]] = 1;
       if (in_subset[p] && std::find(fixed_.begin(), fixed_.end(), p) != fixed_.end())
@@ -294,19 +303,55 @@ class Checker {
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
       const int sign = orientation(contacts_[k], side);
       if (sign == 0) continue;
-      bool allowed = false;
-      for (const std::vector<PointPlaneIn>& alternative : contacts_[k].alternatives) {
-        bool all = true;
-        for (const PointPlaneIn& c : alternative) {
-          Rational value;
-          const Numbers row = row_of(c);
-          for (std::size_t l = 0; l < row.size(); ++l) value += row[l] * twist[l];
-          all = all && value.sign() * sign >= 0;
-        }
-        allowed = allowed || all;
-      }
-      if (!allowed) throw Invalid{"/separation", "the twist violates " + contact_name(k)};
+      if (!allows(contacts_[k], twist, sign)) throw Invalid{"/separation", "the twist violates " + contact_name(k)};
     }
+  }
+
+  // Claim mobile: parts missing from the field stay; the field must move
+  // the parts of a body alike, keep the fixed parts, not move every part
+  // alike, and satisfy every contact.
+  void check_motion_field() {
+    const json& field = doc_.require_object(doc_.require_key(root_, "", "motion_field", "the twists of the parts"),
+                                            "/motion_field", "an object of twists by part name");
+    std::vector<Numbers> twist(parts_.size(), Numbers(motion_dimension()));
+    for (auto it = field.begin(); it != field.end(); ++it) {
+      const std::string pointer = json_pointer_child("/motion_field", it.key());
+      const auto p = part_index_.find(it.key());
+      if (p == part_index_.end()) doc_.fail(pointer, "unknown part " + in_quotes(it.key()));
+      twist[p->second] = numbers(it.value(), pointer, motion_dimension(), "the twist");
+    }
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+      for (std::size_t q = 0; q < p; ++q)
+        if (body_of_part_[p] == body_of_part_[q] && twist[p] != twist[q])
+          throw Invalid{"/motion_field", "parts " + in_quotes(parts_[q]) + " and " + in_quotes(parts_[p]) +
+                                             " of one body move differently"};
+      if (std::find(fixed_.begin(), fixed_.end(), p) != fixed_.end() && !all_zero(twist[p]))
+        throw Invalid{"/motion_field", "fixed part " + in_quotes(parts_[p]) + " moves"};
+    }
+    if (std::all_of(twist.begin(), twist.end(), [&](const Numbers& t) { return t == twist[0]; }))
+      throw Invalid{"/motion_field", "every part has the same twist: nothing moves relative to the rest"};
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      const ContactIn& c = contacts_[k];
+      Numbers relative = twist[c.moving];
+      for (std::size_t l = 0; l < relative.size(); ++l) relative[l] -= twist[c.fixed][l];
+      if (!allows(c, relative, 1)) throw Invalid{"/motion_field", "the motion field violates " + contact_name(k)};
+    }
+  }
+
+  // Whether some alternative of contact c holds for the twist of its moving
+  // part relative to its fixed part, times `sign`.
+  bool allows(const ContactIn& c, const Numbers& twist, int sign) const {
+    for (const std::vector<PointPlaneIn>& alternative : c.alternatives) {
+      bool all = true;
+      for (const PointPlaneIn& constraint : alternative) {
+        Rational value;
+        const Numbers row = row_of(constraint);
+        for (std::size_t l = 0; l < row.size(); ++l) value += row[l] * twist[l];
+        all = all && value.sign() * sign >= 0;
+      }
+      if (all) return true;
+    }
+    return false;
   }
 
   std::string contact_name(std::size_t k) const {
@@ -319,6 +364,8 @@ class Checker {
     ++verdict_.nodes;
     doc_.require_object(node, path, "a tree node");
     if (node.size() == 0) doc_.fail(path, "an empty tree node");
+    if (any_hands_ && (node.contains("split") || node.contains("no_mover")))
+      throw Invalid{path, "a multi-handed proof has only choose, spans and zero nodes"};
     if (node.contains("split")) return check_split(node, path);
     if (node.contains("choose")) return check_choose(node, path);
     if (node.contains("zero")) {
@@ -356,8 +403,8 @@ class Checker {
     const std::size_t u = index(node["choose"], child(path, "choose"), contacts_.size() - regular_count_,
                                 "union contact index");
     const std::size_t k = regular_count_ + u;
-    if (orientation(contacts_[k], side_) == 0)
-      throw Invalid{path, "union contact " + std::to_string(u) + " is not between bodies on opposite sides"};
+    if (!usable(contacts_[k]))
+      throw Invalid{path, "union contact " + std::to_string(u) + " is not between " + usable_what()};
     if (chosen_[k] >= 0) throw Invalid{path, "union contact " + std::to_string(u) + " is chosen again on its path"};
     const json& options = doc_.require_array(doc_.require_key(node, path, "options", "one option per alternative"),
                                              child(path, "options"), "options");
@@ -390,14 +437,33 @@ class Checker {
       const auto& alternative = contacts_[k].alternatives[static_cast<std::size_t>(chosen_[k])];
       constraint = index(c, child(pointer, "constraint"), alternative.size(), "constraint index");
     }
-    const int sign = orientation(contacts_[k], side_);
-    if (sign == 0)
-      throw Invalid{path, "row " + pointer + ": " + contact_name(k) + " is not between bodies on opposite sides"};
+    if (!usable(contacts_[k]))
+      throw Invalid{path, "row " + pointer + ": " + contact_name(k) + " is not between " + usable_what()};
     const std::size_t alternative = k < regular_count_ ? 0 : static_cast<std::size_t>(chosen_[k]);
     Numbers r = row_of(contacts_[k].alternatives[alternative][constraint]);
-    if (sign < 0)
+    if (any_hands_) return expand(r, contacts_[k]);
+    if (orientation(contacts_[k], side_) < 0)
       for (Rational& x : r) x = -x;
     return r;
+  }
+
+  // Two hands: a contact between the moving and the staying side; any: between two bodies.
+  bool usable(const ContactIn& c) const {
+    if (any_hands_) return body_of_part_[c.moving] != body_of_part_[c.fixed];
+    return orientation(c, side_) != 0;
+  }
+  std::string usable_what() const { return any_hands_ ? "two bodies" : "bodies on opposite sides"; }
+
+  // Multi-handed: row a on the twist of the moving part's body, -a on the fixed part's (none for the ground).
+  Numbers expand(const Numbers& a, const ContactIn& c) const {
+    Numbers out(dimension());
+    for (const auto& [part, sign] : {std::pair{c.moving, 1}, std::pair{c.fixed, -1}}) {
+      const std::size_t b = body_of_part_[part];
+      if (b == ground_) continue;
+      const std::size_t offset = (b < ground_ ? b : b - 1) * motion_dimension();
+      for (std::size_t l = 0; l < a.size(); ++l) out[offset + l] = sign > 0 ? a[l] : -a[l];
+    }
+    return out;
   }
 
   // sum weights . rows, after checking every weight is positive.
@@ -453,6 +519,7 @@ class Checker {
   const json& root_;
   CertificateVerdict verdict_;
   bool rigid_ = false;
+  bool any_hands_ = false;
   std::size_t ambient_ = 0;
   std::vector<std::string> parts_;
   std::map<std::string, std::size_t> part_index_;

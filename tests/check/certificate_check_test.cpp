@@ -4,9 +4,11 @@
 
 #include <functional>
 #include <sstream>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "interlock/apps/input_error.h"
+#include "interlock/blocking/multi_hand.h"
 #include "support/assemblies.h"
 #include "support/certificates.h"
 #include "support/cli.h"
@@ -38,6 +40,14 @@ json channel() {
   a.union_contacts.push_back(
       UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
   return certificate_of(a);
+}
+
+// The frame's multi-handed answers: locked (translation), mobile (rigid).
+json multi_handed(MotionKind motion) {
+  PartitionOptions options;
+  options.motion = motion;
+  const Assembly frame = testing::rotation_only_planar();
+  return json::parse(certificate_json(multi_hand(frame, options).certificate, frame));
 }
 
 struct ZeroLeaf {
@@ -77,6 +87,20 @@ std::size_t body_of(const json& certificate, const std::string& part) {
 TEST(CertificateCheck, TheUnmutatedCertificatesAreValid) {
   testing::expect_valid_certificate("frame", interlocked_frame().dump());
   testing::expect_valid_certificate("channel", channel().dump());
+  testing::expect_valid_certificate("multi_handed_locked", multi_handed(MotionKind::translation).dump());
+  testing::expect_valid_certificate("multi_handed_mobile", multi_handed(MotionKind::rigid).dump());
+}
+
+// A mobile certificate whose moving part translates instead (the frame forbids it).
+json with_field_translating() {
+  json c = multi_handed(MotionKind::rigid);
+  for (auto& twist : c["motion_field"]) twist = {"1", "0", "0"};
+  return c;
+}
+
+json with_first_weight_zero(json c) {
+  c["tree"]["zero"]["weights"][0] = "0";
+  return c;
 }
 
 json with_choice_removed(json c) {
@@ -160,7 +184,9 @@ std::vector<Mutation> mutations() {
           {"split_branch_missing", with_branch_removed(interlocked_frame()), "no \"stays\" branch"},
           {"union_option_left_out", with_choice_removed(channel()), "has 2 alternatives but 1 options"},
           {"normal_changed", with_normal_changed(interlocked_frame()), "do not sum to zero"},
-          {"part_missing", with_part_missing(interlocked_frame()), "is in no body"}};
+          {"part_missing", with_part_missing(interlocked_frame()), "is in no body"},
+          {"multi_handed_weight_zero", with_first_weight_zero(multi_handed(MotionKind::translation)), "not positive"},
+          {"motion_field_violates", with_field_translating(), "the motion field violates contact"}};
 }
 
 TEST(CertificateCheck, TheCheckerRejectsEveryMutation) {
@@ -168,7 +194,9 @@ TEST(CertificateCheck, TheCheckerRejectsEveryMutation) {
     const CertificateVerdict verdict = check_certificate(m.certificate.dump(), m.name);
     EXPECT_FALSE(verdict.valid) << m.name;
     EXPECT_NE(verdict.reason.find(m.reason), std::string::npos) << m.name << ": " << verdict.reason;
-    EXPECT_TRUE(verdict.path.rfind("/tree", 0) == 0 || verdict.path.rfind("/bodies", 0) == 0) << verdict.path;
+    EXPECT_TRUE(verdict.path.rfind("/tree", 0) == 0 || verdict.path.rfind("/bodies", 0) == 0 ||
+                verdict.path == "/motion_field")
+        << verdict.path;
   }
 }
 
@@ -247,6 +275,26 @@ TEST(CertificateCheck, CliCertificatesOfExamplesAndDataSets) {
     EXPECT_NE(check.out.find(interlocked ? "valid certificate: interlocked" : "valid certificate: separable"),
               std::string::npos)
         << name << ": " << check.out;
+  }
+}
+
+// The multi-handed test on the data sets, with what their authors state:
+// the DESIA and TopoLite voxel puzzles come apart (a key part first), the
+// TopoLite bunny with only part 1 fixed is not interlocking; burr3 is locked.
+TEST(CertificateCheck, CliMultiHandedOnDataSets) {
+  const std::string data = std::string(INTERLOCK_SOURCE_DIR) + "/tests/data/datasets/";
+  const std::vector<std::tuple<std::string, std::string, std::string>> runs = {
+      {"desia_cube", data + "desia/Cube_4x4x4_K9.puz --motion rigid", "MOBILE"},
+      {"desia_dog", data + "desia/cartoon_dog.puz --motion rigid", "MOBILE"},
+      {"topolite_cube", data + "topolite/Cube_4x4x4_K9.puz --motion rigid", "MOBILE"},
+      {"topolite_bunny_part_1", data + "topolite/bunny --fixed part_1 --motion rigid", "MOBILE"},
+      {"burr3", std::string(INTERLOCK_SOURCE_DIR) + "/examples/voxels/burr3.puz --motion rigid", "LOCKED"}};
+  for (const auto& [name, arguments, answer] : runs) {
+    const std::string path = std::string(INTERLOCK_CERTIFICATE_DIR) + "/cli_any_" + name + ".json";
+    const testing::CliRun run = testing::run_cli("solve " + arguments + " --hands any --quiet --certificate " + path);
+    ASSERT_EQ(run.status, 0) << run.out;
+    EXPECT_EQ(run.out.rfind(answer, 0), 0u) << name << ": " << run.out;
+    EXPECT_EQ(testing::run_cli("check " + path).status, 0) << name;
   }
 }
 

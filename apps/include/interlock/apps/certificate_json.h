@@ -3,11 +3,16 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "interlock/blocking/assembly.h"
 #include "interlock/blocking/certificate.h"
 
 namespace interlock {
+
+// The twists of the parts that move, by part name (parts that stay are left
+// out): a JSON object.
+std::string motion_field_json(const std::vector<Vector>& field, const Assembly& assembly);
 
 // The certificate with `assembly`, the contacts it is about, embedded.
 std::string certificate_json(const Certificate& certificate, const Assembly& assembly);

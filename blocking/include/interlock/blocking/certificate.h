@@ -20,7 +20,10 @@
 
 namespace interlock {
 
-enum class CertificateClaim { interlocked, separable };
+// Two-handed (a subset moves, the rest stays): interlocked or separable.
+// Multi-handed (hands "any": each body its own twist, multi_hand.h): locked
+// or mobile.
+enum class CertificateClaim { interlocked, separable, locked, mobile };
 
 const char* to_string(CertificateClaim claim);
 
@@ -55,8 +58,10 @@ struct Certificate {
   MotionKind motion = MotionKind::translation;
   std::vector<std::vector<std::size_t>> bodies;  // parts, each exactly once
   std::vector<std::size_t> fixed;                // parts of the ground body
+  bool any_hands = false;                        // claims locked and mobile
   Separation separation;                         // claim separable
-  CertificateNode tree;                          // claim interlocked
+  std::vector<Vector> motion_field;              // claim mobile: the twist of every part
+  CertificateNode tree;                          // claims interlocked and locked
   std::size_t lps = 0;                           // exact LPs the interlocked proof took
 };
 

@@ -1,0 +1,105 @@
+#include "interlock/blocking/multi_hand.h"
+
+#include <gtest/gtest.h>
+
+#include "support/assemblies.h"
+#include "support/certificates.h"
+
+namespace interlock {
+namespace {
+
+using testing::add_contact;
+using testing::ints;
+
+// Ground G, parts A and B (planar translation): A alone, B alone and A with
+// B together are each held, but A moving with (1, 0) while B moves with
+// (0, 1) violates nothing. Two-handed interlocked, multi-handed mobile.
+Assembly moving_apart_together() {
+  Assembly a;
+  a.ambient = 2;
+  a.parts = {"G", "A", "B"};
+  for (Vector s : {ints({1, 1}), ints({1, -1}), ints({1, 2})}) add_contact(a, 1, 0, ints({0, 0}), s);
+  for (Vector r : {ints({-1, -1}), ints({0, -1}), ints({1, 1})}) add_contact(a, 1, 2, ints({0, 0}), r);
+  for (Vector t : {ints({-1, 0}), ints({1, 0}), ints({0, 1})}) add_contact(a, 2, 0, ints({0, 0}), t);
+  return a;
+}
+
+std::string certificate_text(const MultiHandResult& result, const Assembly& assembly) {
+  return certificate_json(result.certificate, assembly);
+}
+
+TEST(MultiHand, MobileWhereTwoHandsAreInterlocked) {
+  const Assembly a = moving_apart_together();
+  PartitionOptions options;
+  options.stationary = {0};
+  options.groups = {{0}};
+  ASSERT_FALSE(partition(a, options).separable);
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::mobile);
+  const std::vector<Vector>& field = result.certificate.motion_field;
+  EXPECT_TRUE(is_zero(field[0]));
+  EXPECT_FALSE(is_zero(field[1]));
+  EXPECT_FALSE(is_zero(field[2]));
+  EXPECT_TRUE(motion_field_allowed(a, {2, MotionKind::translation}, field));
+  testing::expect_valid_certificate("multi_hand_mobile", certificate_text(result, a));
+}
+
+TEST(MultiHand, TheMotionFieldCheckCatchesAViolation) {
+  const Assembly a = moving_apart_together();
+  const MotionSpace space{2, MotionKind::translation};
+  EXPECT_TRUE(motion_field_allowed(a, space, {ints({0, 0}), ints({1, 0}), ints({0, 1})}));
+  EXPECT_FALSE(motion_field_allowed(a, space, {ints({0, 0}), ints({1, 0}), ints({0, 0})}));
+  EXPECT_FALSE(motion_field_allowed(a, space, {ints({1, 0}), ints({1, 0}), ints({1, 0})}));  // all alike
+}
+
+TEST(MultiHand, LockedWithAZeroCombination) {
+  const Assembly a = testing::rotation_only_planar();
+  PartitionOptions options;
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
+  EXPECT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
+  EXPECT_EQ(result.certificate.tree.zero.basis.size(), 4u);  // D = 2 x (3 bodies - 1)
+  testing::expect_valid_certificate("multi_hand_locked", certificate_text(result, a));
+  options.motion = MotionKind::rigid;  // the square turns in its frame
+  const MultiHandResult rigid = multi_hand(a, options);
+  EXPECT_EQ(rigid.certificate.claim, CertificateClaim::mobile);
+  testing::expect_valid_certificate("multi_hand_rigid_mobile", certificate_text(rigid, a));
+}
+
+// The channel of certificate_test.cpp: each alternative of the union locks.
+TEST(MultiHand, UnionContactsAreBranchedOn) {
+  Assembly a;
+  a.ambient = 2;
+  a.parts = {"A", "B"};
+  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
+  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
+  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
+  a.union_contacts.push_back(
+      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
+  const MultiHandResult result = multi_hand(a, {});
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
+  ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::choose);
+  EXPECT_EQ(result.certificate.tree.children.size(), 2u);
+  testing::expect_valid_certificate("multi_hand_union", certificate_text(result, a));
+}
+
+// Random assemblies: the answer agrees with the two-handed one where that
+// is mobile, and every certificate is valid.
+TEST(MultiHand, RandomAssemblies) {
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 30; ++trial) {
+    testing::RandomAssemblyOptions random;
+    random.ambient = trial % 3 == 0 ? 2 : 3;
+    random.max_parts = 5;
+    random.degenerate = trial % 2 == 0;
+    const Assembly a = testing::random_assembly(rng, random);
+    PartitionOptions options;
+    options.motion = trial % 4 == 0 ? MotionKind::rigid : MotionKind::translation;
+    const MultiHandResult result = multi_hand(a, options);
+    if (partition(a, options).separable) EXPECT_EQ(result.certificate.claim, CertificateClaim::mobile);
+    testing::expect_valid_certificate("multi_hand_random_" + std::to_string(trial), certificate_text(result, a));
+  }
+}
+
+}  // namespace
+}  // namespace interlock
