@@ -42,6 +42,28 @@ json channel() {
   return certificate_of(a);
 }
 
+// A hand-written proof with a spans leaf (interlock writes zero leaves): A
+// held by rows (1, 0), (-1, 1), (0, -1), which positively span the plane.
+json spans_certificate() {
+  json c = json::parse(R"({"format": "interlock-certificate/1", "claim": "interlocked", "motion": "translation",
+    "hands": "two", "bodies": [["B"], ["A"]], "fixed": [],
+    "contacts": {"format": "interlock-contacts/1", "parts": ["A", "B"], "contacts": [
+      {"moving": "A", "fixed": "B", "point": ["0", "0"], "normal": ["1", "0"]},
+      {"moving": "A", "fixed": "B", "point": ["2", "0"], "normal": ["-1", "1"]},
+      {"moving": "A", "fixed": "B", "point": ["1", "1"], "normal": ["0", "-1"]}]},
+    "tree": {"split": 1, "stays": {"no_mover": true}, "moves": {"spans": [
+      {"rows": [{"contact": 0}], "weights": ["1"]},
+      {"rows": [{"contact": 1}, {"contact": 2}], "weights": ["1", "1"]},
+      {"rows": [{"contact": 1}, {"contact": 0}], "weights": ["1", "1"]},
+      {"rows": [{"contact": 2}], "weights": ["1"]}]}}})");
+  return c;
+}
+
+json with_span_weight_doubled(json c) {
+  c["tree"]["moves"]["spans"][1]["weights"][0] = "2";
+  return c;
+}
+
 // The frame's multi-handed answers: locked (translation), mobile (rigid).
 json multi_handed(MotionKind motion) {
   PartitionOptions options;
@@ -87,6 +109,7 @@ std::size_t body_of(const json& certificate, const std::string& part) {
 TEST(CertificateCheck, TheUnmutatedCertificatesAreValid) {
   testing::expect_valid_certificate("frame", interlocked_frame().dump());
   testing::expect_valid_certificate("channel", channel().dump());
+  testing::expect_valid_certificate("spans", spans_certificate().dump());
   testing::expect_valid_certificate("multi_handed_locked", multi_handed(MotionKind::translation).dump());
   testing::expect_valid_certificate("multi_handed_mobile", multi_handed(MotionKind::rigid).dump());
 }
@@ -185,6 +208,7 @@ std::vector<Mutation> mutations() {
           {"union_option_left_out", with_choice_removed(channel()), "has 2 alternatives but 1 options"},
           {"normal_changed", with_normal_changed(interlocked_frame()), "do not sum to zero"},
           {"part_missing", with_part_missing(interlocked_frame()), "is in no body"},
+          {"span_weight_changed", with_span_weight_doubled(spans_certificate()), "combination 1 is not its unit vector"},
           {"multi_handed_weight_zero", with_first_weight_zero(multi_handed(MotionKind::translation)), "not positive"},
           {"motion_field_violates", with_field_translating(), "the motion field violates contact"}};
 }
