@@ -224,6 +224,7 @@ PartitionOptions partition_options(const Arguments& args, const Assembly& assemb
   options.threads = args.threads;
   options.check_certificates = args.check;
   options.corrupt_answers_for_testing = corrupt_answers_for_testing();
+  options.record_sides_tree = !args.certificate.empty();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   if (!args.fixed.empty()) {
     options.stationary = resolve_parts(assembly, args.fixed, "--fixed");

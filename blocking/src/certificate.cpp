@@ -16,21 +16,19 @@ namespace {
 
 enum class Side : signed char { undecided, staying, moving };
 
+using BodyPairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
 // Proves a leaf of the side search: the contacts cut by a side assignment
 // allow only the zero twist.
 class LeafProver {
  public:
-  LeafProver(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
-             const std::vector<PairCone>& cones)
-      : assembly_(assembly), bodies_(bodies), cones_(cones), dimension_(static_cast<std::size_t>(space.dimension())) {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> pair_index;
-    for (std::size_t p = 0; p < cones.size(); ++p) pair_index[{cones[p].first, cones[p].second}] = p;
-    contacts_of_pair_.resize(cones.size());
+  LeafProver(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies)
+      : assembly_(assembly), bodies_(bodies), dimension_(static_cast<std::size_t>(space.dimension())) {
     for (std::size_t k = 0; k < assembly.contacts.size(); ++k) {
       const Contact& c = assembly.contacts[k];
       contact_rows_.push_back(contact_row(space, c.point, c.normal));
       const std::size_t i = bodies.body_of_part[c.moving], j = bodies.body_of_part[c.fixed];
-      if (i != j) contacts_of_pair_[pair_index.at({std::min(i, j), std::max(i, j)})].push_back(k);
+      if (i != j) contacts_of_pair_[{std::min(i, j), std::max(i, j)}].push_back(k);
     }
     for (const UnionContact& u : assembly.union_contacts) {
       std::vector<Matrix> alternatives;
@@ -45,7 +43,7 @@ class LeafProver {
 
   // The leaf at `side`; the search pruned it with the rows of `lock_pairs`
   // (pairs of bodies), which are tried alone first.
-  CertificateNode prove(const std::vector<Side>& side, const std::vector<std::size_t>& lock_pairs) {
+  CertificateNode prove(const std::vector<Side>& side, const BodyPairs& lock_pairs) {
     side_ = &side;
     bool moves = false, decided = true;
     for (Side s : side) moves = moves || s == Side::moving, decided = decided && s != Side::undecided;
@@ -66,14 +64,14 @@ class LeafProver {
   // The rows of the pairs the search's pruning used, if they lock alone.
   // Leaves pruned by the same lock with the same sides of its pairs have
   // the same rows: their proof is remembered.
-  std::optional<CertificateNode> prove_lock(const std::vector<std::size_t>& lock_pairs) {
-    std::vector<std::pair<std::size_t, bool>> key;
-    for (std::size_t p : lock_pairs) key.emplace_back(p, (*side_)[cones_[p].first] == Side::moving);
+  std::optional<CertificateNode> prove_lock(const BodyPairs& lock_pairs) {
+    std::vector<std::pair<std::pair<std::size_t, std::size_t>, bool>> key;
+    for (const auto& pair : lock_pairs) key.emplace_back(pair, (*side_)[pair.first] == Side::moving);
     const auto known = proofs_of_locks_.find(key);
     if (known != proofs_of_locks_.end()) return known->second;
     LeafRows rows;
-    for (std::size_t p : lock_pairs)
-      for (std::size_t k : contacts_of_pair_[p]) add_contact(rows, k);
+    for (const auto& pair : lock_pairs)
+      for (std::size_t k : contacts_of_pair_[pair]) add_contact(rows, k);
     const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_);
     if (!proof) return std::nullopt;
     return proofs_of_locks_.emplace(std::move(key), zero_node(rows, *proof)).first->second;
@@ -134,34 +132,36 @@ class LeafProver {
 
   const Assembly& assembly_;
   const Bodies& bodies_;
-  const std::vector<PairCone>& cones_;
   std::size_t dimension_;
-  std::map<std::vector<std::pair<std::size_t, bool>>, CertificateNode> proofs_of_locks_;
+  std::map<std::vector<std::pair<std::pair<std::size_t, std::size_t>, bool>>, CertificateNode> proofs_of_locks_;
   Matrix contact_rows_;
-  std::vector<std::vector<std::size_t>> contacts_of_pair_;  // regular contacts, per pair cone
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> contacts_of_pair_;  // of bodies i < j
   std::vector<std::vector<Matrix>> union_rows_;  // per union contact, per alternative
   const std::vector<Side>* side_ = nullptr;
   std::size_t lps_ = 0;
 };
 
-// Builds the certificate tree from the search's depth-first events.
-class TreeRecorder : public SearchRecorder {
+// Builds the certificate tree from the search's depth-first events, body
+// indices mapped by `index` (from the tree's bodies to the certificate's).
+class TreeBuilder {
  public:
-  TreeRecorder(LeafProver& prover, std::size_t body_count, std::size_t root)
-      : prover_(prover), body_count_(body_count), root_(root) {}
+  TreeBuilder(LeafProver& prover, std::size_t body_count, std::size_t root, const std::vector<std::size_t>& index)
+      : prover_(prover), body_count_(body_count), root_(root), index_(index) {}
 
-  void split(std::size_t body) override {
-    CertificateNode node;
-    node.kind = CertificateNode::Kind::split;
-    node.index = body;
-    open_.push_back(std::move(node));
-  }
-
-  void leaf(const std::vector<std::size_t>& lock_pairs) override {
-    attach(prover_.prove(current_sides(), lock_pairs));
-  }
-
-  CertificateNode take_tree() {
+  CertificateNode build(const std::vector<SidesTreeEvent>& events) {
+    for (const SidesTreeEvent& event : events) {
+      if (event.split) {
+        CertificateNode node;
+        node.kind = CertificateNode::Kind::split;
+        node.index = index_[event.body];
+        open_.push_back(std::move(node));
+        continue;
+      }
+      BodyPairs pairs;
+      for (const auto& [i, j] : event.lock_pairs)
+        pairs.emplace_back(std::min(index_[i], index_[j]), std::max(index_[i], index_[j]));
+      attach(prover_.prove(current_sides(), pairs));
+    }
     if (!tree_ || !open_.empty()) throw std::logic_error("certificate: the side search ended inside its tree");
     return std::move(*tree_);
   }
@@ -188,6 +188,7 @@ class TreeRecorder : public SearchRecorder {
   LeafProver& prover_;
   std::size_t body_count_;
   std::size_t root_;
+  const std::vector<std::size_t>& index_;
   std::vector<CertificateNode> open_;
   std::optional<CertificateNode> tree_;
 };
@@ -214,22 +215,53 @@ Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const 
   return ordered;
 }
 
-CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOptions& options, const Bodies& bodies,
-                                 std::size_t& lps) {
-  const MotionSpace space{assembly.ambient, options.motion};
-  const std::size_t root = 0;
+// A certifying run of the sides search over `bodies`, rooted at body 0.
+SidesTree certifying_search(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
+                            std::size_t& lps) {
+  SidesTree tree{bodies.members, 0, {}};
   const std::vector<PairCone> cones = pair_cones(assembly, space, bodies);
-  LeafProver prover(assembly, space, bodies, cones);
-  TreeRecorder recorder(prover, bodies.members.size(), root);
+  SidesTreeRecorder recorder(tree, cones);
   PartitionStats stats;
   side_search(
-      cones, bodies.members.size(), space, root,
+      cones, bodies.members.size(), space, 0,
       [](const std::vector<std::size_t>&, const Vector&) -> bool {
         throw std::logic_error("certificate: the certifying search separates an interlocked assembly");
       },
       stats, std::nullopt, nullptr, nullptr, &recorder);
-  lps = stats.lps + prover.lps();
-  return recorder.take_tree();
+  lps += stats.lps;
+  return tree;
+}
+
+// The certificate's index of each body of `tree`, if its bodies are the
+// certificate's (no bodies glued as locked) and its root is the
+// certificate's root, body 0.
+std::optional<std::vector<std::size_t>> body_index(const SidesTree& tree, const Bodies& bodies) {
+  if (tree.bodies.size() != bodies.members.size()) return std::nullopt;
+  std::vector<std::size_t> index;
+  for (const std::vector<std::size_t>& members : tree.bodies) {
+    const std::size_t b = bodies.body_of_part[members.front()];
+    if (bodies.members[b] != members) return std::nullopt;
+    index.push_back(b);
+  }
+  if (index[tree.root] != 0) return std::nullopt;
+  return index;
+}
+
+CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOptions& options, const Bodies& bodies,
+                                 const PartitionResult& result, std::size_t& lps) {
+  const MotionSpace space{assembly.ambient, options.motion};
+  std::optional<std::vector<std::size_t>> index;
+  if (result.sides_tree) index = body_index(*result.sides_tree, bodies);
+  std::optional<SidesTree> own;
+  if (!index) {
+    own = certifying_search(assembly, space, bodies, lps);
+    index = body_index(*own, bodies);
+  }
+  LeafProver prover(assembly, space, bodies);
+  TreeBuilder builder(prover, bodies.members.size(), 0, *index);
+  CertificateNode tree = builder.build(own ? own->events : result.sides_tree->events);
+  lps += prover.lps();
+  return tree;
 }
 
 }  // namespace
@@ -260,7 +292,7 @@ Certificate make_certificate(const Assembly& assembly, const PartitionOptions& o
     return certificate;
   }
   certificate.claim = CertificateClaim::interlocked;
-  certificate.tree = interlocked_tree(assembly, options, bodies, certificate.lps);
+  certificate.tree = interlocked_tree(assembly, options, bodies, result, certificate.lps);
   return certificate;
 }
 

@@ -135,6 +135,7 @@ class Engine {
     if (translation_ || !has_translation_shortcut()) return;
     PartitionOptions translation = options_;
     translation.motion = MotionKind::translation;
+    translation.record_sides_tree = false;
     if (prepared_.method == PartitionMethod::automatic) {
       translation.method = PartitionMethod::automatic;
       translation.lp_budget.reset();
@@ -268,6 +269,12 @@ class Engine {
       for (const PairCone& cone : cones_) ++degree[cone.first], ++degree[cone.second];
       root = static_cast<std::size_t>(std::max_element(degree.begin(), degree.end()) - degree.begin());
     }
+    std::shared_ptr<SidesTree> tree;
+    std::optional<SidesTreeRecorder> recorder;
+    if (options_.record_sides_tree) {
+      tree = std::make_shared<SidesTree>(SidesTree{bodies_.members, root, {}});
+      recorder.emplace(*tree, cones_);
+    }
     side_search(
         cones_, body_count(), space_, root,
         [this](const std::vector<std::size_t>& moving, const Vector& twist) {
@@ -275,7 +282,8 @@ class Engine {
           make_primitive(primitive);
           return report(moving, primitive);
         },
-        result_.stats, options_.lp_budget, options_.cancelled, options_.progress);
+        result_.stats, options_.lp_budget, options_.cancelled, options_.progress, recorder ? &*recorder : nullptr);
+    result_.sides_tree = std::move(tree);
   }
 
   void run_subsets() {

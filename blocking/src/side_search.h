@@ -51,6 +51,22 @@ class SearchRecorder {
   virtual void leaf(const std::vector<std::size_t>& lock_pairs) = 0;
 };
 
+// Records the events into a SidesTree, lock pairs as pairs of bodies.
+class SidesTreeRecorder : public SearchRecorder {
+ public:
+  SidesTreeRecorder(SidesTree& tree, const std::vector<PairCone>& cones) : tree_(tree), cones_(cones) {}
+  void split(std::size_t body) override { tree_.events.push_back({true, body, {}}); }
+  void leaf(const std::vector<std::size_t>& lock_pairs) override {
+    SidesTreeEvent event;
+    for (std::size_t p : lock_pairs) event.lock_pairs.emplace_back(cones_[p].first, cones_[p].second);
+    tree_.events.push_back(std::move(event));
+  }
+
+ private:
+  SidesTree& tree_;
+  const std::vector<PairCone>& cones_;
+};
+
 // Adds its counts to `stats` (candidates = search nodes, pruned = subtrees
 // whose cut pairs allow no twist, covering_sets = blocking graphs tested).
 // Throws LpBudgetExhausted (covered_cells.h) rather than let stats.lps pass

@@ -66,10 +66,13 @@ struct Certificate {
 };
 
 // The certificate of `result`, the answer of partition(assembly, options).
-// Separable: its first separation. Interlocked: a certifying run of the
-// sides search over the bodies of options.groups, rooted at the ground body
-// (else body 0), recording its tree, with an exact LP per leaf for the
-// weights. Throws std::logic_error if that run separates (an engine error).
+// Separable: its first separation. Interlocked: the tree of the sides
+// search, with an exact LP per leaf for the weights: the decision's own
+// (result.sides_tree, with options.record_sides_tree) when it searched the
+// bodies of options.groups (no bodies glued as locked) from the same root,
+// else a certifying run over those bodies, rooted at the ground body (else
+// the body with the most contacts, listed first). Throws std::logic_error
+// if that run separates (an engine error).
 Certificate make_certificate(const Assembly& assembly, const PartitionOptions& options, const PartitionResult& result);
 
 }  // namespace interlock

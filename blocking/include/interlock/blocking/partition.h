@@ -6,8 +6,10 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "interlock/arrangement/covered_cells.h"
@@ -46,6 +48,23 @@ struct PartitionStats {
   double dbg_seconds = 0;  // of which building and testing blocking graphs (pruning tests included)
 };
 
+// The sides search's tree in depth-first order, for certificates
+// (certificate.h proves its leaves): a split of a body is followed by its
+// subtree with the body moving, then staying; a leaf carries the pairs of
+// bodies (first < second) whose rows its pruning used (none: every body
+// decided).
+struct SidesTreeEvent {
+  bool split = false;
+  std::size_t body = 0;  // split
+  std::vector<std::pair<std::size_t, std::size_t>> lock_pairs;
+};
+
+struct SidesTree {
+  std::vector<std::vector<std::size_t>> bodies;  // the parts of the bodies the events index
+  std::size_t root = 0;                          // the body that stays
+  std::vector<SidesTreeEvent> events;
+};
+
 struct PartitionOptions {
   MotionKind motion = MotionKind::translation;
   PartitionMethod method = PartitionMethod::mcc;
@@ -68,6 +87,7 @@ struct PartitionOptions {
   // throws LpBudgetExhausted).
   const std::atomic<bool>* cancelled = nullptr;
   bool corrupt_answers_for_testing = false;      // see CoveredCellsOptions
+  bool record_sides_tree = false;  // sides: keep its tree (PartitionResult::sides_tree)
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
 };
@@ -84,6 +104,8 @@ struct PartitionResult {
   // Set when the answer came without search, e.g. "disconnected contact graph".
   std::string shortcut;
   PartitionStats stats;
+  // With record_sides_tree, when the sides search decided: its tree.
+  std::shared_ptr<const SidesTree> sides_tree;
 };
 
 // Throws std::invalid_argument for fewer than two bodies, and for
