@@ -88,10 +88,14 @@ std::string print_multi_hand(const MultiHandRun& run, bool json) {
          ", contacts " + run.bound + "\n";
 }
 
-MultiHandRun decide_multi_hand(const Assembly& assembly, const PartitionOptions& options) {
+MultiHandRun decide_multi_hand(const Assembly& assembly, const PartitionOptions& options, const std::string& file) {
   MultiHandRun run;
   const auto start = std::chrono::steady_clock::now();
-  run.result = multi_hand(assembly, options);
+  try {
+    run.result = multi_hand(assembly, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file + ": " + e.what());
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.answer = run.result.certificate.claim == CertificateClaim::locked ? MultiHandAnswer::locked
                                                                           : MultiHandAnswer::mobile;
@@ -123,20 +127,20 @@ bool has_segment_contacts_between_bodies(const ContactAnalysis& contacts, const 
 
 }  // namespace
 
-int run_hands_any(const Assembly& assembly, const PartitionOptions& options, bool json,
+int run_hands_any(const std::string& file, const Assembly& assembly, const PartitionOptions& options, bool json,
                   const std::string& certificate_path) {
-  return finish(decide_multi_hand(assembly, options), json, certificate_path);
+  return finish(decide_multi_hand(assembly, options, file), json, certificate_path);
 }
 
-int run_hands_any(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options,
-                  bool json, const std::string& certificate_path) {
+int run_hands_any(const std::string& file, const std::function<ContactAnalysis(ContactBound)>& analyse,
+                  const PartitionOptions& options, bool json, const std::string& certificate_path) {
   const ContactAnalysis outer = analyse(ContactBound::outer);
-  MultiHandRun run = decide_multi_hand(outer.assembly, options);
+  MultiHandRun run = decide_multi_hand(outer.assembly, options, file);
   if (options.motion == MotionKind::translation || !has_segment_contacts_between_bodies(outer, options))
     return finish(run, json, certificate_path);
   run.bound = "outer";
   if (run.answer == MultiHandAnswer::locked) return finish(run, json, certificate_path);
-  MultiHandRun inner = decide_multi_hand(analyse(ContactBound::inner).assembly, options);
+  MultiHandRun inner = decide_multi_hand(analyse(ContactBound::inner).assembly, options, file);
   inner.bound = "inner";
   inner.seconds += run.seconds;
   if (inner.answer == MultiHandAnswer::locked) inner.answer = MultiHandAnswer::undecided;

@@ -22,16 +22,17 @@ void write_certificate(const std::string& path, const Assembly& assembly, const 
 // --hands two (the default: a subset moves, the rest stays) or any.
 void add_hands_option(CLI::App* command, std::string& hands);
 
-// The multi-handed test (multi_hand.h) on `assembly`: LOCKED or MOBILE, text
-// or --json, and the certificate when `certificate_path` is not empty.
-int run_hands_any(const Assembly& assembly, const PartitionOptions& options, bool json,
+// The multi-handed test (multi_hand.h) on `assembly` (read from `file`):
+// LOCKED or MOBILE, text or --json, and the certificate when
+// `certificate_path` is not empty.
+int run_hands_any(const std::string& file, const Assembly& assembly, const PartitionOptions& options, bool json,
                   const std::string& certificate_path);
 
 // The same for an assembly's contacts: under rigid motion with segment
 // contacts between bodies, the outer bound first (LOCKED is exact), then the
 // inner bound (MOBILE is exact); UNDECIDED if neither.
-int run_hands_any(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options,
-                  bool json, const std::string& certificate_path);
+int run_hands_any(const std::string& file, const std::function<ContactAnalysis(ContactBound)>& analyse,
+                  const PartitionOptions& options, bool json, const std::string& certificate_path);
 
 struct CheckArguments {
   std::string file;

@@ -258,7 +258,7 @@ int run_partition(const Arguments& args) {
   PartitionOptions options = partition_options(args, assembly);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
-  if (args.hands == "any") return run_hands_any(assembly, options, args.json, args.certificate);
+  if (args.hands == "any") return run_hands_any(args.file, assembly, options, args.json, args.certificate);
   Progress progress(args.quiet);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   PartitionResult result;
@@ -331,7 +331,7 @@ int run_solve(const Arguments& args) {
   Progress progress(args.quiet);
   const AssemblyInput input = open_assembly(args, progress);
   PartitionOptions options = partition_options(args, input);
-  if (args.hands == "any") return run_hands_any(input.analyse, options, args.json, args.certificate);
+  if (args.hands == "any") return run_hands_any(args.file, input.analyse, options, args.json, args.certificate);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {

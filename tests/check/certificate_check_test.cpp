@@ -320,6 +320,9 @@ TEST(CertificateCheck, CliMultiHandedOnDataSets) {
     EXPECT_EQ(run.out.rfind(answer, 0), 0u) << name << ": " << run.out;
     EXPECT_EQ(testing::run_cli("check " + path).status, 0) << name;
   }
+  const testing::CliRun one_part = testing::run_cli("solve " + data + "desia/Cube_4x4x4_origin.puz --hands any");
+  EXPECT_EQ(one_part.status, 2);
+  EXPECT_NE(one_part.out.find("Cube_4x4x4_origin.puz: fewer than two bodies"), std::string::npos) << one_part.out;
 }
 
 }  // namespace
