@@ -385,11 +385,11 @@ def check_file(path):
         return 0, "%s: valid certificate: %s (%d tree nodes)" % (path, checker.claim, checker.nodes)
     except Invalid as e:
         return 1, "%s: INVALID certificate: at %s: %s" % (path, e.path, e.reason)
-    except (OSError, UnicodeDecodeError, ValueError, Malformed, KeyError, TypeError) as e:
+    except (OSError, UnicodeDecodeError, ValueError, Malformed, KeyError, TypeError, RecursionError) as e:
         return 2, "%s: %s" % (path, e)
 
 def main(paths):
-    sys.setrecursionlimit(100000)
+    sys.setrecursionlimit(20000)  # deeper JSON is refused (RecursionError), not a crash
     results = [check_file(path) for path in paths]
     print("\n".join(message for _, message in results))
     return max((status for status, _ in results), default=2)

@@ -241,6 +241,22 @@ TEST(CertificateCheck, ThePythonCheckerRejectsEveryMutation) {
   }
 }
 
+// Malformed files: exit status 2 with the file and the problem, never a crash.
+TEST(CertificateCheck, ThePythonCheckerReportsMalformedFiles) {
+  json unknown = interlocked_frame();
+  unknown["trees"] = 1;
+  const std::string deep_text = "{\"format\": \"interlock-certificate/1\", \"tree\": " + std::string(100000, '[') +
+                                std::string(100000, ']') + "}";
+  const std::vector<std::string> paths = {testing::write_certificate_file("malformed_key", unknown.dump(), true),
+                                          testing::write_certificate_file("malformed_deep", deep_text, true),
+                                          std::string(INTERLOCK_CERTIFICATE_DIR) + "/mutated/missing.json"};
+  const auto [status, out] = testing::run_python_checker(paths);
+  EXPECT_EQ(status, 2) << out;
+  EXPECT_NE(out.find(paths[0] + ": /: unknown key 'trees'"), std::string::npos) << out;
+  EXPECT_NE(out.find(paths[1] + ": maximum recursion depth"), std::string::npos) << out;
+  EXPECT_NE(out.find(paths[2] + ": [Errno 2]"), std::string::npos) << out;
+}
+
 TEST(CertificateCheck, MalformedDocumentsAreInputErrors) {
   const auto expect_input_error = [](const json& c, const std::string& problem) {
     try {
