@@ -1,6 +1,9 @@
 #include "interlock/blocking/certificate.h"
 
 #include <algorithm>
+#include <exception>
+#include <functional>
+#include <thread>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -145,8 +148,9 @@ class LeafProver {
 // indices mapped by `index` (from the tree's bodies to the certificate's).
 class TreeBuilder {
  public:
-  TreeBuilder(LeafProver& prover, std::size_t body_count, std::size_t root, const std::vector<std::size_t>& index)
-      : prover_(prover), body_count_(body_count), root_(root), index_(index) {}
+  using Prove = std::function<CertificateNode(const std::vector<Side>&, const BodyPairs&)>;
+  TreeBuilder(Prove prove, std::size_t body_count, std::size_t root, const std::vector<std::size_t>& index)
+      : prove_(std::move(prove)), body_count_(body_count), root_(root), index_(index) {}
 
   CertificateNode build(const std::vector<SidesTreeEvent>& events) {
     for (const SidesTreeEvent& event : events) {
@@ -160,7 +164,7 @@ class TreeBuilder {
       BodyPairs pairs;
       for (const auto& [i, j] : event.lock_pairs)
         pairs.emplace_back(std::min(index_[i], index_[j]), std::max(index_[i], index_[j]));
-      attach(prover_.prove(current_sides(), pairs));
+      attach(prove_(current_sides(), pairs));
     }
     if (!tree_ || !open_.empty()) throw std::logic_error("certificate: the side search ended inside its tree");
     return std::move(*tree_);
@@ -185,7 +189,7 @@ class TreeBuilder {
     tree_ = std::move(node);
   }
 
-  LeafProver& prover_;
+  Prove prove_;
   std::size_t body_count_;
   std::size_t root_;
   const std::vector<std::size_t>& index_;
@@ -213,6 +217,34 @@ Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const 
   for (std::size_t b = 0; b < ordered.members.size(); ++b)
     for (std::size_t p : ordered.members[b]) ordered.body_of_part[p] = b;
   return ordered;
+}
+
+// The proofs of the leaves, leaf k on thread k % threads, each thread with
+// its own prover (the same proof whichever thread makes it).
+std::vector<CertificateNode> prove_leaves(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
+                                          const std::vector<std::pair<std::vector<Side>, BodyPairs>>& leaves,
+                                          std::size_t& lps) {
+  const std::size_t threads = std::thread::hardware_concurrency() >= 2 && leaves.size() > 64 ? 2 : 1;
+  std::vector<CertificateNode> proofs(leaves.size());
+  std::vector<std::size_t> thread_lps(threads, 0);
+  std::vector<std::exception_ptr> errors(threads);
+  const auto work = [&](std::size_t t) {
+    try {
+      LeafProver prover(assembly, space, bodies);
+      for (std::size_t k = t; k < leaves.size(); k += threads) proofs[k] = prover.prove(leaves[k].first, leaves[k].second);
+      thread_lps[t] = prover.lps();
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+  for (std::size_t n : thread_lps) lps += n;
+  return proofs;
 }
 
 // A certifying run of the sides search over `bodies`, rooted at body 0.
@@ -257,11 +289,19 @@ CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOption
     own = certifying_search(assembly, space, bodies, lps);
     index = body_index(*own, bodies);
   }
-  LeafProver prover(assembly, space, bodies);
-  TreeBuilder builder(prover, bodies.members.size(), 0, *index);
-  CertificateNode tree = builder.build(own ? own->events : result.sides_tree->events);
-  lps += prover.lps();
-  return tree;
+  const std::vector<SidesTreeEvent>& events = own ? own->events : result.sides_tree->events;
+  // First the leaves, then their proofs (independent: on two threads where
+  // the machine has two cores), then the tree with them.
+  std::vector<std::pair<std::vector<Side>, BodyPairs>> leaves;
+  TreeBuilder([&](const std::vector<Side>& side, const BodyPairs& pairs) {
+    leaves.emplace_back(side, pairs);
+    return CertificateNode{};
+  }, bodies.members.size(), 0, *index).build(events);
+  std::vector<CertificateNode> proofs = prove_leaves(assembly, space, bodies, leaves, lps);
+  std::size_t next = 0;
+  return TreeBuilder([&](const std::vector<Side>&, const BodyPairs&) { return std::move(proofs[next++]); },
+                     bodies.members.size(), 0, *index)
+      .build(events);
 }
 
 }  // namespace
