@@ -224,7 +224,7 @@ Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const 
 std::vector<CertificateNode> prove_leaves(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
                                           const std::vector<std::pair<std::vector<Side>, BodyPairs>>& leaves,
                                           std::size_t& lps) {
-  const std::size_t threads = std::thread::hardware_concurrency() >= 2 && leaves.size() > 64 ? 2 : 1;
+  const std::size_t threads = std::thread::hardware_concurrency() >= 2 && leaves.size() >= 32 ? 2 : 1;
   std::vector<CertificateNode> proofs(leaves.size());
   std::vector<std::size_t> thread_lps(threads, 0);
   std::vector<std::exception_ptr> errors(threads);
