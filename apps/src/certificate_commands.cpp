@@ -21,7 +21,7 @@ void add_certificate_option(CLI::App* command, std::string& path) {
                       "Write an interlock-certificate/1 proof of the answer, checkable by `interlock check`");
 }
 
-void write_certificate(const std::string& path, const Assembly& assembly, const PartitionOptions& options,
+void write_certificate(const std::string& path, const ContactSet& assembly, const PartitionOptions& options,
                        const PartitionResult& result) {
   if (path.empty()) return;
   const std::string text = certificate_json(make_certificate(assembly, options, result), assembly);
@@ -49,7 +49,7 @@ const char* to_string(MultiHandAnswer answer) {
 struct MultiHandRun {
   MultiHandAnswer answer = MultiHandAnswer::locked;
   MultiHandResult result;  // of the deciding contacts
-  Assembly assembly;       // those contacts
+  ContactSet assembly;       // those contacts
   std::string bound = "exact";
   double seconds = 0;
 };
@@ -88,7 +88,7 @@ std::string print_multi_hand(const MultiHandRun& run, bool json) {
          ", contacts " + run.bound + "\n";
 }
 
-MultiHandRun decide_multi_hand(const Assembly& assembly, const PartitionOptions& options, const std::string& file) {
+MultiHandRun decide_multi_hand(const ContactSet& assembly, const PartitionOptions& options, const std::string& file) {
   MultiHandRun run;
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -127,7 +127,7 @@ bool has_segment_contacts_between_bodies(const ContactAnalysis& contacts, const 
 
 }  // namespace
 
-int run_hands_any(const std::string& file, const Assembly& assembly, const PartitionOptions& options, bool json,
+int run_hands_any(const std::string& file, const ContactSet& assembly, const PartitionOptions& options, bool json,
                   const std::string& certificate_path) {
   return finish(decide_multi_hand(assembly, options, file), json, certificate_path);
 }

@@ -16,7 +16,7 @@ void add_certificate_option(CLI::App* command, std::string& path);
 
 // --certificate FILE: the certificate of `result` (about `assembly`'s
 // contacts); nothing when `path` is empty.
-void write_certificate(const std::string& path, const Assembly& assembly, const PartitionOptions& options,
+void write_certificate(const std::string& path, const ContactSet& assembly, const PartitionOptions& options,
                        const PartitionResult& result);
 
 // --hands two (the default: a subset moves, the rest stays) or any.
@@ -25,7 +25,7 @@ void add_hands_option(CLI::App* command, std::string& hands);
 // The multi-handed test (multi_hand.h) on `assembly` (read from `file`):
 // LOCKED or MOBILE, text or --json, and the certificate when
 // `certificate_path` is not empty.
-int run_hands_any(const std::string& file, const Assembly& assembly, const PartitionOptions& options, bool json,
+int run_hands_any(const std::string& file, const ContactSet& assembly, const PartitionOptions& options, bool json,
                   const std::string& certificate_path);
 
 // The same for an assembly's contacts: under rigid motion with segment

@@ -15,7 +15,7 @@ json exact_strings(const Vector& v) {
   return out;
 }
 
-json part_names(const Assembly& assembly, const std::vector<std::size_t>& parts) {
+json part_names(const ContactSet& assembly, const std::vector<std::size_t>& parts) {
   json out = json::array();
   for (std::size_t p : parts) out.push_back(assembly.parts[p]);
   return out;
@@ -49,7 +49,7 @@ json node_json(const CertificateNode& node) {
   return {{"no_mover", true}};
 }
 
-json motion_field_object(const std::vector<Vector>& field, const Assembly& assembly) {
+json motion_field_object(const std::vector<Vector>& field, const ContactSet& assembly) {
   json out = json::object();
   for (std::size_t p = 0; p < field.size(); ++p)
     if (!is_zero(field[p])) out[assembly.parts[p]] = exact_strings(field[p]);
@@ -58,11 +58,11 @@ json motion_field_object(const std::vector<Vector>& field, const Assembly& assem
 
 }  // namespace
 
-std::string motion_field_json(const std::vector<Vector>& field, const Assembly& assembly) {
+std::string motion_field_json(const std::vector<Vector>& field, const ContactSet& assembly) {
   return motion_field_object(field, assembly).dump();
 }
 
-std::string certificate_json(const Certificate& certificate, const Assembly& assembly) {
+std::string certificate_json(const Certificate& certificate, const ContactSet& assembly) {
   json bodies = json::array();
   for (const std::vector<std::size_t>& body : certificate.bodies) bodies.push_back(part_names(assembly, body));
   json out = {{"format", "interlock-certificate/1"},

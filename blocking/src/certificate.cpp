@@ -25,7 +25,7 @@ using BodyPairs = std::vector<std::pair<std::size_t, std::size_t>>;
 // allow only the zero twist.
 class LeafProver {
  public:
-  LeafProver(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies)
+  LeafProver(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies)
       : assembly_(assembly), bodies_(bodies), dimension_(static_cast<std::size_t>(space.dimension())) {
     for (std::size_t k = 0; k < assembly.contacts.size(); ++k) {
       const Contact& c = assembly.contacts[k];
@@ -133,7 +133,7 @@ class LeafProver {
     return node;
   }
 
-  const Assembly& assembly_;
+  const ContactSet& assembly_;
   const Bodies& bodies_;
   std::size_t dimension_;
   std::map<std::vector<std::pair<std::pair<std::size_t, std::size_t>, bool>>, CertificateNode> proofs_of_locks_;
@@ -199,7 +199,7 @@ class TreeBuilder {
 
 // The bodies of `groups`, the root of the search first: the ground body,
 // else (as the engine's sides search) the body with the most contacts.
-Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const PartitionOptions& options) {
+Bodies ordered_bodies(const ContactSet& assembly, const MotionSpace& space, const PartitionOptions& options) {
   std::vector<std::vector<std::size_t>> groups = options.groups;
   groups.push_back(options.stationary);  // the ground is one body
   const Bodies bodies = glue(assembly.parts.size(), groups);
@@ -221,7 +221,7 @@ Bodies ordered_bodies(const Assembly& assembly, const MotionSpace& space, const 
 
 // The proofs of the leaves, leaf k on thread k % threads, each thread with
 // its own prover (the same proof whichever thread makes it).
-std::vector<CertificateNode> prove_leaves(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
+std::vector<CertificateNode> prove_leaves(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies,
                                           const std::vector<std::pair<std::vector<Side>, BodyPairs>>& leaves,
                                           std::size_t& lps) {
   const std::size_t threads = std::thread::hardware_concurrency() >= 2 && leaves.size() >= 32 ? 2 : 1;
@@ -248,7 +248,7 @@ std::vector<CertificateNode> prove_leaves(const Assembly& assembly, const Motion
 }
 
 // A certifying run of the sides search over `bodies`, rooted at body 0.
-SidesTree certifying_search(const Assembly& assembly, const MotionSpace& space, const Bodies& bodies,
+SidesTree certifying_search(const ContactSet& assembly, const MotionSpace& space, const Bodies& bodies,
                             std::size_t& lps) {
   SidesTree tree{bodies.members, 0, {}};
   const std::vector<PairCone> cones = pair_cones(assembly, space, bodies);
@@ -279,7 +279,7 @@ std::optional<std::vector<std::size_t>> body_index(const SidesTree& tree, const 
   return index;
 }
 
-CertificateNode interlocked_tree(const Assembly& assembly, const PartitionOptions& options, const Bodies& bodies,
+CertificateNode interlocked_tree(const ContactSet& assembly, const PartitionOptions& options, const Bodies& bodies,
                                  const PartitionResult& result, std::size_t& lps) {
   const MotionSpace space{assembly.ambient, options.motion};
   std::optional<std::vector<std::size_t>> index;
@@ -320,7 +320,7 @@ const char* to_string(CertificateClaim claim) {
   return "mobile";
 }
 
-Certificate make_certificate(const Assembly& assembly, const PartitionOptions& options, const PartitionResult& result) {
+Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options, const PartitionResult& result) {
   Certificate certificate;
   certificate.motion = options.motion;
   const Bodies bodies = ordered_bodies(assembly, MotionSpace{assembly.ambient, options.motion}, options);

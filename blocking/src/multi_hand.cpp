@@ -12,7 +12,7 @@ namespace {
 
 class MultiHand {
  public:
-  MultiHand(const Assembly& assembly, const PartitionOptions& options)
+  MultiHand(const ContactSet& assembly, const PartitionOptions& options)
       : assembly_(assembly), space_{assembly.ambient, options.motion} {
     std::vector<std::vector<std::size_t>> groups = options.groups;
     groups.push_back(options.stationary);  // the ground is one body
@@ -159,7 +159,7 @@ class MultiHand {
     return field;
   }
 
-  const Assembly& assembly_;
+  const ContactSet& assembly_;
   MotionSpace space_;
   Bodies bodies_;
   std::size_t ground_ = 0;
@@ -180,11 +180,11 @@ bool allows(const MotionSpace& space, const PointPlane& c, const Vector& moving,
 
 }  // namespace
 
-MultiHandResult multi_hand(const Assembly& assembly, const PartitionOptions& options) {
+MultiHandResult multi_hand(const ContactSet& assembly, const PartitionOptions& options) {
   return MultiHand(assembly, options).run(options);
 }
 
-bool motion_field_allowed(const Assembly& assembly, const MotionSpace& space, const std::vector<Vector>& field) {
+bool motion_field_allowed(const ContactSet& assembly, const MotionSpace& space, const std::vector<Vector>& field) {
   bool all_same = true;
   for (const Vector& twist : field) all_same = all_same && twist == field.front();
   if (all_same) return false;

@@ -17,8 +17,8 @@ using testing::ints;
 // Square A in a channel of B: walls left and right, a floor, and a union
 // contact on top (vy <= 0, or vx - vy >= 0). Each alternative locks A, the
 // regular contacts alone do not (A rises): the proof must choose.
-Assembly channel_with_union() {
-  Assembly a;
+ContactSet channel_with_union() {
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B"};
   add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
@@ -75,7 +75,7 @@ TEST(Certificate, GroupsAndTheGroundAreGlued) {
 // With record_sides_tree the sides decision keeps its tree, which the
 // certificate then uses: the same proof as a certifying run's.
 TEST(Certificate, TheSidesDecisionsOwnTreeIsUsed) {
-  const Assembly a = channel_with_union();
+  const ContactSet a = channel_with_union();
   PartitionOptions options;
   options.method = PartitionMethod::sides;
   options.record_sides_tree = true;
@@ -95,7 +95,7 @@ TEST(Certificate, TheSidesDecisionsOwnTreeIsUsed) {
 }
 
 // Some regular contacts become unions with a random second alternative.
-Assembly with_random_unions(Assembly a, std::mt19937& rng) {
+ContactSet with_random_unions(ContactSet a, std::mt19937& rng) {
   std::vector<Contact> kept;
   for (const Contact& c : a.contacts) {
     if (rng() % 3 != 0) {
@@ -123,7 +123,7 @@ TEST(Certificate, RandomAssembliesAllMethods) {
     random.max_parts = 6;
     random.max_contacts_per_pair = 5;
     random.degenerate = trial % 2 == 0;
-    Assembly a = testing::random_assembly(rng, random);
+    ContactSet a = testing::random_assembly(rng, random);
     if (trial % 3 == 0) a = with_random_unions(a, rng);
     PartitionOptions options;
     options.motion = trial % 5 < 2 ? MotionKind::rigid : MotionKind::translation;

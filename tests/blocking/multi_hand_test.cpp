@@ -14,8 +14,8 @@ using testing::ints;
 // Ground G, parts A and B (planar translation): A alone, B alone and A with
 // B together are each held, but A moving with (1, 0) while B moves with
 // (0, 1) violates nothing. Two-handed interlocked, multi-handed mobile.
-Assembly moving_apart_together() {
-  Assembly a;
+ContactSet moving_apart_together() {
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"G", "A", "B"};
   for (Vector s : {ints({1, 1}), ints({1, -1}), ints({1, 2})}) add_contact(a, 1, 0, ints({0, 0}), s);
@@ -24,12 +24,12 @@ Assembly moving_apart_together() {
   return a;
 }
 
-std::string certificate_text(const MultiHandResult& result, const Assembly& assembly) {
+std::string certificate_text(const MultiHandResult& result, const ContactSet& assembly) {
   return certificate_json(result.certificate, assembly);
 }
 
 TEST(MultiHand, MobileWhereTwoHandsAreInterlocked) {
-  const Assembly a = moving_apart_together();
+  const ContactSet a = moving_apart_together();
   PartitionOptions options;
   options.stationary = {0};
   options.groups = {{0}};
@@ -45,7 +45,7 @@ TEST(MultiHand, MobileWhereTwoHandsAreInterlocked) {
 }
 
 TEST(MultiHand, TheMotionFieldCheckCatchesAViolation) {
-  const Assembly a = moving_apart_together();
+  const ContactSet a = moving_apart_together();
   const MotionSpace space{2, MotionKind::translation};
   EXPECT_TRUE(motion_field_allowed(a, space, {ints({0, 0}), ints({1, 0}), ints({0, 1})}));
   EXPECT_FALSE(motion_field_allowed(a, space, {ints({0, 0}), ints({1, 0}), ints({0, 0})}));
@@ -53,7 +53,7 @@ TEST(MultiHand, TheMotionFieldCheckCatchesAViolation) {
 }
 
 TEST(MultiHand, LockedWithAZeroCombination) {
-  const Assembly a = testing::rotation_only_planar();
+  const ContactSet a = testing::rotation_only_planar();
   PartitionOptions options;
   const MultiHandResult result = multi_hand(a, options);
   ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
@@ -68,7 +68,7 @@ TEST(MultiHand, LockedWithAZeroCombination) {
 
 // The channel of certificate_test.cpp: each alternative of the union locks.
 TEST(MultiHand, UnionContactsAreBranchedOn) {
-  Assembly a;
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B"};
   add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
@@ -92,7 +92,7 @@ TEST(MultiHand, RandomAssemblies) {
     random.ambient = trial % 3 == 0 ? 2 : 3;
     random.max_parts = 5;
     random.degenerate = trial % 2 == 0;
-    const Assembly a = testing::random_assembly(rng, random);
+    const ContactSet a = testing::random_assembly(rng, random);
     PartitionOptions options;
     options.motion = trial % 4 == 0 ? MotionKind::rigid : MotionKind::translation;
     const MultiHandResult result = multi_hand(a, options);

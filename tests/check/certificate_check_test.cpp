@@ -20,7 +20,7 @@ using json = nlohmann::json;
 using testing::add_contact;
 using testing::ints;
 
-json certificate_of(const Assembly& assembly, const PartitionOptions& options = {}) {
+json certificate_of(const ContactSet& assembly, const PartitionOptions& options = {}) {
   const PartitionResult result = partition(assembly, options);
   return json::parse(certificate_json(make_certificate(assembly, options, result), assembly));
 }
@@ -31,7 +31,7 @@ json interlocked_frame() { return certificate_of(testing::rotation_only_planar()
 
 // The channel of tests/blocking/certificate_test.cpp: a proof with a choice.
 json channel() {
-  Assembly a;
+  ContactSet a;
   a.ambient = 2;
   a.parts = {"A", "B"};
   add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
@@ -68,7 +68,7 @@ json with_span_weight_doubled(json c) {
 json multi_handed(MotionKind motion) {
   PartitionOptions options;
   options.motion = motion;
-  const Assembly frame = testing::rotation_only_planar();
+  const ContactSet frame = testing::rotation_only_planar();
   return json::parse(certificate_json(multi_hand(frame, options).certificate, frame));
 }
 

@@ -52,7 +52,7 @@ inline void expect_valid_certificate(const std::string& name, const std::string&
 }
 
 // The certificate of the engine's answer, checked; returns it.
-inline Certificate certify(const std::string& name, const Assembly& assembly, const PartitionOptions& options) {
+inline Certificate certify(const std::string& name, const ContactSet& assembly, const PartitionOptions& options) {
   const PartitionResult result = partition(assembly, options);
   Certificate certificate = make_certificate(assembly, options, result);
   expect_valid_certificate(name, certificate_json(certificate, assembly));

@@ -12,9 +12,9 @@ namespace interlock {
 
 // The twists of the parts that move, by part name (parts that stay are left
 // out): a JSON object.
-std::string motion_field_json(const std::vector<Vector>& field, const Assembly& assembly);
+std::string motion_field_json(const std::vector<Vector>& field, const ContactSet& assembly);
 
 // The certificate with `assembly`, the contacts it is about, embedded.
-std::string certificate_json(const Certificate& certificate, const Assembly& assembly);
+std::string certificate_json(const Certificate& certificate, const ContactSet& assembly);
 
 }  // namespace interlock

@@ -73,6 +73,6 @@ struct Certificate {
 // else a certifying run over those bodies, rooted at the ground body (else
 // the body with the most contacts, listed first). Throws std::logic_error
 // if that run separates (an engine error).
-Certificate make_certificate(const Assembly& assembly, const PartitionOptions& options, const PartitionResult& result);
+Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options, const PartitionResult& result);
 
 }  // namespace interlock

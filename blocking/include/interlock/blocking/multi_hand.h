@@ -33,10 +33,10 @@ struct MultiHandResult {
 
 // Uses options.motion, groups and stationary. Throws std::invalid_argument
 // for fewer than two bodies.
-MultiHandResult multi_hand(const Assembly& assembly, const PartitionOptions& options);
+MultiHandResult multi_hand(const ContactSet& assembly, const PartitionOptions& options);
 
 // Whether every contact allows the motion field (a twist per part) and not
 // every part has the same twist; exact, independent of the rows above.
-bool motion_field_allowed(const Assembly& assembly, const MotionSpace& space, const std::vector<Vector>& field);
+bool motion_field_allowed(const ContactSet& assembly, const MotionSpace& space, const std::vector<Vector>& field);
 
 }  // namespace interlock
