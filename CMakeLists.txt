@@ -47,6 +47,7 @@ add_subdirectory(io)
 add_subdirectory(pipeline)
 add_subdirectory(interlock)
 add_subdirectory(apps)
+add_subdirectory(check)
 add_subdirectory(examples)
 
 # The package: find_package(interlock 0.2 CONFIG) and interlock::interlock.

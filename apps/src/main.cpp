@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 
+#include "certificate_commands.h"
 #include "interlock/apps/chart_svg.h"
 #include "interlock/apps/dot_output.h"
 #include "interlock/apps/report.h"
@@ -195,6 +196,8 @@ struct Arguments {
   std::string svg;
   int svg_chart = -1;  // -1: the chart of the separating twist, else 0
   std::size_t threads = 0;  // 0: as the machine allows
+  std::string certificate;
+  std::string hands = "two";
 };
 
 Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
@@ -313,6 +316,7 @@ PartitionOptions partition_options(const Arguments& args, const ContactSet& asse
   options.all = args.all;
   options.threads = args.threads;
   options.check_certificates = args.check;
+  options.record_sides_tree = !args.certificate.empty();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   if (!args.fixed.empty()) {
     options.stationary = resolve_parts(assembly, args.fixed, "--fixed");
@@ -356,6 +360,7 @@ int run_partition(const Arguments& args) {
   PartitionOptions options = partition_options(args, assembly, settings);
   const MotionSpace space{assembly.ambient, options.motion};
   require_svg_motion_space(args, space);
+  if (args.hands == "any") return run_hands_any(args.file, assembly, options, args.json, args.certificate);
   progress.note("preparing the pair cones of " + std::to_string(assembly.parts.size()) + " parts");
   progress.searching(args.method, static_cast<std::size_t>(space.dimension()));
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
@@ -366,6 +371,7 @@ int run_partition(const Arguments& args) {
     throw InputError(args.file, "", e.what());
   }
   progress.clear();
+  write_certificate(args.certificate, assembly, options, result);
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
   std::cout << (args.json ? partition_json(assembly, space, result, settings.bound)
@@ -469,6 +475,8 @@ int run_solve(const Arguments& args) {
   require_two_parts(args.file, part_names(assembly));
   PartitionOptions options = partition_options(args, assembly);
   progress.searching(args.method, 0);  // 2-D or 3-D: known after the analysis
+  if (args.hands == "any")
+    return run_hands_any(args.file, analysis_of(assembly, progress), options, args.json, args.certificate);
   options.progress = [&progress](const PartitionStats& s) { progress.update(s); };
   SolveResult result;
   try {
@@ -477,7 +485,10 @@ int run_solve(const Arguments& args) {
     throw InputError(args.file, "", e.what());
   }
   progress.clear();
-  if (result.result != Result::undecided) write_dot(args, result.contacts.assembly, options, result.partition);
+  if (result.result != Result::undecided) {
+    write_certificate(args.certificate, result.contacts.assembly, options, result.partition);
+    write_dot(args, result.contacts.assembly, options, result.partition);
+  }
   write_svg(args, result.contacts.assembly, options, result.partition,
             args.file + ", " + to_string(options.motion) + ", " + to_string(result.bound) + " contacts");
   std::cout << (args.json ? solve_json(result, options.motion) : solve_text(result, options.motion));
@@ -528,6 +539,7 @@ struct Commands {
   CLI::App* cells;
   CLI::App* contacts;
   CLI::App* solve;
+  CLI::App* check;
 };
 
 const std::vector<std::string> kMotions = {"translation", "rigid"};
@@ -544,6 +556,8 @@ CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
   command->add_flag("--json", args.json, "JSON output");
   add_progress_options(command, args);
   command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_certificate_option(command, args.certificate);
+  add_hands_option(command, args.hands);
   add_dot_options(command, args);
   add_svg_options(command, args);
   return command;
@@ -591,6 +605,8 @@ CLI::App* add_solve_command(CLI::App& app, Arguments& args) {
   command->add_flag("--json", args.json, "JSON output");
   add_progress_options(command, args);
   command->add_flag("--check", args.check, "Re-verify every LP certificate");
+  add_certificate_option(command, args.certificate);
+  add_hands_option(command, args.hands);
   add_dot_options(command, args);
   add_svg_options(command, args);
   add_tolerance_options(command, args);
@@ -598,12 +614,13 @@ CLI::App* add_solve_command(CLI::App& app, Arguments& args) {
 }
 
 // The parsed subcommand, run; input errors are exit status 2, others 1.
-int run_command(const Commands& commands, const Arguments& args) {
+int run_command(const Commands& commands, const Arguments& args, const CheckArguments& check_args) {
   try {
     if (commands.partition->parsed()) return run_partition(args);
     if (commands.verify->parsed()) return run_verify(args);
     if (commands.contacts->parsed()) return run_contacts(args);
     if (commands.solve->parsed()) return run_solve(args);
+    if (commands.check->parsed()) return run_check(check_args);
     return run_cells(args);
   } catch (const InputError& e) {
     std::cerr << "interlock: error: " << one_line(e.what()) << "\n";
@@ -619,9 +636,10 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("interlock ") + INTERLOCK_VERSION);
   app.require_subcommand(1);
   Arguments args;
+  CheckArguments check_args;
   const Commands commands{add_partition_command(app, args), add_verify_command(app, args),
-                          add_cells_command(app, args), add_contacts_command(app, args),
-                          add_solve_command(app, args)};
+                          add_cells_command(app, args),     add_contacts_command(app, args),
+                          add_solve_command(app, args),     add_check_command(app, check_args)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -630,7 +648,7 @@ int run(int argc, char** argv) {
     app.exit(e);
     return kExitInput;
   }
-  return run_command(commands, args);
+  return run_command(commands, args, check_args);
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "interlock/arrangement/covered_cells.h"
@@ -45,6 +47,23 @@ struct PartitionStats {
   double dbg_seconds = 0;  // of which building and testing blocking graphs (pruning tests included)
 };
 
+// The sides search's tree in depth-first order, for certificates
+// (certificate.h proves its leaves): a split of a body is followed by its
+// subtree with the body moving, then staying; a leaf carries the pairs of
+// bodies (first < second) whose rows its pruning used (none: every body
+// decided).
+struct SidesTreeEvent {
+  bool split = false;
+  std::size_t body = 0;  // split
+  std::vector<std::pair<std::size_t, std::size_t>> lock_pairs;
+};
+
+struct SidesTree {
+  std::vector<std::vector<std::size_t>> bodies;  // the parts of the bodies the events index
+  std::size_t root = 0;                          // the body that stays
+  std::vector<SidesTreeEvent> events;
+};
+
 struct PartitionOptions {
   MotionKind motion = MotionKind::translation;
   PartitionMethod method = PartitionMethod::mcc;
@@ -61,6 +80,7 @@ struct PartitionOptions {
   // the answer, the separation and the counts do not depend on it. 0: 2 if
   // the machine has two cores; 1: one after the other.
   std::size_t threads = 0;
+  bool record_sides_tree = false;  // sides: keep its tree (PartitionResult::sides_tree), for certificates
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
 };
@@ -80,6 +100,8 @@ struct PartitionResult {
   // Set when the answer came without search, e.g. "disconnected contact graph".
   std::string shortcut;
   PartitionStats stats;
+  // With record_sides_tree, when the sides search decided: its tree.
+  std::shared_ptr<const SidesTree> sides_tree;
 };
 
 // (Work budgets and test hooks: partition_internal.h.)
