@@ -24,12 +24,12 @@
 #include <vector>
 
 #include "charts.h"
-#include "interlock/io/assembly_input.h"
-#include "interlock/pipeline/contacts.h"
-#include "interlock/io/input_files.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
+#include "interlock/io/assembly_input.h"
+#include "interlock/io/input_files.h"
 #include "interlock/lp/row_filter.h"
+#include "interlock/pipeline/contacts.h"
 #include "support/assemblies.h"
 
 namespace {
@@ -82,7 +82,8 @@ volatile std::size_t check_sink;  // keeps the timed loop from being optimised a
 // exact path, as in a certification.
 double point_check_seconds(const CoveredCellsProblem& problem, const Vector& x) {
   std::vector<Halfspace> table = problem.domain;
-  for (const std::vector<Halfspace>& polytope : problem.polytopes) table.insert(table.end(), polytope.begin(), polytope.end());
+  for (const std::vector<Halfspace>& polytope : problem.polytopes)
+    table.insert(table.end(), polytope.begin(), polytope.end());
   const RowFilter filter(table);
   const ApproxPoint approx = approximate(x);
   std::size_t repetitions = 0, holding = 0;
@@ -96,7 +97,8 @@ double point_check_seconds(const CoveredCellsProblem& problem, const Vector& x) 
 }
 
 struct Totals {
-  std::size_t charts = 0, rows = 0, lps = 0, candidates = 0, certified = 0, fallbacks = 0, exact_pivots = 0, float_pivots = 0;
+  std::size_t charts = 0, rows = 0, lps = 0, candidates = 0, certified = 0, fallbacks = 0, exact_pivots = 0,
+              float_pivots = 0;
   double exact_seconds = 0, float_seconds = 0, exact_lp_seconds = 0, float_lp_seconds = 0, check_seconds = 0;
 };
 
@@ -135,8 +137,9 @@ bool measure(const ContactSet& assembly, MotionKind motion, Totals& totals) {
 
 void print_header(bool csv) {
   if (csv) {
-    std::printf("case,d,charts,rows,lps,candidates,exact_seconds,float_seconds,ratio,exact_lp_us,float_lp_us,lp_ratio,"
-                "certified,fallbacks,check_us,exact_lp_per_check,float_lp_per_check,candidate_per_check\n");
+    std::printf(
+        "case,d,charts,rows,lps,candidates,exact_seconds,float_seconds,ratio,exact_lp_us,float_lp_us,lp_ratio,"
+        "certified,fallbacks,check_us,exact_lp_per_check,float_lp_per_check,candidate_per_check\n");
     return;
   }
   std::printf("%-40s %2s %6s %6s %7s %7s | %9s %9s %6s | %8s %8s %6s | %7s %6s | %7s %7s %7s %7s\n", "case", "d",
@@ -170,15 +173,23 @@ int main(int argc, char** argv) {
   bool csv = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--seed" && i + 1 < argc) seed = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--per-size" && i + 1 < argc) per_size = std::stoul(argv[++i]);
-    else if (arg == "--only" && i + 1 < argc) only = argv[++i];
-    else if (arg == "--contacts" && i + 1 < argc) contact_files.push_back(argv[++i]);
-    else if (arg == "--assembly" && i + 1 < argc) assemblies.push_back(argv[++i]);
-    else if (arg == "--csv") csv = true;
+    if (arg == "--seed" && i + 1 < argc)
+      seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (arg == "--per-size" && i + 1 < argc)
+      per_size = std::stoul(argv[++i]);
+    else if (arg == "--only" && i + 1 < argc)
+      only = argv[++i];
+    else if (arg == "--contacts" && i + 1 < argc)
+      contact_files.push_back(argv[++i]);
+    else if (arg == "--assembly" && i + 1 < argc)
+      assemblies.push_back(argv[++i]);
+    else if (arg == "--csv")
+      csv = true;
     else {
-      std::fprintf(stderr, "usage: %s [--seed S] [--per-size K] [--only TEXT] [--contacts FILE]... [--assembly PATH]... [--csv]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--seed S] [--per-size K] [--only TEXT] [--contacts FILE]... [--assembly PATH]... [--csv]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -222,7 +233,8 @@ int main(int argc, char** argv) {
   for (const std::string& file : contact_files) {
     const ContactSet assembly = read_contacts_file(file);
     const std::string name = file.substr(file.find_last_of('/') + 1);
-    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) report(name + " " + to_string(motion), assembly, motion);
+    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid})
+      report(name + " " + to_string(motion), assembly, motion);
   }
   for (const std::string& path : assemblies) {
     const ContactSet assembly = analyse_contacts(read_assembly_file(path), ContactBound::outer).assembly;

@@ -66,7 +66,7 @@ constexpr std::size_t kMaxDraws = 2000;
 // The next instance of the family, or with `interlocked` the next one that
 // sides finds interlocked (nullopt after kMaxDraws draws).
 std::optional<ContactSet> draw(std::mt19937& rng, std::size_t parts, MotionKind motion, bool interlocked,
-                             std::size_t& draws) {
+                               std::size_t& draws) {
   for (std::size_t attempt = 0; attempt < kMaxDraws; ++attempt) {
     ++draws;
     ContactSet a = testing::random_assembly(rng, bench::dense_family(parts, motion));
@@ -87,13 +87,20 @@ int main(int argc, char** argv) {
   bool csv = false, interlocked_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--min-parts" && i + 1 < argc) min_parts = std::stoul(argv[++i]);
-    else if (arg == "--max-parts" && i + 1 < argc) max_parts = std::stoul(argv[++i]);
-    else if (arg == "--max-rigid-parts" && i + 1 < argc) max_rigid_parts = std::stoul(argv[++i]);
-    else if (arg == "--per-size" && i + 1 < argc) per_size = std::stoul(argv[++i]);
-    else if (arg == "--seed" && i + 1 < argc) seed = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--csv") csv = true;
-    else if (arg == "--interlocked") interlocked_only = true;
+    if (arg == "--min-parts" && i + 1 < argc)
+      min_parts = std::stoul(argv[++i]);
+    else if (arg == "--max-parts" && i + 1 < argc)
+      max_parts = std::stoul(argv[++i]);
+    else if (arg == "--max-rigid-parts" && i + 1 < argc)
+      max_rigid_parts = std::stoul(argv[++i]);
+    else if (arg == "--per-size" && i + 1 < argc)
+      per_size = std::stoul(argv[++i]);
+    else if (arg == "--seed" && i + 1 < argc)
+      seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (arg == "--csv")
+      csv = true;
+    else if (arg == "--interlocked")
+      interlocked_only = true;
     else {
       std::fprintf(stderr,
                    "usage: %s [--min-parts N] [--max-parts N] [--max-rigid-parts N] [--per-size K] [--seed S] "
@@ -108,8 +115,8 @@ int main(int argc, char** argv) {
         "sides_seconds,sides_lps,mcc_cpu_seconds,subsets_cpu_seconds,sides_cpu_seconds,cpu_ratio,"
         "median_cpu_ratio,interlocked,interlocked_cpu_ratio,draws\n");
   else
-    std::printf("%-12s %5s %4s %4s | %9s %8s %8s | %9s %8s | %9s %8s | %8s %8s | %4s %8s | %5s\n", "motion",
-                "parts", "inst", "sep", "mcc cpu", "mcc LPs", "pivots", "subs cpu", "subs LPs", "sides cpu", "sideLPs",
+    std::printf("%-12s %5s %4s %4s | %9s %8s %8s | %9s %8s | %9s %8s | %8s %8s | %4s %8s | %5s\n", "motion", "parts",
+                "inst", "sep", "mcc cpu", "mcc LPs", "pivots", "subs cpu", "subs LPs", "sides cpu", "sideLPs",
                 "subs/mcc", "median", "intl", "intl s/m", "draws");
   for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
     const std::size_t largest = motion == MotionKind::rigid ? max_rigid_parts : max_parts;
@@ -163,10 +170,11 @@ int main(int argc, char** argv) {
                     subsets.cpu_seconds, sides.cpu_seconds, cpu_ratio(subsets, mcc), median_ratio, interlocked,
                     interlocked_ratio, draws);
       else
-        std::printf("%-12s %5zu %4zu %4zu | %9.4f %8zu %8zu | %9.4f %8zu | %9.4f %8zu | %8.2f %8.2f | %4zu %8s | %5zu\n",
-                    to_string(motion), n, per_size, mcc.separable, mcc.cpu_seconds, mcc.lps, mcc.pivots,
-                    subsets.cpu_seconds, subsets.lps, sides.cpu_seconds, sides.lps, cpu_ratio(subsets, mcc),
-                    median_ratio, interlocked, interlocked > 0 ? interlocked_ratio : "-", draws);
+        std::printf(
+            "%-12s %5zu %4zu %4zu | %9.4f %8zu %8zu | %9.4f %8zu | %9.4f %8zu | %8.2f %8.2f | %4zu %8s | %5zu\n",
+            to_string(motion), n, per_size, mcc.separable, mcc.cpu_seconds, mcc.lps, mcc.pivots, subsets.cpu_seconds,
+            subsets.lps, sides.cpu_seconds, sides.lps, cpu_ratio(subsets, mcc), median_ratio, interlocked,
+            interlocked > 0 ? interlocked_ratio : "-", draws);
       std::fflush(stdout);
     }
   }

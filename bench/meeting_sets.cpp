@@ -28,12 +28,12 @@
 #include <vector>
 
 #include "charts.h"
-#include "interlock/io/assembly_input.h"
-#include "interlock/pipeline/contacts.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/pair_cones.h"
+#include "interlock/io/assembly_input.h"
 #include "interlock/lp/filtered_lexmin.h"
 #include "interlock/lp/lexmin.h"
+#include "interlock/pipeline/contacts.h"
 
 namespace {
 
@@ -51,7 +51,8 @@ ChartCount count_chart(const CoveredCellsProblem& problem, std::size_t lp_budget
   ChartCount count;
   const auto start = std::chrono::steady_clock::now();
   try {
-    count.stats = stream_covering_sets(problem, [](const CoveringSet&) { return Visit::proceed; }, options);
+    count.stats = stream_covering_sets(
+        problem, [](const CoveringSet&) { return Visit::proceed; }, options);
   } catch (const LpBudgetExhausted& exhausted) {
     count.stats = exhausted.stats;
     count.complete = false;
@@ -97,7 +98,8 @@ std::vector<SampledCount> sample_counts(const CoveredCellsProblem& problem, std:
     }
     const double fraction = static_cast<double>(meeting) / static_cast<double>(samples);
     const double sets = binomial(n, k);
-    counts.push_back({sets * fraction, sets * 1.96 * std::sqrt(fraction * (1 - fraction) / static_cast<double>(samples))});
+    counts.push_back(
+        {sets * fraction, sets * 1.96 * std::sqrt(fraction * (1 - fraction) / static_cast<double>(samples))});
   }
   return counts;
 }
@@ -111,13 +113,20 @@ int main(int argc, char** argv) {
   bool csv = false, bad = false;
   for (int i = 1; i < argc && !bad; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--assembly" && i + 1 < argc) assembly_path = argv[++i];
-    else if (arg == "--motion" && i + 1 < argc) motion_name = argv[++i];
-    else if (arg == "--lp-budget" && i + 1 < argc) lp_budget = std::stoul(argv[++i]);
-    else if (arg == "--samples" && i + 1 < argc) samples = std::stoul(argv[++i]);
-    else if (arg == "--seed" && i + 1 < argc) seed = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--csv") csv = true;
-    else bad = true;
+    if (arg == "--assembly" && i + 1 < argc)
+      assembly_path = argv[++i];
+    else if (arg == "--motion" && i + 1 < argc)
+      motion_name = argv[++i];
+    else if (arg == "--lp-budget" && i + 1 < argc)
+      lp_budget = std::stoul(argv[++i]);
+    else if (arg == "--samples" && i + 1 < argc)
+      samples = std::stoul(argv[++i]);
+    else if (arg == "--seed" && i + 1 < argc)
+      seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (arg == "--csv")
+      csv = true;
+    else
+      bad = true;
   }
   if (bad || assembly_path.empty() || (motion_name != "translation" && motion_name != "rigid")) {
     std::fprintf(stderr,
@@ -161,12 +170,16 @@ int main(int argc, char** argv) {
                   (bound + std::to_string(s.meeting_pairs)).c_str());
     for (std::size_t size = 1; size <= d; ++size) {
       const std::size_t n = size < s.meeting_sets.size() ? s.meeting_sets[size] : 0;
-      if (csv) std::printf(",%zu", n);
-      else std::printf(" %12s", (bound + std::to_string(n)).c_str());
+      if (csv)
+        std::printf(",%zu", n);
+      else
+        std::printf(" %12s", (bound + std::to_string(n)).c_str());
     }
     for (const SampledCount& c : sample_counts(chart.cells, samples, rng)) {
-      if (csv) std::printf(",%.4g,%.2g", c.estimate, c.half_width);
-      else std::printf(" %11.3g +- %6.2g", c.estimate, c.half_width);
+      if (csv)
+        std::printf(",%.4g,%.2g", c.estimate, c.half_width);
+      else
+        std::printf(" %11.3g +- %6.2g", c.estimate, c.half_width);
     }
     std::printf("\n");
     std::fflush(stdout);

@@ -47,14 +47,14 @@
 #include <cstdio>
 #include <iterator>
 #include <map>
-#include <utility>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "interlock/blocking/partition.h"
 #include "cpu_time.h"
 #include "families.h"
+#include "interlock/blocking/partition.h"
 #include "statistics.h"
 
 namespace {
@@ -125,9 +125,9 @@ class Report {
           "sweep,motion,d,method,parts,contacts_per_pair,instances,separable,bodies,K,N,seconds,cpu_seconds,lps,"
           "pivots,candidates,dbg_seconds\n");
     else
-      std::printf("%-5s %-11s %1s %-7s %5s %4s %4s %3s | %6s %5s %6s | %9s %9s %9s %9s %9s %8s\n", "sweep",
-                  "motion", "d", "method", "parts", "c/p", "inst", "sep", "bodies", "K", "N", "seconds", "CPU s",
-                  "LPs", "pivots", "cands", "dbg s");
+      std::printf("%-5s %-11s %1s %-7s %5s %4s %4s %3s | %6s %5s %6s | %9s %9s %9s %9s %9s %8s\n", "sweep", "motion",
+                  "d", "method", "parts", "c/p", "inst", "sep", "bodies", "K", "N", "seconds", "CPU s", "LPs", "pivots",
+                  "cands", "dbg s");
   }
 
   void row(const char* sweep, MotionKind motion, const char* method, const Point& point, std::size_t instances,
@@ -136,9 +136,9 @@ class Report {
     std::printf(csv_ ? "%s,%s,%d,%s,%zu,%s,%zu,%zu,%g,%g,%g,%.6f,%.6f,%g,%g,%g,%.6f\n"
                      : "%-5s %-11s %1d %-7s %5zu %4s %4zu %3zu | %6g %5g %6g | %9.4f %9.4f %9g %9g %9g %8.4f\n",
                 sweep, to_string(motion), chart_dimension(motion), method, point.parts(),
-                point.contacts_per_pair().c_str(),
-                instances, s.separable, median(s.bodies), median(s.pairs), median(s.constraints), median(s.seconds),
-                median(s.cpu_seconds), median(s.lps), median(s.pivots), median(s.candidates), median(s.dbg_seconds));
+                point.contacts_per_pair().c_str(), instances, s.separable, median(s.bodies), median(s.pairs),
+                median(s.constraints), median(s.seconds), median(s.cpu_seconds), median(s.lps), median(s.pivots),
+                median(s.candidates), median(s.dbg_seconds));
     std::fflush(stdout);
   }
 
@@ -146,9 +146,10 @@ class Report {
     if (csv_)
       std::printf("\nsweep,motion,d,method,points,time_exponent,lps_exponent\n");
     else
-      std::printf("\nfitted growth exponents (least squares, log-log, of per-point medians of CPU s and LPs)\n"
-                  "%-5s %-11s %1s %-7s %6s %13s %12s\n",
-                  "sweep", "motion", "d", "method", "points", "time exponent", "LPs exponent");
+      std::printf(
+          "\nfitted growth exponents (least squares, log-log, of per-point medians of CPU s and LPs)\n"
+          "%-5s %-11s %1s %-7s %6s %13s %12s\n",
+          "sweep", "motion", "d", "method", "points", "time exponent", "LPs exponent");
   }
 
   void fit(const char* sweep, MotionKind motion, const char* method, const Curve& curve) const {
@@ -235,18 +236,30 @@ bool parse_arguments(int argc, char** argv, Settings& s) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
-    if (arg == "--csv") s.csv = true;
-    else if (arg == "--decide") s.all = false;
-    else if (!has_value) return false;
-    else if (arg == "--instances") s.instances = std::stoul(argv[++i]);
-    else if (arg == "--seed") s.seed = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--graph-parts") s.graph_parts = std::stoul(argv[++i]);
-    else if (arg == "--translation-contacts") s.translation_contacts = parse_sizes(argv[++i]);
-    else if (arg == "--rigid-contacts") s.rigid_contacts = parse_sizes(argv[++i]);
-    else if (arg == "--translation-parts") s.translation_parts = parse_sizes(argv[++i]);
-    else if (arg == "--rigid-parts") s.rigid_parts = parse_sizes(argv[++i]);
-    else if (arg == "--subsets-parts") s.subsets_parts = std::stoul(argv[++i]);
-    else return false;
+    if (arg == "--csv")
+      s.csv = true;
+    else if (arg == "--decide")
+      s.all = false;
+    else if (!has_value)
+      return false;
+    else if (arg == "--instances")
+      s.instances = std::stoul(argv[++i]);
+    else if (arg == "--seed")
+      s.seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (arg == "--graph-parts")
+      s.graph_parts = std::stoul(argv[++i]);
+    else if (arg == "--translation-contacts")
+      s.translation_contacts = parse_sizes(argv[++i]);
+    else if (arg == "--rigid-contacts")
+      s.rigid_contacts = parse_sizes(argv[++i]);
+    else if (arg == "--translation-parts")
+      s.translation_parts = parse_sizes(argv[++i]);
+    else if (arg == "--rigid-parts")
+      s.rigid_parts = parse_sizes(argv[++i]);
+    else if (arg == "--subsets-parts")
+      s.subsets_parts = std::stoul(argv[++i]);
+    else
+      return false;
   }
   return s.instances > 0 && s.graph_parts >= 2;
 }
@@ -258,8 +271,7 @@ int main(int argc, char** argv) {
   bool usable = false;
   try {
     usable = parse_arguments(argc, argv, settings);
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   if (!usable) {
     std::fprintf(stderr,
                  "usage: %s [--instances I] [--seed S] [--decide] [--csv] [--graph-parts P]\n"

@@ -18,7 +18,7 @@ inline double median(std::vector<double> values) {
 }
 
 struct PowerLaw {
-  double exponent = 0;   // y ~ c x^exponent
+  double exponent = 0;  // y ~ c x^exponent
   std::size_t points = 0;
 };
 

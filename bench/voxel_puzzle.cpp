@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::string fixed;
-    for (const std::size_t p : interlock::testing::boundary_pieces(grid)) fixed += (fixed.empty() ? "" : ",") + grid.ids[p];
+    for (const std::size_t p : interlock::testing::boundary_pieces(grid))
+      fixed += (fixed.empty() ? "" : ",") + grid.ids[p];
     std::cout << fixed << "\n";
   } catch (const std::exception& e) {
     std::cerr << "bench_voxel_puzzle: " << e.what() << "\n";

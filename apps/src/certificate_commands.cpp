@@ -4,15 +4,15 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "interlock/apps/certificate_json.h"
 #include <chrono>
+#include "interlock/apps/certificate_json.h"
 
-#include "interlock/io/input_error.h"
 #include "interlock/apps/report.h"
+#include "interlock/blocking/certificate.h"
 #include "interlock/blocking/multi_hand.h"
 #include "interlock/blocking/pair_cones.h"
-#include "interlock/blocking/certificate.h"
 #include "interlock/check/certificate_check.h"
+#include "interlock/io/input_error.h"
 
 namespace interlock {
 
@@ -49,7 +49,7 @@ const char* to_string(MultiHandAnswer answer) {
 struct MultiHandRun {
   MultiHandAnswer answer = MultiHandAnswer::locked;
   MultiHandResult result;  // of the deciding contacts
-  ContactSet assembly;       // those contacts
+  ContactSet assembly;     // those contacts
   std::string bound = "exact";
   double seconds = 0;
 };
@@ -61,8 +61,11 @@ std::string print_multi_hand(const MultiHandRun& run, bool json) {
   for (std::size_t p = 0; p < c.motion_field.size(); ++p)
     if (!is_zero(c.motion_field[p])) moving.push_back(run.assembly.parts[p]);
   if (json) {
-    nlohmann::json out = {{"result", to_string(run.answer)}, {"motion", to_string(c.motion)}, {"hands", "any"},
-                          {"bound", run.bound}, {"twist_components", space.component_names()}};
+    nlohmann::json out = {{"result", to_string(run.answer)},
+                          {"motion", to_string(c.motion)},
+                          {"hands", "any"},
+                          {"bound", run.bound},
+                          {"twist_components", space.component_names()}};
     if (run.answer == MultiHandAnswer::mobile) {
       out["moving"] = moving;
       out["motion_field"] = nlohmann::json::parse(motion_field_json(c.motion_field, run.assembly));
@@ -82,7 +85,8 @@ std::string print_multi_hand(const MultiHandRun& run, bool json) {
     out = "MOBILE under infinitesimal " + motion + ", multi-handed: " + std::to_string(moving.size()) +
           " parts move (twists relative to the ground):\n";
     for (std::size_t p = 0; p < c.motion_field.size(); ++p)
-      if (!is_zero(c.motion_field[p])) out += "  " + run.assembly.parts[p] + ": " + join_exact(c.motion_field[p]) + "\n";
+      if (!is_zero(c.motion_field[p]))
+        out += "  " + run.assembly.parts[p] + ": " + join_exact(c.motion_field[p]) + "\n";
   }
   return out + "stats: bodies " + std::to_string(c.bodies.size()) + ", LPs " + std::to_string(run.result.lps) +
          ", contacts " + run.bound + "\n";
@@ -97,8 +101,8 @@ MultiHandRun decide_multi_hand(const ContactSet& assembly, const PartitionOption
     throw InputError(file, "", e.what());
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.answer = run.result.certificate.claim == CertificateClaim::locked ? MultiHandAnswer::locked
-                                                                          : MultiHandAnswer::mobile;
+  run.answer =
+      run.result.certificate.claim == CertificateClaim::locked ? MultiHandAnswer::locked : MultiHandAnswer::mobile;
   run.assembly = assembly;
   return run;
 }
@@ -157,8 +161,8 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& args) {
 int run_check(const CheckArguments& args) {
   const CertificateVerdict verdict = check_certificate_file(args.file);
   if (args.json) {
-    nlohmann::json out = {{"verdict", verdict.valid ? "valid" : "invalid"}, {"claim", verdict.claim},
-                          {"nodes", verdict.nodes}};
+    nlohmann::json out = {
+        {"verdict", verdict.valid ? "valid" : "invalid"}, {"claim", verdict.claim}, {"nodes", verdict.nodes}};
     if (!verdict.valid) out["path"] = verdict.path, out["reason"] = verdict.reason;
     std::cout << out.dump() << "\n";
   } else if (verdict.valid) {

@@ -32,7 +32,8 @@ double pixel_y(const Rational& y) { return kPlotTop + (1 - y.to_double()) / 2 * 
 
 std::string pixel_points(const std::vector<Vector>& vertices) {
   std::string out;
-  for (const Vector& v : vertices) out += (out.empty() ? "" : " ") + number(pixel_x(v[0])) + "," + number(pixel_y(v[1]));
+  for (const Vector& v : vertices)
+    out += (out.empty() ? "" : " ") + number(pixel_x(v[0])) + "," + number(pixel_y(v[1]));
   return out;
 }
 
@@ -121,12 +122,10 @@ class ChartPicture {
   void axes() {
     out_ << "<g class=\"axes\" stroke=\"#000000\" fill=\"none\">\n"
          << "<polygon class=\"domain\" points=\"" << pixel_points(view_.domain) << "\" stroke-width=\"1\"/>\n"
-         << "<line x1=\"" << number(pixel_x(-1)) << "\" y1=\"" << number(pixel_y(0)) << "\" x2=\""
-         << number(pixel_x(1)) << "\" y2=\"" << number(pixel_y(0))
-         << "\" stroke=\"#cccccc\" stroke-dasharray=\"4 4\"/>\n"
-         << "<line x1=\"" << number(pixel_x(0)) << "\" y1=\"" << number(pixel_y(-1)) << "\" x2=\""
-         << number(pixel_x(0)) << "\" y2=\"" << number(pixel_y(1))
-         << "\" stroke=\"#cccccc\" stroke-dasharray=\"4 4\"/>\n</g>\n";
+         << "<line x1=\"" << number(pixel_x(-1)) << "\" y1=\"" << number(pixel_y(0)) << "\" x2=\"" << number(pixel_x(1))
+         << "\" y2=\"" << number(pixel_y(0)) << "\" stroke=\"#cccccc\" stroke-dasharray=\"4 4\"/>\n"
+         << "<line x1=\"" << number(pixel_x(0)) << "\" y1=\"" << number(pixel_y(-1)) << "\" x2=\"" << number(pixel_x(0))
+         << "\" y2=\"" << number(pixel_y(1)) << "\" stroke=\"#cccccc\" stroke-dasharray=\"4 4\"/>\n</g>\n";
     out_ << "<g class=\"ticks\" fill=\"#000000\">\n";
     for (const long tick : {-1, 0, 1}) {
       out_ << "<text x=\"" << number(pixel_x(tick)) << "\" y=\"" << number(kPlotTop + kPlotSize + 16)
@@ -158,12 +157,12 @@ class ChartPicture {
       const ChartPolygon& polygon = view_.polygons[r];
       if (polygon.vertices.empty()) continue;
       const std::string fill = colour(ordered_pair(polygon));
-      const std::string tooltip = "<title>" + escaped("polygon " + std::to_string(r) + ": " +
-                                                      parts_of({polygon.moving}) + " moving against " +
-                                                      parts_of({polygon.fixed}) + ": piece " +
-                                                      std::to_string(polygon.piece) + ", vertices " +
-                                                      exact_vertices(polygon.vertices)) +
-                                  "</title>";
+      const std::string tooltip =
+          "<title>" +
+          escaped("polygon " + std::to_string(r) + ": " + parts_of({polygon.moving}) + " moving against " +
+                  parts_of({polygon.fixed}) + ": piece " + std::to_string(polygon.piece) + ", vertices " +
+                  exact_vertices(polygon.vertices)) +
+          "</title>";
       if (polygon.vertices.size() >= 3) {
         out_ << "<polygon class=\"polytope\" points=\"" << pixel_points(polygon.vertices) << "\" fill=\"" << fill
              << "\" fill-opacity=\"0.22\" stroke=\"" << fill << "\">" << tooltip << "</polygon>\n";
@@ -173,8 +172,8 @@ class ChartPicture {
         const Vector& from = polygon.vertices.front();
         const Vector& to = polygon.vertices.back();
         out_ << "<path class=\"polytope\" d=\"M " << number(pixel_x(from[0])) << " " << number(pixel_y(from[1]))
-             << " L " << number(pixel_x(to[0])) << " " << number(pixel_y(to[1])) << "\" fill=\"none\" stroke=\""
-             << fill << "\" stroke-width=\"" << (polygon.vertices.size() == 1 ? 14 : 5)
+             << " L " << number(pixel_x(to[0])) << " " << number(pixel_y(to[1])) << "\" fill=\"none\" stroke=\"" << fill
+             << "\" stroke-width=\"" << (polygon.vertices.size() == 1 ? 14 : 5)
              << "\" stroke-opacity=\"0.6\" stroke-linecap=\"round\">" << tooltip << "</path>\n";
       }
     }
@@ -183,7 +182,8 @@ class ChartPicture {
 
   static std::string exact_vertices(const std::vector<Vector>& vertices) {
     std::string out;
-    for (const Vector& v : vertices) out += (out.empty() ? "" : " ") + ("(" + v[0].to_string() + ", " + v[1].to_string() + ")");
+    for (const Vector& v : vertices)
+      out += (out.empty() ? "" : " ") + ("(" + v[0].to_string() + ", " + v[1].to_string() + ")");
     return out;
   }
 
@@ -195,7 +195,8 @@ class ChartPicture {
         tooltip += "strongly connected, nothing moves";
       } else {
         tooltip += "not strongly connected; moves with the twist:";
-        for (std::size_t i = 0; i < point.sinks.size(); ++i) tooltip += (i == 0 ? " " : " or ") + parts_of(point.sinks[i]);
+        for (std::size_t i = 0; i < point.sinks.size(); ++i)
+          tooltip += (i == 0 ? " " : " or ") + parts_of(point.sinks[i]);
       }
       std::string cover;
       for (const std::size_t r : point.cover) cover += (cover.empty() ? "" : ", ") + std::to_string(r);
@@ -246,8 +247,8 @@ class ChartPicture {
     line("polygons: allowed twists of a body against another");
     for (std::size_t o = 0; o < pairs_.size() && o < kMaxLegendPairs; ++o) {
       const std::string swatch = "<rect x=\"" + number(kLegendLeft) + "\" y=\"" + number(y - 11) +
-                                 "\" width=\"16\" height=\"12\" fill=\"" + colour(o) + "\" fill-opacity=\"0.35\" stroke=\"" +
-                                 colour(o) + "\"/>";
+                                 "\" width=\"16\" height=\"12\" fill=\"" + colour(o) +
+                                 "\" fill-opacity=\"0.35\" stroke=\"" + colour(o) + "\"/>";
       swatch_line(swatch, parts_of({pairs_[o].first}) + " against " + parts_of({pairs_[o].second}));
     }
     if (pairs_.size() > kMaxLegendPairs)

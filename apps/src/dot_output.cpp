@@ -30,17 +30,19 @@ std::string blocking_graph_dot(const ContactSet& assembly, const MotionSpace& sp
   for (const Rational& x : twist) twist_text += (twist_text.empty() ? "" : ", ") + x.to_string();
   std::ostringstream out;
   out << "digraph blocking_graph {\n"
-      << "  label=" << quoted("blocking graph at twist (" + twist_text + "), " + to_string(space.kind) +
-                              ": an arc i -> j means i, moved with the twist, collides with j")
+      << "  label="
+      << quoted("blocking graph at twist (" + twist_text + "), " + to_string(space.kind) +
+                ": an arc i -> j means i, moved with the twist, collides with j")
       << ";\n  labelloc=t;\n  node [shape=box, style=rounded];\n";
   for (std::size_t b = 0; b < bodies.members.size(); ++b) {
     std::string label;
     for (const std::size_t p : bodies.members[b]) label += (label.empty() ? "" : ", ") + assembly.parts[p];
-    const bool moves = !moving.empty() && std::all_of(bodies.members[b].begin(), bodies.members[b].end(), [&](std::size_t p) {
-      return std::find(moving.begin(), moving.end(), p) != moving.end();
-    });
-    out << "  b" << b << " [label=" << quoted(label) << (moves ? ", style=\"rounded,filled\", fillcolor=\"#f4a582\"" : "")
-        << "];\n";
+    const bool moves =
+        !moving.empty() && std::all_of(bodies.members[b].begin(), bodies.members[b].end(), [&](std::size_t p) {
+          return std::find(moving.begin(), moving.end(), p) != moving.end();
+        });
+    out << "  b" << b << " [label=" << quoted(label)
+        << (moves ? ", style=\"rounded,filled\", fillcolor=\"#f4a582\"" : "") << "];\n";
   }
   for (const auto& [from, to] : arcs) out << "  b" << from << " -> b" << to << ";\n";
   out << "}\n";

@@ -194,7 +194,7 @@ struct Arguments {
   std::string dot;
   std::string dot_twist;
   std::string svg;
-  int svg_chart = -1;  // -1: the chart of the separating twist, else 0
+  int svg_chart = -1;       // -1: the chart of the separating twist, else 0
   std::size_t threads = 0;  // 0: as the machine allows
   std::string certificate;
   std::string hands = "two";
@@ -211,9 +211,10 @@ Vector parse_twist(const std::string& text, const std::string& option, const Mot
     }
   }
   if (twist.size() != static_cast<std::size_t>(space.dimension()))
-    throw InputError(option, "", std::to_string(twist.size()) + " components given, " +
-                     std::to_string(space.dimension()) + " expected for " + to_string(space.kind) + " motion in " +
-                     std::to_string(space.ambient) + "-D");
+    throw InputError(option, "",
+                     std::to_string(twist.size()) + " components given, " + std::to_string(space.dimension()) +
+                         " expected for " + to_string(space.kind) + " motion in " + std::to_string(space.ambient) +
+                         "-D");
   return twist;
 }
 
@@ -222,7 +223,7 @@ void require_two_parts(const std::string& file, const std::vector<std::string>& 
   if (parts.size() >= 2) return;
   throw InputError(file, "",
                    (parts.empty() ? std::string("no parts") : "only one part (\"" + parts.front() + "\")") +
-                   "; there is nothing to separate (an assembly needs at least two parts)");
+                       "; there is nothing to separate (an assembly needs at least two parts)");
 }
 
 // --dot-twist needs --dot, and a twist that moves (checked before any work).
@@ -253,7 +254,8 @@ void write_dot(const Arguments& args, const ContactSet& assembly, const Partitio
     twist = result.separations.front().twist;
     moving = result.separations.front().subset;
   } else {
-    throw InputError("--dot", "", "no proper subset moves, so there is no separating twist; choose one with --dot-twist");
+    throw InputError("--dot", "",
+                     "no proper subset moves, so there is no separating twist; choose one with --dot-twist");
   }
   std::ofstream file(args.dot);
   file << blocking_graph_dot(assembly, space, options.groups, twist, moving);
@@ -264,9 +266,11 @@ void write_dot(const Arguments& args, const ContactSet& assembly, const Partitio
 void require_svg_motion_space(const Arguments& args, const MotionSpace& space) {
   if (args.svg.empty()) return;
   if (space.dimension() != 3)
-    throw InputError("--svg", "", "charts can be drawn only when twists have 3 components (spatial translation, planar "
-                     "rigid); " + std::string(to_string(space.kind)) + " motion in " + std::to_string(space.ambient) +
-                     "-D has " + std::to_string(space.dimension()));
+    throw InputError("--svg", "",
+                     "charts can be drawn only when twists have 3 components (spatial translation, planar "
+                     "rigid); " +
+                         std::string(to_string(space.kind)) + " motion in " + std::to_string(space.ambient) +
+                         "-D has " + std::to_string(space.dimension()));
 }
 
 // --svg FILE: chart --svg-chart, or the first chart holding the separating
@@ -436,8 +440,8 @@ std::function<ContactAnalysis(ContactBound)> analysis_of(const Assembly& assembl
 
 // What the contacts file keeps of the assembly besides the contacts: its
 // groups and ground, and the bound when segment contacts depend on it.
-ContactsFileSettings contacts_settings(const Arguments& args, const Assembly& input,
-                                       const ContactAnalysis& contacts, ContactBound bound) {
+ContactsFileSettings contacts_settings(const Arguments& args, const Assembly& input, const ContactAnalysis& contacts,
+                                       ContactBound bound) {
   ContactsFileSettings settings;
   const auto indices = [&](const std::vector<std::string>& names, const std::string& where) {
     std::string list;
@@ -498,7 +502,8 @@ int run_solve(const Arguments& args) {
 // Options shared by several commands.
 void add_progress_options(CLI::App* command, Arguments& args) {
   CLI::Option* quiet = command->add_flag("--quiet", args.quiet, "No progress display");
-  command->add_flag("--progress", args.progress, "Progress on stderr also when it is not a terminal (one line per update)")
+  command
+      ->add_flag("--progress", args.progress, "Progress on stderr also when it is not a terminal (one line per update)")
       ->excludes(quiet);
 }
 
@@ -510,8 +515,9 @@ void add_dot_options(CLI::App* command, Arguments& args) {
 void add_svg_options(CLI::App* command, Arguments& args) {
   command->add_option("--svg", args.svg,
                       "Write a chart of the direction sphere as SVG: pair polygons and the search's points (D = 3)");
-  command->add_option("--svg-chart", args.svg_chart,
-                      "With --svg: the chart 0, 1 or 2 (default: the separating twist's, else 0)")
+  command
+      ->add_option("--svg-chart", args.svg_chart,
+                   "With --svg: the chart 0, 1 or 2 (default: the separating twist's, else 0)")
       ->check(CLI::Range(0, 2));
 }
 
@@ -521,9 +527,10 @@ void add_method_option(CLI::App* command, Arguments& args) {
                    "auto (default: mcc and sides in turn with growing LP budgets), mcc (maximally covered cells), "
                    "sides (branch and bound over the side of each body) or subsets (baseline, <= 20 bodies)")
       ->check(CLI::IsMember({"auto", "mcc", "sides", "subsets"}));
-  command->add_option("--threads", args.threads,
-                      "auto: 2 runs sides and mcc side by side, 1 in turn (default: 2 on a machine with two cores); "
-                      "the answer is the same")
+  command
+      ->add_option("--threads", args.threads,
+                   "auto: 2 runs sides and mcc side by side, 1 in turn (default: 2 on a machine with two cores); "
+                   "the answer is the same")
       ->check(CLI::Range(1, 2));
 }
 

@@ -27,13 +27,22 @@ nlohmann::json part_names(const ContactSet& assembly, const std::vector<std::siz
 }
 
 nlohmann::json stats_json(const PartitionStats& s) {
-  return {{"bodies", s.bodies},       {"locked", s.locked},       {"pairs", s.pairs},
-          {"constraints", s.constraints}, {"charts", s.charts},
-          {"candidates", s.candidates}, {"lps", s.lps},
-          {"pivots", s.pivots},       {"covering_sets", s.covering_sets},
-          {"strongly_connected", s.strongly_connected}, {"pruned", s.pruned}, {"seconds", s.seconds},
-          {"lock_hits", s.lock_hits}, {"dbg_seconds", s.dbg_seconds},
-          {"abandoned_attempts", s.abandoned_attempts}, {"abandoned_work", s.abandoned_work},
+  return {{"bodies", s.bodies},
+          {"locked", s.locked},
+          {"pairs", s.pairs},
+          {"constraints", s.constraints},
+          {"charts", s.charts},
+          {"candidates", s.candidates},
+          {"lps", s.lps},
+          {"pivots", s.pivots},
+          {"covering_sets", s.covering_sets},
+          {"strongly_connected", s.strongly_connected},
+          {"pruned", s.pruned},
+          {"seconds", s.seconds},
+          {"lock_hits", s.lock_hits},
+          {"dbg_seconds", s.dbg_seconds},
+          {"abandoned_attempts", s.abandoned_attempts},
+          {"abandoned_work", s.abandoned_work},
           {"containment_checks", s.containment_checks}};
 }
 
@@ -93,8 +102,10 @@ std::string moving_parts_text(const ContactSet& assembly, const std::vector<std:
   if (subset.size() <= kShort || 2 * subset.size() <= assembly.parts.size()) return braced(subset);
   std::vector<std::size_t> rest;
   for (std::size_t p = 0, i = 0; p < assembly.parts.size(); ++p) {
-    if (i < subset.size() && subset[i] == p) ++i;
-    else rest.push_back(p);
+    if (i < subset.size() && subset[i] == p)
+      ++i;
+    else
+      rest.push_back(p);
   }
   return "everything except " + braced(rest);
 }
@@ -114,8 +125,7 @@ std::string describe_twist(const MotionSpace& space, const Vector& twist) {
     // v + w (-py, px) = 0 at the centre.
     const Rational& omega = w[0];
     const Vector centre = {-v[1] / omega, v[0] / omega};
-    return std::string(omega.sign() > 0 ? "counter-clockwise" : "clockwise") + " rotation about " +
-           join_exact(centre);
+    return std::string(omega.sign() > 0 ? "counter-clockwise" : "clockwise") + " rotation about " + join_exact(centre);
   }
   const Rational w2 = dot(w, w);
   const Vector w_cross_v = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2], w[0] * v[1] - w[1] * v[0]};
@@ -195,9 +205,9 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
   const PartitionStats& st = result.stats;
   out << "stats: bodies " << st.bodies;
   if (st.locked) out << " (" << st.locked << " more glued: locked to others)";
-  out << ", ordered pairs " << st.pairs << ", constraints " << st.constraints
-      << ", charts " << st.charts << ", candidates " << st.candidates << ", LPs " << st.lps
-      << ", covering sets " << st.covering_sets << ", " << st.seconds << " s";
+  out << ", ordered pairs " << st.pairs << ", constraints " << st.constraints << ", charts " << st.charts
+      << ", candidates " << st.candidates << ", LPs " << st.lps << ", covering sets " << st.covering_sets << ", "
+      << st.seconds << " s";
   out << ", method " << to_string(result.method);
   if (st.abandoned_attempts)
     out << " (auto, after " << st.abandoned_attempts << (st.abandoned_attempts == 1 ? " run" : " runs")
@@ -271,8 +281,8 @@ std::string cells_text(const std::vector<std::string>& names, const CoveredCells
     out << "} at " << join_exact(cell.point) << "\n";
   }
   const CoveredCellsStats& s = result.stats;
-  out << "stats: candidates " << s.candidates << ", LPs " << s.lps << ", empty " << s.empty
-      << ", covering sets " << s.covering_sets << "\n";
+  out << "stats: candidates " << s.candidates << ", LPs " << s.lps << ", empty " << s.empty << ", covering sets "
+      << s.covering_sets << "\n";
   return out.str();
 }
 

@@ -1,8 +1,8 @@
 #include "interlock/apps/solve_report.h"
 
 #include <algorithm>
-#include <map>
 #include <cstddef>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -81,22 +81,23 @@ std::string short_number(double x) {
 
 std::vector<std::string> tolerance_lines(const ToleranceReport& r, const std::vector<std::string>& parts) {
   std::vector<std::string> lines;
-  lines.push_back("tolerance " + short_number(r.distance.to_double()) + ", angle " + short_number(r.max_angle) +
-                  " rad" + (r.rotated_frame ? ", in a rotated frame" : "") + ": " +
-                  std::to_string(r.normal_clusters.size()) + " normal cluster(s), " + std::to_string(r.planes.size()) +
-                  " plane(s), " + std::to_string(r.contact_planes) + " contact plane(s), " +
-                  std::to_string(r.snapped_face_pairs) + " face pair(s) snapped, " +
-                  std::to_string(r.moved_vertices) + " vertex(es) moved (largest move " +
-                  short_number(r.largest_move) + "), largest angle change " + short_number(r.largest_angle_change) +
-                  ", largest offset change " + short_number(r.largest_offset_change) + ", largest gap " +
-                  short_number(r.largest_gap) + ", largest overlap " + short_number(r.largest_overlap) + ", " +
-                  std::to_string(r.triangulated_faces) + " face(s) triangulated");
+  lines.push_back(
+      "tolerance " + short_number(r.distance.to_double()) + ", angle " + short_number(r.max_angle) + " rad" +
+      (r.rotated_frame ? ", in a rotated frame" : "") + ": " + std::to_string(r.normal_clusters.size()) +
+      " normal cluster(s), " + std::to_string(r.planes.size()) + " plane(s), " + std::to_string(r.contact_planes) +
+      " contact plane(s), " + std::to_string(r.snapped_face_pairs) + " face pair(s) snapped, " +
+      std::to_string(r.moved_vertices) + " vertex(es) moved (largest move " + short_number(r.largest_move) +
+      "), largest angle change " + short_number(r.largest_angle_change) + ", largest offset change " +
+      short_number(r.largest_offset_change) + ", largest gap " + short_number(r.largest_gap) + ", largest overlap " +
+      short_number(r.largest_overlap) + ", " + std::to_string(r.triangulated_faces) + " face(s) triangulated");
   const auto face = [&](std::size_t part, std::size_t f) {
     return "\"" + parts[part] + "\" face " + std::to_string(f + 1);
   };
   static const std::map<ToleranceChange, std::string> verbs = {
-      {ToleranceChange::made_parallel, "made parallel to"},  {ToleranceChange::made_coplanar, "made coplanar with"},
-      {ToleranceChange::gap_closed, "gap closed to"},        {ToleranceChange::overlap_removed, "overlap removed with"},
+      {ToleranceChange::made_parallel, "made parallel to"},
+      {ToleranceChange::made_coplanar, "made coplanar with"},
+      {ToleranceChange::gap_closed, "gap closed to"},
+      {ToleranceChange::overlap_removed, "overlap removed with"},
       {ToleranceChange::moved_onto_face, "has a vertex moved onto it from"}};
   for (const ToleranceRelation& c : r.changes)
     lines.push_back(face(c.part_a, c.face_a) + " " + verbs.at(c.change) + " " + face(c.part_b, c.face_b) + " (" +
@@ -127,25 +128,50 @@ nlohmann::json tolerance_json(const ToleranceReport& r) {
   nlohmann::json clusters = nlohmann::json::array(), planes = nlohmann::json::array(),
                  changes = nlohmann::json::array(), repairs = nlohmann::json::array();
   for (const NormalCluster& c : r.normal_clusters)
-    clusters.push_back({{"normal", exact_strings(c.normal)}, {"faces", c.faces}, {"planes", c.planes},
-                        {"given", c.given}, {"largest_angle_change", c.largest_angle_change}});
+    clusters.push_back({{"normal", exact_strings(c.normal)},
+                        {"faces", c.faces},
+                        {"planes", c.planes},
+                        {"given", c.given},
+                        {"largest_angle_change", c.largest_angle_change}});
   for (const TolerancePlane& p : r.planes)
-    planes.push_back({{"cluster", p.cluster}, {"normal", exact_strings(p.normal)}, {"offset", p.offset.to_string()},
-                      {"parts", p.parts}, {"faces", p.faces}, {"touching", p.touching}, {"given", p.given},
-                      {"largest_offset_change", p.largest_offset_change}, {"moved_vertices", p.moved_vertices}});
+    planes.push_back({{"cluster", p.cluster},
+                      {"normal", exact_strings(p.normal)},
+                      {"offset", p.offset.to_string()},
+                      {"parts", p.parts},
+                      {"faces", p.faces},
+                      {"touching", p.touching},
+                      {"given", p.given},
+                      {"largest_offset_change", p.largest_offset_change},
+                      {"moved_vertices", p.moved_vertices}});
   for (const ToleranceRelation& c : r.changes)
-    changes.push_back({{"change", to_string(c.change)}, {"part_a", c.part_a}, {"face_a", c.face_a},
-                       {"part_b", c.part_b}, {"face_b", c.face_b}, {"before", c.before}});
+    changes.push_back({{"change", to_string(c.change)},
+                       {"part_a", c.part_a},
+                       {"face_a", c.face_a},
+                       {"part_b", c.part_b},
+                       {"face_b", c.face_b},
+                       {"before", c.before}});
   for (const PartRepairs& p : r.repairs)
-    repairs.push_back({{"part", p.part}, {"merged_vertices", p.merged_vertices},
-                       {"inserted_vertices", p.inserted_vertices}, {"dropped_faces", p.dropped_faces}});
-  return {{"distance", r.distance.to_string()}, {"max_angle", r.max_angle}, {"rotated_frame", r.rotated_frame},
-          {"normal_clusters", clusters}, {"planes", planes}, {"changes", changes}, {"repairs", repairs},
-          {"contact_planes", r.contact_planes}, {"snapped_face_pairs", r.snapped_face_pairs},
-          {"moved_vertices", r.moved_vertices}, {"t_junction_vertices", r.t_junction_vertices},
-          {"triangulated_faces", r.triangulated_faces}, {"largest_gap", r.largest_gap},
-          {"largest_overlap", r.largest_overlap}, {"largest_move", r.largest_move},
-          {"largest_angle_change", r.largest_angle_change}, {"largest_offset_change", r.largest_offset_change}};
+    repairs.push_back({{"part", p.part},
+                       {"merged_vertices", p.merged_vertices},
+                       {"inserted_vertices", p.inserted_vertices},
+                       {"dropped_faces", p.dropped_faces}});
+  return {{"distance", r.distance.to_string()},
+          {"max_angle", r.max_angle},
+          {"rotated_frame", r.rotated_frame},
+          {"normal_clusters", clusters},
+          {"planes", planes},
+          {"changes", changes},
+          {"repairs", repairs},
+          {"contact_planes", r.contact_planes},
+          {"snapped_face_pairs", r.snapped_face_pairs},
+          {"moved_vertices", r.moved_vertices},
+          {"t_junction_vertices", r.t_junction_vertices},
+          {"triangulated_faces", r.triangulated_faces},
+          {"largest_gap", r.largest_gap},
+          {"largest_overlap", r.largest_overlap},
+          {"largest_move", r.largest_move},
+          {"largest_angle_change", r.largest_angle_change},
+          {"largest_offset_change", r.largest_offset_change}};
 }
 
 nlohmann::json analysis_member(const ContactAnalysis& contacts) {
@@ -238,8 +264,7 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   const ContactSet& a = result.contacts.assembly;
   out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << result.contacts.pairs.size()
       << ", " << counted(a.contacts.size(), "point contact") << ", "
-      << counted(a.union_contacts.size(), "union contact") << " (" << to_string(result.bound)
-      << " bound)\n";
+      << counted(a.union_contacts.size(), "union contact") << " (" << to_string(result.bound) << " bound)\n";
   for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
   if (result.contacts.tolerance)
     out << "snapped: " << tolerance_lines(*result.contacts.tolerance, a.parts).front()

@@ -260,8 +260,7 @@ class CoverSearch {
     stats_.lp_seconds += seconds_since(start);
     ++stats_.lps;
     stats_.pivots += state.pivots() - before;
-    if (options_.corrupt_answers_for_testing && result.status == LpStatus::optimal)
-      result.point[0] += Rational(1, 7);
+    if (options_.corrupt_answers_for_testing && result.status == LpStatus::optimal) result.point[0] += Rational(1, 7);
     if (options_.check_certificates) {
       const CertificateCheck check = check_lexmin(table_, active, result);
       if (!check) throw std::logic_error("lexicographic LP certificate failed: " + check.reason);
@@ -335,8 +334,7 @@ std::vector<CoveringSet> keep_maximal(std::vector<CoveringSet> sets) {
     bool dominated = false;
     for (std::size_t j = 0; j < sets.size() && !dominated; ++j)
       dominated = j != i && sets[j].cover.size() > sets[i].cover.size() &&
-                  std::includes(sets[j].cover.begin(), sets[j].cover.end(), sets[i].cover.begin(),
-                                sets[i].cover.end());
+                  std::includes(sets[j].cover.begin(), sets[j].cover.end(), sets[i].cover.begin(), sets[i].cover.end());
     if (!dominated) maximal.push_back(sets[i]);
   }
   return maximal;

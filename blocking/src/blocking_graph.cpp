@@ -8,8 +8,7 @@
 
 namespace interlock {
 
-std::pair<std::vector<std::size_t>, std::size_t> strong_components_of(std::size_t nodes,
-                                                                      const std::vector<Arc>& arcs) {
+std::pair<std::vector<std::size_t>, std::size_t> strong_components_of(std::size_t nodes, const std::vector<Arc>& arcs) {
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
   Graph graph(nodes);
   for (const Arc& arc : arcs) boost::add_edge(arc.first, arc.second, graph);

@@ -87,7 +87,7 @@ Vector central_point(const Matrix& rows, const std::vector<bool>& positive, std:
   Vector widest(n);
   widest[s] = -1;
   const Rational clearance = solve_optimal(lp, n, widest).value;  // -s*
-  Halfspace keep{Vector(n), clearance};  // -s <= -s*
+  Halfspace keep{Vector(n), clearance};                           // -s <= -s*
   keep.a[s] = -1;
   lp.push_back(std::move(keep));
   Vector smallest(n);

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
-#include <thread>
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
-#include "interlock/blocking/pair_cones.h"
 #include "certificate_rows.h"
+#include "interlock/blocking/pair_cones.h"
 #include "nonzero_cone.h"
 #include "side_search.h"
 
@@ -231,7 +231,8 @@ std::vector<CertificateNode> prove_leaves(const ContactSet& assembly, const Moti
   const auto work = [&](std::size_t t) {
     try {
       LeafProver prover(assembly, space, bodies);
-      for (std::size_t k = t; k < leaves.size(); k += threads) proofs[k] = prover.prove(leaves[k].first, leaves[k].second);
+      for (std::size_t k = t; k < leaves.size(); k += threads)
+        proofs[k] = prover.prove(leaves[k].first, leaves[k].second);
       thread_lps[t] = prover.lps();
     } catch (...) {
       errors[t] = std::current_exception();
@@ -293,10 +294,13 @@ CertificateNode interlocked_tree(const ContactSet& assembly, const PartitionOpti
   // First the leaves, then their proofs (independent: on two threads where
   // the machine has two cores), then the tree with them.
   std::vector<std::pair<std::vector<Side>, BodyPairs>> leaves;
-  TreeBuilder([&](const std::vector<Side>& side, const BodyPairs& pairs) {
-    leaves.emplace_back(side, pairs);
-    return CertificateNode{};
-  }, bodies.members.size(), 0, *index).build(events);
+  TreeBuilder(
+      [&](const std::vector<Side>& side, const BodyPairs& pairs) {
+        leaves.emplace_back(side, pairs);
+        return CertificateNode{};
+      },
+      bodies.members.size(), 0, *index)
+      .build(events);
   std::vector<CertificateNode> proofs = prove_leaves(assembly, space, bodies, leaves, lps);
   std::size_t next = 0;
   return TreeBuilder([&](const std::vector<Side>&, const BodyPairs&) { return std::move(proofs[next++]); },
@@ -320,7 +324,8 @@ const char* to_string(CertificateClaim claim) {
   return "mobile";
 }
 
-Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options, const PartitionResult& result) {
+Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options,
+                             const PartitionResult& result) {
   Certificate certificate;
   certificate.motion = options.motion;
   const Bodies bodies = ordered_bodies(assembly, MotionSpace{assembly.ambient, options.motion}, options);

@@ -4,10 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "charts.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/blocking_graph.h"
 #include "interlock/blocking/pair_cones.h"
-#include "charts.h"
 
 namespace interlock {
 namespace {
@@ -49,8 +49,10 @@ ChartView chart_view(const ContactSet& assembly, const PartitionOptions& options
   view.space = MotionSpace{assembly.ambient, options.motion};
   const std::size_t dimension = static_cast<std::size_t>(view.space.dimension());
   if (dimension != 3)
-    throw std::invalid_argument("a chart can be drawn only for a 3-dimensional motion space (spatial translation or "
-                                "planar rigid motion), not for D = " + std::to_string(dimension));
+    throw std::invalid_argument(
+        "a chart can be drawn only for a 3-dimensional motion space (spatial translation or "
+        "planar rigid motion), not for D = " +
+        std::to_string(dimension));
   if (chart >= dimension)
     throw std::invalid_argument("chart " + std::to_string(chart) + " does not exist: charts are 0, 1 and 2");
   const Bodies bodies = glue(assembly.parts.size(), options.groups);
@@ -91,8 +93,7 @@ ChartView chart_view(const ContactSet& assembly, const PartitionOptions& options
 }
 
 std::size_t chart_of_twist(const Vector& twist) {
-  if (is_zero(twist))
-    throw std::invalid_argument("the zero twist has no direction");
+  if (is_zero(twist)) throw std::invalid_argument("the zero twist has no direction");
   std::size_t best = 0;
   for (std::size_t k = 1; k < twist.size(); ++k)
     if (twist[k].abs() > twist[best].abs()) best = k;

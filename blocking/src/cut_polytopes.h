@@ -27,7 +27,7 @@ class CutPolytopes {
   // there are more than `max_sets` sets S, G0 has more than
   // kMaxComponents strong components, or some S needs no polytope.
   std::optional<std::vector<std::vector<std::size_t>>> of(const std::vector<std::size_t>& possible,
-                                                         std::size_t max_sets) const;
+                                                          std::size_t max_sets) const;
 
   static constexpr std::size_t kMaxComponents = 12;
 

@@ -77,8 +77,8 @@ class RowNumbering {
   RowIds ids(const RowSet& rows) const {
     RowIds out;
     for (const Vector& g : rows)
-      out.ids.push_back(static_cast<std::uint32_t>(
-          std::lower_bound(rows_.begin(), rows_.end(), g, RowLess()) - rows_.begin()));
+      out.ids.push_back(
+          static_cast<std::uint32_t>(std::lower_bound(rows_.begin(), rows_.end(), g, RowLess()) - rows_.begin()));
     out.add_signature();
     return out;
   }
@@ -119,8 +119,8 @@ std::vector<Matrix> expand(const PairData& data, const std::string& pair_name) {
     std::sort(next.begin(), next.end());
     pieces.clear();
     for (RowIds& candidate : next) {
-      const bool covered = std::any_of(pieces.begin(), pieces.end(),
-                                       [&](const RowIds& kept) { return kept.subset_of(candidate); });
+      const bool covered =
+          std::any_of(pieces.begin(), pieces.end(), [&](const RowIds& kept) { return kept.subset_of(candidate); });
       if (!covered) pieces.push_back(std::move(candidate));
     }
     if (pieces.size() > kMaxPiecesPerPair)
@@ -149,8 +149,7 @@ Bodies glue(std::size_t part_count, const std::vector<std::vector<std::size_t>>&
   std::vector<std::size_t> parent(part_count);
   std::iota(parent.begin(), parent.end(), 0);
   for (const std::vector<std::size_t>& group : groups)
-    for (std::size_t k = 1; k < group.size(); ++k)
-      parent[find_root(parent, group[k])] = find_root(parent, group[0]);
+    for (std::size_t k = 1; k < group.size(); ++k) parent[find_root(parent, group[k])] = find_root(parent, group[0]);
   Bodies bodies;
   bodies.body_of_part.assign(part_count, 0);
   std::map<std::size_t, std::size_t> body_of_root;
@@ -186,7 +185,8 @@ std::vector<PairCone> pair_cones(const ContactSet& assembly, const MotionSpace& 
     PairCone cone;
     cone.first = pair.first;
     cone.second = pair.second;
-    const std::string name = body_name(assembly, bodies, pair.first) + " and " + body_name(assembly, bodies, pair.second);
+    const std::string name =
+        body_name(assembly, bodies, pair.first) + " and " + body_name(assembly, bodies, pair.second);
     RowSet all = data.regular;
     for (Matrix& piece : expand(data, name)) {
       all.insert(piece.begin(), piece.end());
@@ -209,7 +209,8 @@ std::vector<std::size_t> contact_components(std::size_t body_count, const std::v
   return component;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> blocking_arcs(const std::vector<PairCone>& cones, const Vector& twist) {
+std::vector<std::pair<std::size_t, std::size_t>> blocking_arcs(const std::vector<PairCone>& cones,
+                                                               const Vector& twist) {
   const auto allows = [](const PairCone& cone, const Vector& x) {
     return std::any_of(cone.pieces.begin(), cone.pieces.end(), [&](const Matrix& piece) {
       return std::all_of(piece.begin(), piece.end(), [&](const Vector& g) { return dot(g, x).sign() >= 0; });

@@ -10,6 +10,9 @@
 #include <string>
 #include <thread>
 
+#include "central_twist.h"
+#include "charts.h"
+#include "cut_polytopes.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/blocking_graph.h"
 #include "interlock/blocking/locked_bodies.h"
@@ -17,9 +20,6 @@
 #include "interlock/blocking/verify.h"
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/cgal_lp.h"
-#include "central_twist.h"
-#include "charts.h"
-#include "cut_polytopes.h"
 #include "nonzero_cone.h"
 #include "side_search.h"
 
@@ -51,8 +51,7 @@ class Engine {
     space_.ambient = assembly.ambient;
     space_.kind = options.motion;
     bodies_ = glue(assembly.parts.size(), options.groups);
-    if (bodies_.members.size() < 2)
-      throw std::invalid_argument("fewer than two bodies: there is nothing to separate");
+    if (bodies_.members.size() < 2) throw std::invalid_argument("fewer than two bodies: there is nothing to separate");
     cones_ = pair_cones(assembly, space_, bodies_);
     result_.stats.pairs = 2 * cones_.size();
     for (const PairCone& cone : cones_) result_.stats.constraints += cone.distinct_rows;
@@ -335,8 +334,7 @@ class Engine {
     for (;;) {
       Matrix rows;  // g . X >= 0 for the twist X of S against the rest
       for (std::size_t c = 0; c < crossing.size(); ++c)
-        for (const Vector& g : crossing[c]->pieces[choice[c]])
-          rows.push_back(in_subset[crossing[c]->first] ? g : -g);
+        for (const Vector& g : crossing[c]->pieces[choice[c]]) rows.push_back(in_subset[crossing[c]->first] ? g : -g);
       if (std::optional<Vector> twist = nonzero_cone_element(rows, dimension, result_.stats.lps)) return twist;
       std::size_t c = 0;
       while (c < crossing.size() && ++choice[c] == crossing[c]->pieces.size()) choice[c++] = 0;
@@ -375,8 +373,8 @@ class Engine {
   // from the piece of its cone that holds `twist`. A translation stays one.
   Vector central(const std::vector<bool>& moving, const Vector& twist) const {
     const std::size_t ambient = static_cast<std::size_t>(space_.ambient);
-    const bool translation = std::all_of(twist.begin() + space_.ambient, twist.end(),
-                                         [](const Rational& x) { return x.is_zero(); });
+    const bool translation =
+        std::all_of(twist.begin() + space_.ambient, twist.end(), [](const Rational& x) { return x.is_zero(); });
     const std::size_t d = translation ? ambient : twist.size();
     Matrix rows;
     for (const PairCone& cone : cones_) {
@@ -430,8 +428,8 @@ class Engine {
   std::vector<PairCone> cones_;
   std::vector<ChartPolytopeOwner> polytope_owners_;  // of the current chart's polytopes
   std::set<std::vector<std::size_t>> seen_;
-  std::optional<std::size_t> base_;  // see report_complement
-  PartitionResult prepared_;  // the counts of the preparation; method: as asked
+  std::optional<std::size_t> base_;             // see report_complement
+  PartitionResult prepared_;                    // the counts of the preparation; method: as asked
   std::optional<PartitionResult> translation_;  // the translation shortcut's decision, once made
   PartitionResult result_;
 };
@@ -540,7 +538,10 @@ PartitionResult partition(const ContactSet& assembly, const PartitionOptions& op
 
 PartitionResult partition(const ContactSet& assembly, const PartitionSettings& options) {
   Engine engine(assembly, options);
-  if (options.method == PartitionMethod::automatic) return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1), auto_threads(options.threads)).run();
+  if (options.method == PartitionMethod::automatic)
+    return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1),
+                              auto_threads(options.threads))
+        .run();
   return engine.run(options.method, options.lp_budget);
 }
 

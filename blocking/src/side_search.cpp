@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
-#include <unordered_map>
 #include <optional>
+#include <unordered_map>
 
 #include "charts.h"
 #include "interlock/arrangement/covered_cells.h"
@@ -55,7 +55,8 @@ class SideSearch {
     for (std::size_t k = 0; k < dimension_; ++k) {
       const std::size_t d = dimension_ - 1;
       spend_lp();
-      const LexSimplex start = start_at_lexmin(tables_[k], {0, 2 * d}, Box{Vector(d, Rational(-1)), Vector(d, Rational(1))});
+      const LexSimplex start =
+          start_at_lexmin(tables_[k], {0, 2 * d}, Box{Vector(d, Rational(-1)), Vector(d, Rational(1))});
       stats_.pivots += start.pivots();
       const auto shared = std::make_shared<const FilteredLexSimplex>(start);
       node.states.push_back(shared);
@@ -376,10 +377,10 @@ class SideSearch {
     bool forward;
   };
   static constexpr std::size_t kNoConstraint = static_cast<std::size_t>(-1);
-  std::vector<RowOwner> row_owner_;  // per table row (the same layout in every chart)
+  std::vector<RowOwner> row_owner_;              // per table row (the same layout in every chart)
   std::vector<std::vector<std::size_t>> locks_;  // sorted constraint keys allowing only the zero twist
   std::unordered_map<std::size_t, std::vector<std::size_t>> locks_with_key_;
-  std::size_t last_lock_ = 0;  // the lock of the latest pruning
+  std::size_t last_lock_ = 0;                        // the lock of the latest pruning
   std::vector<std::size_t> pair_of_constraint_;      // per constraint rows id
   std::vector<std::size_t> shared_id_;               // per pair
   std::vector<std::vector<std::size_t>> piece_ids_;  // per pair; empty for single-piece cones
@@ -388,10 +389,10 @@ class SideSearch {
 
 }  // namespace
 
-void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
-                 std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
-                 std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
-                 const std::function<void(const PartitionStats&)>& progress, SearchRecorder* recorder) {
+void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space, std::size_t root,
+                 const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
+                 const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
+                 SearchRecorder* recorder) {
   SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress, recorder).run(root);
 }
 

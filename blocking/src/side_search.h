@@ -72,9 +72,9 @@ class SidesTreeRecorder : public SearchRecorder {
 // Throws LpBudgetExhausted (covered_cells.h) rather than let stats.lps pass
 // lp_budget (which counts what `stats` held on entry), or once another
 // thread sets *cancelled.
-void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
-                 std::size_t root, const SeparationSink& on_separation, PartitionStats& stats,
-                 std::optional<std::size_t> lp_budget, const std::atomic<bool>* cancelled,
-                 const std::function<void(const PartitionStats&)>& progress, SearchRecorder* recorder = nullptr);
+void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space, std::size_t root,
+                 const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
+                 const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
+                 SearchRecorder* recorder = nullptr);
 
 }  // namespace interlock

@@ -68,8 +68,9 @@ class Checker {
 
   CertificateVerdict run() {
     doc_.check_format("interlock-certificate/1", "interlock-contacts/1", "input to `interlock partition`");
-    doc_.check_keys(root_, "", {"format", "description", "claim", "motion", "hands", "contacts", "bodies", "fixed",
-                                "separation", "motion_field", "tree"},
+    doc_.check_keys(root_, "",
+                    {"format", "description", "claim", "motion", "hands", "contacts", "bodies", "fixed", "separation",
+                     "motion_field", "tree"},
                     "a certificate");
     doc_.check_description();
     verdict_.claim = choice("/claim", "claim", {"interlocked", "separable", "locked", "mobile"});
@@ -108,7 +109,8 @@ class Checker {
       if (text == a) return text;
     std::string list;
     for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-    doc_.fail(pointer, "unsupported " + std::string(key) + " " + in_quotes(text) + " (this checker knows: " + list + ")");
+    doc_.fail(pointer,
+              "unsupported " + std::string(key) + " " + in_quotes(text) + " (this checker knows: " + list + ")");
   }
 
   std::size_t index(const json& value, const std::string& pointer, std::size_t count, const std::string& what) {
@@ -131,8 +133,8 @@ class Checker {
   Numbers numbers(const json& value, const std::string& pointer, std::size_t count, const std::string& what) {
     doc_.require_array(value, pointer, what);
     if (value.size() != count)
-      doc_.fail(pointer, what + " has " + std::to_string(value.size()) + " components, " + std::to_string(count) +
-                             " expected");
+      doc_.fail(pointer,
+                what + " has " + std::to_string(value.size()) + " components, " + std::to_string(count) + " expected");
     return doc_.numbers(value, pointer);
   }
 
@@ -167,7 +169,8 @@ class Checker {
     if (doc_.require_text(doc_.require_key(doc, at, "format", "the format"), child(at, "format"), "the format") !=
         "interlock-contacts/1")
       doc_.fail(child(at, "format"), "the embedded document must be interlock-contacts/1");
-    const json& parts = doc_.require_array(doc_.require_key(doc, at, "parts", "the parts"), child(at, "parts"), "parts");
+    const json& parts =
+        doc_.require_array(doc_.require_key(doc, at, "parts", "the parts"), child(at, "parts"), "parts");
     for (std::size_t i = 0; i < parts.size(); ++i) {
       const std::string& name = doc_.require_text(parts[i], child(child(at, "parts"), i), "a part name");
       if (!part_index_.emplace(name, parts_.size()).second)
@@ -239,7 +242,8 @@ class Checker {
   }
 
   void read_bodies() {
-    const json& bodies = doc_.require_array(doc_.require_key(root_, "", "bodies", "the glued bodies"), "/bodies", "bodies");
+    const json& bodies =
+        doc_.require_array(doc_.require_key(root_, "", "bodies", "the glued bodies"), "/bodies", "bodies");
     body_of_part_.assign(parts_.size(), kNone);
     body_count_ = bodies.size();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -258,7 +262,8 @@ class Checker {
   }
 
   void check_bodies() {
-    for (const auto& [pointer, p] : duplicate_) throw Invalid{pointer, "part " + in_quotes(parts_[p]) + " is in two bodies"};
+    for (const auto& [pointer, p] : duplicate_)
+      throw Invalid{pointer, "part " + in_quotes(parts_[p]) + " is in two bodies"};
     for (std::size_t p = 0; p < parts_.size(); ++p)
       if (body_of_part_[p] == kNone) throw Invalid{"/bodies", "part " + in_quotes(parts_[p]) + " is in no body"};
     if (body_count_ < 2) throw Invalid{"/bodies", "fewer than two bodies"};
@@ -400,8 +405,8 @@ class Checker {
 
   void check_choose(const json& node, const std::string& path) {
     doc_.check_keys(node, path, {"choose", "options"}, "a choose node");
-    const std::size_t u = index(node["choose"], child(path, "choose"), contacts_.size() - regular_count_,
-                                "union contact index");
+    const std::size_t u =
+        index(node["choose"], child(path, "choose"), contacts_.size() - regular_count_, "union contact index");
     const std::size_t k = regular_count_ + u;
     if (!usable(contacts_[k]))
       throw Invalid{path, "union contact " + std::to_string(u) + " is not between " + usable_what()};
@@ -432,8 +437,9 @@ class Checker {
                                   contacts_.size() - regular_count_, "union contact index");
       k = regular_count_ + u;
       const json& c = doc_.require_key(ref, pointer, "constraint", "the constraint");
-      if (chosen_[k] < 0) throw Invalid{path, "row " + pointer + ": union contact " + std::to_string(u) +
-                                                  " has no alternative chosen on this path"};
+      if (chosen_[k] < 0)
+        throw Invalid{path, "row " + pointer + ": union contact " + std::to_string(u) +
+                                " has no alternative chosen on this path"};
       const auto& alternative = contacts_[k].alternatives[static_cast<std::size_t>(chosen_[k])];
       constraint = index(c, child(pointer, "constraint"), alternative.size(), "constraint index");
     }
@@ -471,8 +477,8 @@ class Checker {
                                                    const std::string& path, std::initializer_list<const char*> keys) {
     doc_.require_object(combo, pointer, "a combination {\"rows\", \"weights\"}");
     doc_.check_keys(combo, pointer, keys, "a combination");
-    const json& refs = doc_.require_array(doc_.require_key(combo, pointer, "rows", "the rows"), child(pointer, "rows"),
-                                          "rows");
+    const json& refs =
+        doc_.require_array(doc_.require_key(combo, pointer, "rows", "the rows"), child(pointer, "rows"), "rows");
     const Numbers weights = numbers(doc_.require_key(combo, pointer, "weights", "the weights"),
                                     child(pointer, "weights"), refs.size(), "weights");
     std::vector<Numbers> rows;
@@ -493,8 +499,8 @@ class Checker {
     const json& basis = doc_.require_array(doc_.require_key(zero, pointer, "basis", "D independent rows"),
                                            child(pointer, "basis"), "basis");
     if (basis.size() != dimension())
-      throw Invalid{path, "the basis lists " + std::to_string(basis.size()) + " rows, not D = " +
-                              std::to_string(dimension())};
+      throw Invalid{
+          path, "the basis lists " + std::to_string(basis.size()) + " rows, not D = " + std::to_string(dimension())};
     std::vector<Numbers> chosen;
     for (std::size_t i = 0; i < basis.size(); ++i)
       chosen.push_back(rows[index(basis[i], child(child(pointer, "basis"), i), rows.size(), "row position")]);

@@ -39,7 +39,9 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
   int axis = 0;
   while (a[axis] == b[axis]) ++axis;
   const bool increasing = a[axis] < b[axis];
-  const auto ahead_of = [&](const Vec3& x, const Vec3& y) { return increasing ? y[axis] < x[axis] : x[axis] < y[axis]; };
+  const auto ahead_of = [&](const Vec3& x, const Vec3& y) {
+    return increasing ? y[axis] < x[axis] : x[axis] < y[axis];
+  };
   const auto strictly_inside = [&](const Vec3& x) { return ahead_of(x, a) && ahead_of(b, x); };
   const Point2 pa = project(a, edges_of.approx_vertices[ia], edges_of.exact_vertices[ia], f.drop_axis);
   const Point2 pb = project(b, edges_of.approx_vertices[ib], edges_of.exact_vertices[ib], f.drop_axis);
@@ -74,9 +76,10 @@ void clip_coplanar(const Solid& solid, const SolidFace& f, const Solid& edges_of
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     const bool before = k > 0 && piece_inside[k - 1], after = k + 1 < cuts.size() && piece_inside[k];
     // The first and last cuts are a and b, whose views are at hand.
-    const bool on_face = before || after || (k == 0                 ? face_contains(solid, f, a, pa)
-                                             : k + 1 == cuts.size() ? face_contains(solid, f, b, pb)
-                                                                    : face_contains(solid, f, cuts[k]));
+    const bool on_face = before || after ||
+                         (k == 0                 ? face_contains(solid, f, a, pa)
+                          : k + 1 == cuts.size() ? face_contains(solid, f, b, pb)
+                                                 : face_contains(solid, f, cuts[k]));
     if (on_face) out.points.insert(cuts[k]);
     if (after) out.segments.push_back({cuts[k], cuts[k + 1]});
   }

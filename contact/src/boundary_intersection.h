@@ -18,7 +18,7 @@
 namespace interlock {
 
 struct BoundaryIntersection {
-  std::vector<Vec3> points;                  // distinct, sorted
+  std::vector<Vec3> points;                   // distinct, sorted
   std::vector<std::array<Vec3, 2>> segments;  // distinct, no point inside any
 };
 

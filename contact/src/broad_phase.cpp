@@ -51,9 +51,9 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const std::ve
 std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const std::vector<OuterBox>& boxes) {
   std::vector<Box> cgal_boxes = to_cgal(boxes);
   std::vector<std::pair<std::size_t, std::size_t>> out;
-  CGAL::box_self_intersection_d(
-      cgal_boxes.begin(), cgal_boxes.end(),
-      [&](const Box& x, const Box& y) { out.emplace_back(std::min(x.info(), y.info()), std::max(x.info(), y.info())); });
+  CGAL::box_self_intersection_d(cgal_boxes.begin(), cgal_boxes.end(), [&](const Box& x, const Box& y) {
+    out.emplace_back(std::min(x.info(), y.info()), std::max(x.info(), y.info()));
+  });
   std::sort(out.begin(), out.end());
   return out;
 }

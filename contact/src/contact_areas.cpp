@@ -40,7 +40,8 @@ std::vector<std::vector<Vec3>> convex_parts(const Solid& solid, const SolidFace&
   if (is_convex(loop, drop_axis)) return {loop};
   std::vector<std::vector<Vec3>> parts;
   const std::optional<std::vector<std::array<std::size_t, 3>>> triangles = triangulate_face(solid.vertices, face.loop);
-  if (!triangles) throw ContactError("part \"" + solid.name + "\" (" + solid.source + "): a face is not a simple polygon");
+  if (!triangles)
+    throw ContactError("part \"" + solid.name + "\" (" + solid.source + "): a face is not a simple polygon");
   for (const std::array<std::size_t, 3>& t : *triangles) {
     std::vector<Vec3> triangle{solid.vertices[t[0]], solid.vertices[t[1]], solid.vertices[t[2]]};
     if (area_sign(triangle, drop_axis) < 0) std::swap(triangle[1], triangle[2]);
@@ -107,7 +108,8 @@ std::vector<AreaPiece> contact_area_pieces(const Solid& a, const Solid& b, const
       for (const std::vector<Vec3>& part_f : convex_parts(a, f, drop_axis))
         for (const std::vector<Vec3>& part_g : convex_parts(b, g, drop_axis)) {
           std::vector<Vec3> overlap = clip(part_f, part_g, drop_axis);
-          if (overlap.size() >= 3 && area_sign(overlap, drop_axis) > 0) pieces.push_back({drop_axis, std::move(overlap)});
+          if (overlap.size() >= 3 && area_sign(overlap, drop_axis) > 0)
+            pieces.push_back({drop_axis, std::move(overlap)});
         }
     }
   }

@@ -33,7 +33,8 @@ Feature feature_at(const Solid& solid, const std::vector<std::size_t>& faces) {
 // of the segment through m along d: the segment bounds an area of contact,
 // and a's face there names its plane.
 std::optional<std::size_t> area_beside(const Solid& a, const Solid& b, const Vec3& m, const Vec3& d,
-                                       const std::vector<std::size_t>& faces_a, const std::vector<std::size_t>& faces_b) {
+                                       const std::vector<std::size_t>& faces_a,
+                                       const std::vector<std::size_t>& faces_b) {
   for (std::size_t f : faces_a)
     for (std::size_t g : faces_b) {
       const SolidFace& face_a = a.faces[f];
@@ -41,7 +42,8 @@ std::optional<std::size_t> area_beside(const Solid& a, const Solid& b, const Vec
       if (!same_direction(face_a.normal, -face_b.normal)) continue;
       const Vec3 across = cross(face_a.normal, d);
       for (const Vec3& x : {across, -across})
-        if (face_interior_along(a, face_a, m, x).value_or(false) && face_interior_along(b, face_b, m, x).value_or(false))
+        if (face_interior_along(a, face_a, m, x).value_or(false) &&
+            face_interior_along(b, face_b, m, x).value_or(false))
           return f;
     }
   return std::nullopt;
@@ -163,8 +165,8 @@ std::vector<std::size_t> join_area(const Solid& a, const Solid& b, const Boundar
       }
   for (std::size_t i = 0; i < pieces.size(); ++i)
     for (std::size_t j = i + 1; j < pieces.size(); ++j)
-      if (representative[i] && representative[j] && regions.find(*representative[i]) != regions.find(*representative[j]) &&
-          pieces_meet(pieces[i], pieces[j]))
+      if (representative[i] && representative[j] &&
+          regions.find(*representative[i]) != regions.find(*representative[j]) && pieces_meet(pieces[i], pieces[j]))
         regions.unite(*representative[i], *representative[j]);
   std::vector<std::size_t> out;
   for (const std::optional<std::size_t>& r : representative)

@@ -79,8 +79,7 @@ std::vector<Vec3> generators_of(const std::vector<Vec3>& inward) {
   }
   Vec3 line;
   if (r == 2) {
-    for (std::size_t j = 1; j < inward.size() && is_zero(line = cross(inward[0], inward[j])); ++j) {
-    }
+    for (std::size_t j = 1; j < inward.size() && is_zero(line = cross(inward[0], inward[j])); ++j) {}
     add_unique(out, line);
     add_unique(out, -line);
     for (const Vec3& m : inward) {
@@ -281,8 +280,8 @@ LocalCone local_cone(const Solid& solid, const Vec3& p, const std::vector<std::s
   // Winding numbers of the cells relative to one another: the signed count
   // of face sectors crossed by the path d + s r (s > 0) from each cell.
   const Doubles3 doubles_of_p = doubles_of(p);  // once for all the faces' views
-  static const long directions[][3] = {{3, 5, 7},    {-7, 2, 11},  {13, -17, 4}, {5, 19, -23}, {-29, -3, 31},
-                                       {37, 41, 2},  {-1, 43, -47}, {53, -59, 61}, {67, 7, -71}, {-73, 79, 83}};
+  static const long directions[][3] = {{3, 5, 7},   {-7, 2, 11},   {13, -17, 4},  {5, 19, -23}, {-29, -3, 31},
+                                       {37, 41, 2}, {-1, 43, -47}, {53, -59, 61}, {67, 7, -71}, {-73, 79, 83}};
   for (const auto& dir : directions) {
     const Vec3 r{Rational(dir[0]), Rational(dir[1]), Rational(dir[2])};
     std::vector<int> winding;
@@ -378,8 +377,7 @@ LocalConstraint local_constraint(const LocalCone& moving, const LocalCone& fixed
       return std::find(out.regular.begin(), out.regular.end(), n) != out.regular.end();
     });
     const bool has_subset = std::any_of(unions.begin(), unions.end(), [&](const std::vector<Vec3>& v) {
-      return v.size() > 1 && v.size() < u.size() &&
-             std::includes(u.begin(), u.end(), v.begin(), v.end(), lex_less);
+      return v.size() > 1 && v.size() < u.size() && std::includes(u.begin(), u.end(), v.begin(), v.end(), lex_less);
     });
     if (!has_regular && !has_subset) out.unions.push_back(u);
   }

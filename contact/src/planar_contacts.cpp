@@ -26,7 +26,8 @@ PartMesh prism(const PolygonPart& part) {
 }
 
 PointPlane flatten(const PointPlane& c) {
-  if (!c.normal[2].is_zero()) throw std::logic_error("planar_contacts: a prism contact with a vertical normal component");
+  if (!c.normal[2].is_zero())
+    throw std::logic_error("planar_contacts: a prism contact with a vertical normal component");
   return {{c.point[0], c.point[1]}, {c.normal[0], c.normal[1]}};
 }
 
@@ -85,18 +86,16 @@ ContactAnalysis planar_contacts(const std::vector<PolygonPart>& parts, const Pol
       conjunction.erase(std::unique(conjunction.begin(), conjunction.end(), point_plane_equal), conjunction.end());
       flat.alternatives.push_back(std::move(conjunction));
     }
-    const bool seen = std::any_of(out.assembly.union_contacts.begin(), out.assembly.union_contacts.end(),
-                                  [&](const UnionContact& k) {
-                                    if (k.moving != flat.moving || k.fixed != flat.fixed ||
-                                        k.alternatives.size() != flat.alternatives.size())
-                                      return false;
-                                    for (std::size_t a = 0; a < k.alternatives.size(); ++a)
-                                      if (!std::equal(k.alternatives[a].begin(), k.alternatives[a].end(),
-                                                      flat.alternatives[a].begin(), flat.alternatives[a].end(),
-                                                      point_plane_equal))
-                                        return false;
-                                    return true;
-                                  });
+    const bool seen =
+        std::any_of(out.assembly.union_contacts.begin(), out.assembly.union_contacts.end(), [&](const UnionContact& k) {
+          if (k.moving != flat.moving || k.fixed != flat.fixed || k.alternatives.size() != flat.alternatives.size())
+            return false;
+          for (std::size_t a = 0; a < k.alternatives.size(); ++a)
+            if (!std::equal(k.alternatives[a].begin(), k.alternatives[a].end(), flat.alternatives[a].begin(),
+                            flat.alternatives[a].end(), point_plane_equal))
+              return false;
+          return true;
+        });
     if (seen) continue;
     out.assembly.union_contacts.push_back(std::move(flat));
     // In the plane a degenerate contact is a vertex touching a vertex: one

@@ -90,9 +90,9 @@ inline std::optional<int> error_free_turn_sign(const Point2& o, const Point2& a,
 inline int turn_sign(const Point2& o, const Point2& a, const Point2& b) {
   const auto representable = [](double x) { return x == 0 || (std::fabs(x) > 0x1p-500 && std::fabs(x) < 0x1p500); };
   const bool safe = representable(o.du) && representable(o.dv) && representable(a.du) && representable(a.dv) &&
-                    representable(b.du) && representable(b.dv) &&
-                    (o.du != 0 || o.u.is_zero()) && (o.dv != 0 || o.v.is_zero()) && (a.du != 0 || a.u.is_zero()) &&
-                    (a.dv != 0 || a.v.is_zero()) && (b.du != 0 || b.u.is_zero()) && (b.dv != 0 || b.v.is_zero());
+                    representable(b.du) && representable(b.dv) && (o.du != 0 || o.u.is_zero()) &&
+                    (o.dv != 0 || o.v.is_zero()) && (a.du != 0 || a.u.is_zero()) && (a.dv != 0 || a.v.is_zero()) &&
+                    (b.du != 0 || b.u.is_zero()) && (b.dv != 0 || b.v.is_zero());
   if (safe) {
     const double left = (a.du - o.du) * (b.dv - o.dv), right = (a.dv - o.dv) * (b.du - o.du);
     const double magnitude = (std::fabs(a.du) + std::fabs(o.du)) * (std::fabs(b.dv) + std::fabs(o.dv)) +

@@ -66,7 +66,8 @@ Rational turn(const Point2& o, const Point2& a, const Point2& b) {
 std::vector<Point2> hull_2d(const std::vector<Vec3>& points, int drop_axis) {
   std::vector<Point2> p;
   for (const Vec3& x : points) p.push_back({x[(drop_axis + 1) % 3], x[(drop_axis + 2) % 3], x});
-  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
+  std::sort(p.begin(), p.end(),
+            [](const Point2& a, const Point2& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
   p.erase(std::unique(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.u == b.u && a.v == b.v; }),
           p.end());
   if (p.size() <= 2) return p;
@@ -90,8 +91,8 @@ bool in_hull(const std::vector<Point2>& hull, const Vec3& x, int drop_axis) {
   if (hull.size() == 2) {
     if (!turn(hull[0], hull[1], q).is_zero()) return false;
     const Rational along = (q.u - hull[0].u) * (hull[1].u - hull[0].u) + (q.v - hull[0].v) * (hull[1].v - hull[0].v);
-    const Rational length = (hull[1].u - hull[0].u) * (hull[1].u - hull[0].u) +
-                            (hull[1].v - hull[0].v) * (hull[1].v - hull[0].v);
+    const Rational length =
+        (hull[1].u - hull[0].u) * (hull[1].u - hull[0].u) + (hull[1].v - hull[0].v) * (hull[1].v - hull[0].v);
     return along.sign() >= 0 && along <= length;
   }
   for (std::size_t i = 0; i < hull.size(); ++i)
@@ -135,7 +136,8 @@ struct PendingUnion {
 
 class PairAnalysis {
  public:
-  PairAnalysis(const Solid& a, const Solid& b, std::size_t ia, std::size_t ib, ContactBound bound, LocalConeCache& cones)
+  PairAnalysis(const Solid& a, const Solid& b, std::size_t ia, std::size_t ib, ContactBound bound,
+               LocalConeCache& cones)
       : a_(a), b_(b), bound_(bound), cones_(cones) {
     summary_.moving = ia;
     summary_.fixed = ib;
@@ -184,7 +186,8 @@ class PairAnalysis {
     // other both ways, so no two unions drop each other.
     std::map<std::vector<Alternative3>, UnionContactNote, decltype(&alternatives_less)> merged(&alternatives_less);
     for (PendingUnion& u : unions_) {
-      for (Alternative3& alternative : u.alternatives) std::sort(alternative.begin(), alternative.end(), point_plane_less);
+      for (Alternative3& alternative : u.alternatives)
+        std::sort(alternative.begin(), alternative.end(), point_plane_less);
       std::sort(u.alternatives.begin(), u.alternatives.end(), alternative_less);
       u.alternatives.erase(std::unique(u.alternatives.begin(), u.alternatives.end()), u.alternatives.end());
       std::vector<Alternative3> antichain;
@@ -209,7 +212,8 @@ class PairAnalysis {
       });
       if (!dominated) kept.emplace_back(alternatives, note);
     }
-    std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return alternatives_less(x.first, y.first); });
+    std::sort(kept.begin(), kept.end(),
+              [](const auto& x, const auto& y) { return alternatives_less(x.first, y.first); });
     for (auto& [alternatives, note] : kept) {
       UnionContact contact{summary_.moving, summary_.fixed, {}};
       for (const Alternative3& alternative : alternatives) {
@@ -264,7 +268,8 @@ class PairAnalysis {
     for (const std::vector<Vec3>& u : c.unions) {
       PendingUnion pending;
       for (const Vec3& n : u) pending.alternatives.push_back({{p, n}});
-      pending.note.description = names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
+      pending.note.description =
+          names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
       unions_.push_back(std::move(pending));
     }
   }
@@ -405,7 +410,8 @@ ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const Po
     segments += r.segments;
     ContactSet& a = r.rows.assembly;
     out.assembly.contacts.insert(out.assembly.contacts.end(), a.contacts.begin(), a.contacts.end());
-    out.assembly.union_contacts.insert(out.assembly.union_contacts.end(), a.union_contacts.begin(), a.union_contacts.end());
+    out.assembly.union_contacts.insert(out.assembly.union_contacts.end(), a.union_contacts.begin(),
+                                       a.union_contacts.end());
     out.union_notes.insert(out.union_notes.end(), r.rows.union_notes.begin(), r.rows.union_notes.end());
     out.pairs.insert(out.pairs.end(), r.rows.pairs.begin(), r.rows.pairs.end());
   }

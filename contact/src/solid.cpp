@@ -11,7 +11,9 @@
 namespace interlock {
 namespace {
 
-bool between(const Rational& x, const Rational& a, const Rational& b) { return a <= b ? a <= x && x <= b : b <= x && x <= a; }
+bool between(const Rational& x, const Rational& a, const Rational& b) {
+  return a <= b ? a <= x && x <= b : b <= x && x <= a;
+}
 
 // p on the closed segment [a, b] (2-D): in its box and on its line.
 bool on_segment(const Point2& p, const Point2& a, const Point2& b) {
@@ -70,7 +72,8 @@ std::vector<std::array<std::size_t, 2>> check_closed(const Solid& solid) {
     std::size_t face;
     std::array<std::size_t, 2> vertices;  // smaller index first
   };
-  std::map<std::pair<Vec3, Vec3>, std::vector<Directed>, bool (*)(const std::pair<Vec3, Vec3>&, const std::pair<Vec3, Vec3>&)>
+  std::map<std::pair<Vec3, Vec3>, std::vector<Directed>,
+           bool (*)(const std::pair<Vec3, Vec3>&, const std::pair<Vec3, Vec3>&)>
       lines([](const std::pair<Vec3, Vec3>& a, const std::pair<Vec3, Vec3>& b) {
         if (lex_less(a.first, b.first)) return true;
         if (lex_less(b.first, a.first)) return false;
@@ -172,8 +175,7 @@ MergedMesh merge_equal_vertices(const PartMesh& mesh) {
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     std::vector<std::size_t> loop;
     for (const std::size_t v : mesh.faces[f]) {
-      if (v >= merged.size())
-        throw MeshError(part + ": face " + std::to_string(f + 1) + ": vertex index out of range");
+      if (v >= merged.size()) throw MeshError(part + ": face " + std::to_string(f + 1) + ": vertex index out of range");
       if (loop.empty() || loop.back() != merged[v]) loop.push_back(merged[v]);
     }
     while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
@@ -212,8 +214,8 @@ void add_faces(Solid& solid, MergedMesh merged) {
     face.offset = dot(face.normal, solid.vertices[loop[0]]);
     for (const std::size_t v : loop)
       if (dot(face.normal, solid.vertices[v]) != face.offset)
-        throw MeshError(face_name(solid, merged.input_face[i]) + ": not planar (vertex " +
-                        to_text(solid.vertices[v]) + " is off the plane of the others)");
+        throw MeshError(face_name(solid, merged.input_face[i]) + ": not planar (vertex " + to_text(solid.vertices[v]) +
+                        " is off the plane of the others)");
     face.drop_axis = 0;
     for (int k = 1; k < 3; ++k)
       if (face.normal[k].abs() > face.normal[face.drop_axis].abs()) face.drop_axis = k;
@@ -227,10 +229,9 @@ void orient_outward(Solid& solid) {
   Rational volume6;
   for (const SolidFace& face : solid.faces)
     for (std::size_t i = 1; i + 1 < face.loop.size(); ++i)
-      volume6 += dot(solid.vertices[face.loop[0]],
-                     cross(solid.vertices[face.loop[i]], solid.vertices[face.loop[i + 1]]));
-  if (volume6.is_zero())
-    throw MeshError("part \"" + solid.name + "\" (" + solid.source + "): encloses no volume");
+      volume6 +=
+          dot(solid.vertices[face.loop[0]], cross(solid.vertices[face.loop[i]], solid.vertices[face.loop[i + 1]]));
+  if (volume6.is_zero()) throw MeshError("part \"" + solid.name + "\" (" + solid.source + "): encloses no volume");
   if (volume6.sign() > 0) return;
   for (SolidFace& face : solid.faces) {
     std::reverse(face.loop.begin(), face.loop.end());
@@ -369,7 +370,7 @@ Location locate(const Solid& solid, const Vec3& q) {
     if (dot(f.normal, q) == f.offset && face_contains(solid, f, q)) return Location::boundary;
   // Fixed, unremarkable directions; a ray that grazes an edge or lies in a
   // face plane is replaced by the next one (finitely many are bad).
-  static const long directions[][3] = {{1, 2, 3},   {7, -3, 5},   {-2, 9, 4},  {11, 5, -13}, {3, -17, 8},
+  static const long directions[][3] = {{1, 2, 3},    {7, -3, 5},   {-2, 9, 4},  {11, 5, -13},  {3, -17, 8},
                                        {-19, 6, 23}, {29, 31, -7}, {5, 37, 41}, {-43, -11, 3}, {53, -29, 61}};
   for (const auto& dir : directions) {
     const Vec3 r{Rational(dir[0]), Rational(dir[1]), Rational(dir[2])};

@@ -38,7 +38,7 @@ struct Solid {
   std::string source;
   std::vector<Vec3> vertices;
   std::vector<std::array<double, 3>> approx_vertices;  // nearest doubles of `vertices`
-  std::vector<bool> exact_vertices;                     // approx_vertices[v] is vertices[v] exactly
+  std::vector<bool> exact_vertices;                    // approx_vertices[v] is vertices[v] exactly
   std::vector<SolidFace> faces;
   // The real edges (distinct, undirected): where the surface bends; see check_closed.
   std::vector<std::array<std::size_t, 2>> edges;
@@ -63,8 +63,8 @@ struct MergedMesh {
   std::vector<Vec3> points;
   std::vector<std::size_t> input_vertex;  // an input index of each point
   std::vector<std::vector<std::size_t>> loops;
-  std::vector<std::size_t> input_face;    // of each loop
-  std::size_t merged_vertices = 0;        // input vertices that repeated an earlier one
+  std::vector<std::size_t> input_face;  // of each loop
+  std::size_t merged_vertices = 0;      // input vertices that repeated an earlier one
   std::size_t dropped_faces = 0;
 };
 

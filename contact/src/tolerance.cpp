@@ -855,8 +855,8 @@ VertexPlacement place_vertex(const Vec3& start, const Vec3& original, const Vert
       const Vec3 world = frame.to_world(*moved);
       const double distance = norm(approx(world - original));
       if (distance > max_move) {
-        out.why = "would move by " + number(distance) + " onto the common point of its " +
-                  std::to_string(on.size()) + " contact planes";
+        out.why = "would move by " + number(distance) + " onto the common point of its " + std::to_string(on.size()) +
+                  " contact planes";
         continue;
       }
       out.world = world;
@@ -876,9 +876,9 @@ VertexMoves move_vertices(const std::vector<PreparedPart>& parts,
       if (at.all.empty()) continue;
       // In the model's frame the exact vertex, otherwise its rounded image.
       const Double3& x = parts[p].approx_points[v];
-      const Vec3 start = frame.rotated ? Vec3{Rational::from_double(x[0]), Rational::from_double(x[1]),
-                                              Rational::from_double(x[2])}
-                                       : points[v] - frame.origin;
+      const Vec3 start =
+          frame.rotated ? Vec3{Rational::from_double(x[0]), Rational::from_double(x[1]), Rational::from_double(x[2])}
+                        : points[v] - frame.origin;
       const VertexPlacement placed = place_vertex(start, points[v], at, groups, frame, max_move);
       if (!placed.world && !at.contact.empty())
         throw std::invalid_argument(part_text(input[p]) + ": vertex " + std::to_string(parts[p].input_vertex[v] + 1) +
@@ -900,9 +900,7 @@ VertexMoves move_vertices(const std::vector<PreparedPart>& parts,
   return moves;
 }
 
-double line_angle(const Double3& a, const Double3& b) {
-  return std::atan2(norm(cross(a, b)), std::abs(dot(a, b)));
-}
+double line_angle(const Double3& a, const Double3& b) { return std::atan2(norm(cross(a, b)), std::abs(dot(a, b))); }
 
 void check_options(const ToleranceOptions& options) {
   if (options.distance.sign() <= 0) throw std::invalid_argument("tolerance: the distance must be positive");
@@ -1006,8 +1004,8 @@ std::vector<PreparedPart> prepare_parts(const std::vector<PartMesh>& input, doub
   std::vector<PreparedPart> parts;
   for (std::size_t p = 0; p < input.size(); ++p) {
     parts.push_back(prepare(input[p], eps));
-    const PartRepairs repairs{p, input[p].vertices.size() - parts.back().points.size(),
-                              parts.back().inserted_vertices, parts.back().dropped_faces};
+    const PartRepairs repairs{p, input[p].vertices.size() - parts.back().points.size(), parts.back().inserted_vertices,
+                              parts.back().dropped_faces};
     report.t_junction_vertices += repairs.inserted_vertices;
     if (repairs.merged_vertices + repairs.inserted_vertices + repairs.dropped_faces > 0)
       report.repairs.push_back(repairs);
@@ -1110,8 +1108,8 @@ TolerancePlane plane_entry(const Snapping& s, const PlaneGroup& group) {
   for (std::size_t i = 0; i < group.facets.size(); ++i) {
     out.faces += s.faces_in(group.facets[i]);
     if (!group.given)
-      out.largest_offset_change = std::max(out.largest_offset_change,
-                                           std::abs(group.facet_offsets[i] - group.offset.to_double() / length));
+      out.largest_offset_change =
+          std::max(out.largest_offset_change, std::abs(group.facet_offsets[i] - group.offset.to_double() / length));
   }
   return out;
 }
@@ -1139,9 +1137,8 @@ void report_planes(const Snapping& s, ToleranceReport& report) {
     pair.facets = {s.groups[first_group_of_cluster[group.cluster]].facets.front(), first};
     const std::size_t a = pair.facets[0];
     if (!given_direction(pair, s.facets, s.triangles, s.parts))  // not exactly parallel before
-      report.changes.push_back({ToleranceChange::made_parallel, s.facets[a].part, s.input_face(a),
-                                s.facets[first].part, s.input_face(first),
-                                line_angle(s.facets[a].normal, s.facets[first].normal)});
+      report.changes.push_back({ToleranceChange::made_parallel, s.facets[a].part, s.input_face(a), s.facets[first].part,
+                                s.input_face(first), line_angle(s.facets[a].normal, s.facets[first].normal)});
   }
 }
 

@@ -230,8 +230,8 @@ NeighbourPairs neighbour_pairs(const VoxelGrid& grid, VoxelContactStats& stats) 
             const int k = d[0] != 0 ? 0 : d[1] != 0 ? 1 : 2;
             const auto [i, j] = plane_axes(k);
             const GridPoint& ca = pair.moving_cell;
-            std::vector<Point2>& corners =
-                out.faces[FaceKey{pair.moving, pair.fixed, k, static_cast<int>(-pair.offset()[k]), pair.common_corner()[k]}];
+            std::vector<Point2>& corners = out.faces[FaceKey{
+                pair.moving, pair.fixed, k, static_cast<int>(-pair.offset()[k]), pair.common_corner()[k]}];
             for (long long di = 0; di <= 1; ++di)
               for (long long dj = 0; dj <= 1; ++dj) corners.push_back(Point2{ca[i] + di, ca[j] + dj});
             continue;
@@ -289,7 +289,8 @@ struct UnionInstance {
     return moving == o.moving && fixed == o.fixed && point == o.point && offset == o.offset;
   }
   friend bool operator<(const UnionInstance& a, const UnionInstance& b) {
-    return std::tie(a.moving, a.fixed, a.point, a.offset, a.pair) < std::tie(b.moving, b.fixed, b.point, b.offset, b.pair);
+    return std::tie(a.moving, a.fixed, a.point, a.offset, a.pair) <
+           std::tie(b.moving, b.fixed, b.point, b.offset, b.pair);
   }
 };
 
@@ -372,8 +373,8 @@ bool implied_by_regular(const UnionInstance& instance, ContactBound bound,
 // Identical union contacts merged, those implied by the regular contacts
 // dropped: the others with their sources.
 std::map<UnionKey, std::vector<DegenerateSource>> distinct_unions(const std::vector<CubePair>& degenerate,
-                                                                 const std::map<FaceKey, std::vector<Point2>>& hulls,
-                                                                 ContactBound bound, VoxelContactStats& stats) {
+                                                                  const std::map<FaceKey, std::vector<Point2>>& hulls,
+                                                                  ContactBound bound, VoxelContactStats& stats) {
   const std::vector<UnionInstance> instances = union_instances(degenerate, bound);
   std::map<UnionKey, std::vector<DegenerateSource>> merged;
   for (std::size_t first = 0, last = 0; first < instances.size(); first = last) {
@@ -471,7 +472,8 @@ ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound) {
   VoxelContacts contacts = voxel_contacts(grid, bound);
   ContactAnalysis out;
   out.pairs = pair_summaries(contacts.assembly);
-  for (const UnionContactInfo& info : contacts.union_info) out.union_notes.push_back({info.from_segment, info.description});
+  for (const UnionContactInfo& info : contacts.union_info)
+    out.union_notes.push_back({info.from_segment, info.description});
   const VoxelContactStats& s = contacts.stats;
   out.counts = {{"parts", grid.ids.size()},
                 {"point_contacts", contacts.assembly.contacts.size()},

@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
       report(argv[i], "rigid", interlock::solve(assembly, interlock::Motion::rigid));
     }
   } catch (const interlock::InputError& e) {
-    std::cerr << "solve_directory: " << e.file() << ": " << (e.place().empty() ? "" : e.place() + ": ")
-              << e.problem() << "\n";
+    std::cerr << "solve_directory: " << e.file() << ": " << (e.place().empty() ? "" : e.place() + ": ") << e.problem()
+              << "\n";
     return 2;
   }
   return 0;

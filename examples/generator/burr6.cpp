@@ -36,11 +36,10 @@ ExampleAssembly burr6() {
   for (const int side : {0, 1}) {
     const int inner = 1 + side;  // the stick's x cell next to the core's middle
     const Rational lo = core(2 * side), hi = core(2 * side + 2);
-    a.parts.push_back(rectilinear_part(
-        side == 0 ? "z1" : "z2", {{{lo, core(1), 0}, {hi, core(3), 8}}},
-        {{{lo, core(1), core(1)}, {hi, core(2), core(3)}},
-         {{core(inner), core(1), core(0)}, {core(inner + 1), core(3), core(1)}},
-         {{core(inner), core(1), core(3)}, {core(inner + 1), core(3), core(4)}}}));
+    a.parts.push_back(rectilinear_part(side == 0 ? "z1" : "z2", {{{lo, core(1), 0}, {hi, core(3), 8}}},
+                                       {{{lo, core(1), core(1)}, {hi, core(2), core(3)}},
+                                        {{core(inner), core(1), core(0)}, {core(inner + 1), core(3), core(1)}},
+                                        {{core(inner), core(1), core(3)}, {core(inner + 1), core(3), core(4)}}}));
   }
   return a;
 }

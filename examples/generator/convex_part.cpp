@@ -42,10 +42,11 @@ PartMesh convex_part(const std::string& name, const std::vector<Plane>& planes) 
   for (std::size_t i = 0; i < planes.size(); ++i)
     for (std::size_t j = i + 1; j < planes.size(); ++j)
       for (std::size_t k = j + 1; k < planes.size(); ++k) {
-        const std::optional<Vector> x =
-            solve({planes[i].normal, planes[j].normal, planes[k].normal}, {planes[i].offset, planes[j].offset, planes[k].offset});
+        const std::optional<Vector> x = solve({planes[i].normal, planes[j].normal, planes[k].normal},
+                                              {planes[i].offset, planes[j].offset, planes[k].offset});
         if (!x || !inside(planes, *x)) continue;
-        if (std::find(mesh.vertices.begin(), mesh.vertices.end(), *x) == mesh.vertices.end()) mesh.vertices.push_back(*x);
+        if (std::find(mesh.vertices.begin(), mesh.vertices.end(), *x) == mesh.vertices.end())
+          mesh.vertices.push_back(*x);
       }
   if (mesh.vertices.size() < 4) throw std::invalid_argument(name + ": the planes bound no solid");
   for (const Plane& p : planes) {
@@ -60,7 +61,8 @@ PartMesh convex_part(const std::string& name, const std::vector<Plane>& planes) 
   std::size_t edges2 = 0;
   for (const auto& f : mesh.faces) edges2 += f.size();
   if (edges2 % 2 != 0 || mesh.vertices.size() + mesh.faces.size() != edges2 / 2 + 2)
-    throw std::invalid_argument(name + ": the planes do not bound a convex solid (unbounded, flat, or repeated planes)");
+    throw std::invalid_argument(name +
+                                ": the planes do not bound a convex solid (unbounded, flat, or repeated planes)");
   return mesh;
 }
 

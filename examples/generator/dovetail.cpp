@@ -15,8 +15,8 @@ ExampleAssembly dovetail() {
   const Rational length = 4;
   // The tail's cross-section; the socket's slot follows the same outline.
   a.parts.push_back(extruded_part("tail", {{-1, -2}, {1, -2}, {1, 0}, {2, 2}, {-2, 2}, {-1, 0}}, 0, length));
-  a.parts.push_back(extruded_part("socket", {{-4, 0}, {-1, 0}, {-2, 2}, {2, 2}, {1, 0}, {4, 0}, {4, 4}, {-4, 4}}, 0,
-                                  length));
+  a.parts.push_back(
+      extruded_part("socket", {{-4, 0}, {-1, 0}, {-2, 2}, {2, 2}, {1, 0}, {4, 0}, {4, 4}, {-4, 4}}, 0, length));
   a.fixed = {"socket"};
   return a;
 }

@@ -18,7 +18,8 @@ Rational floor_of_nonnegative(const GoldenNumber& x, double guess) {
 
 }  // namespace
 
-GoldenNumber::GoldenNumber(Rational rational, Rational root5) : rational_(std::move(rational)), root5_(std::move(root5)) {}
+GoldenNumber::GoldenNumber(Rational rational, Rational root5)
+    : rational_(std::move(rational)), root5_(std::move(root5)) {}
 
 GoldenNumber GoldenNumber::phi() { return GoldenNumber(Rational(1, 2), Rational(1, 2)); }
 

@@ -38,8 +38,8 @@ class CellGrid {
           const Vector centre = {(line(0, i) + line(0, i + 1)) / 2, (line(1, j) + line(1, j + 1)) / 2,
                                  (line(2, k) + line(2, k + 1)) / 2};
           const auto inside = [&](const Box& b) { return contains(b, centre); };
-          solid_[flat({i, j, k})] = std::any_of(solids.begin(), solids.end(), inside) &&
-                                    std::none_of(holes.begin(), holes.end(), inside);
+          solid_[flat({i, j, k})] =
+              std::any_of(solids.begin(), solids.end(), inside) && std::none_of(holes.begin(), holes.end(), inside);
         }
   }
 

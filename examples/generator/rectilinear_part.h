@@ -22,7 +22,6 @@ struct Box {
 
 // Throws std::invalid_argument if the result is empty or not a manifold
 // solid along some grid edge (two cells meeting only along that edge).
-PartMesh rectilinear_part(const std::string& name, const std::vector<Box>& solids,
-                          const std::vector<Box>& holes = {});
+PartMesh rectilinear_part(const std::string& name, const std::vector<Box>& solids, const std::vector<Box>& holes = {});
 
 }  // namespace interlock::examples

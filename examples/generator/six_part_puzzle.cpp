@@ -27,8 +27,7 @@ PartMesh tabbed_block(const std::string& name) {
   const Box head_notch = {{3, 2, 0}, {4, 4, 1}};
   const auto turned = [](const Box& b, int quarter_turns) {
     Box r = b;
-    for (int t = 0; t < quarter_turns; ++t)
-      r = {{-r.hi[1], r.lo[0], r.lo[2]}, {-r.lo[1], r.hi[0], r.hi[2]}};
+    for (int t = 0; t < quarter_turns; ++t) r = {{-r.hi[1], r.lo[0], r.lo[2]}, {-r.lo[1], r.hi[0], r.hi[2]}};
     return r;
   };
   std::vector<Box> solids = {{{-block_half, -block_half, 0}, {block_half, block_half, 2}}};

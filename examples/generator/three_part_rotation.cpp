@@ -18,10 +18,8 @@ ExampleAssembly three_part_rotation() {
       "P2 (a block that only a rotation about z frees), P3 (a small block in a recess under P2).";
   const std::vector<Box> plate = {{{-6, -6, -2}, {6, 6, 0}}};
   // Each bar touches half of one side of P2 = [-2, 2]^2 x [0, 1].
-  const std::vector<Box> pinwheel = {{{2, 0, 0}, {4, 4, 1}},
-                                     {{-4, 2, 0}, {0, 4, 1}},
-                                     {{-4, -4, 0}, {-2, 0, 1}},
-                                     {{0, -4, 0}, {4, -2, 1}}};
+  const std::vector<Box> pinwheel = {
+      {{2, 0, 0}, {4, 4, 1}}, {{-4, 2, 0}, {0, 4, 1}}, {{-4, -4, 0}, {-2, 0, 1}}, {{0, -4, 0}, {4, -2, 1}}};
   const Box frame = {{-4, -4, 1}, {4, 4, 2}};  // over P2's rim, open above its centre
   std::vector<Box> p1 = plate;
   p1.insert(p1.end(), pinwheel.begin(), pinwheel.end());

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "json_document.h"
-#include "interlock/model/assembly.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/model/assembly.h"
+#include "json_document.h"
 
 namespace interlock {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "interlock/io/assembly_loader.h"
 #include "exact_json.h"
+#include "interlock/io/assembly_loader.h"
 #include "interlock/io/puz_reader.h"
 
 namespace interlock {

@@ -19,8 +19,7 @@ namespace interlock {
 
 using json = nlohmann::json;
 
-std::string read_part_name(const JsonDocument& doc, const json& part, const std::string& pointer,
-                           PartPointers& parts) {
+std::string read_part_name(const JsonDocument& doc, const json& part, const std::string& pointer, PartPointers& parts) {
   const std::string name_pointer = json_pointer_child(pointer, "name");
   const std::string& name =
       doc.require_text(doc.require_key(part, pointer, "name", "the part's name"), name_pointer, "a part name");
@@ -98,8 +97,9 @@ void check_distinct_names(const std::vector<PartMesh>& parts, const std::string&
   for (const PartMesh& part : parts) {
     const auto [it, inserted] = seen.emplace(part.name, &part);
     if (!inserted)
-      throw InputError(where, "", "duplicate part name " + in_quotes(part.name) + " (from " +
-                       printable(it->second->source, 200) + " and " + printable(part.source, 200) + ")");
+      throw InputError(where, "",
+                       "duplicate part name " + in_quotes(part.name) + " (from " + printable(it->second->source, 200) +
+                           " and " + printable(part.source, 200) + ")");
   }
 }
 
@@ -124,8 +124,8 @@ std::vector<PartMesh> read_mesh_parts(const std::string& path, std::vector<std::
   if (parts.size() > 1 && mesh_format_of(path) == MeshFormat::stl) {
     std::vector<std::string> names;
     for (const PartMesh& part : parts) names.push_back(in_quotes(part.name, 60));
-    notes.push_back(printable(path, 200) + ": " + std::to_string(parts.size()) + " solids, read as one part each: " +
-                    capped_list(names));
+    notes.push_back(printable(path, 200) + ": " + std::to_string(parts.size()) +
+                    " solids, read as one part each: " + capped_list(names));
   }
   return parts;
 }
@@ -185,8 +185,9 @@ Assembly read_mesh_directory(const std::string& path) {
   const std::string ignored_text = std::to_string(ignored.size()) + (ignored.size() == 1 ? " file" : " files") +
                                    " without a mesh extension: " + capped_list(ignored);
   if (out.parts.empty())
-    throw InputError(where, "", "no mesh files (.off, .obj, .stl, .ply) in the directory" +
-                     (ignored.empty() ? "" : " (" + ignored_text + ")"));
+    throw InputError(
+        where, "",
+        "no mesh files (.off, .obj, .stl, .ply) in the directory" + (ignored.empty() ? "" : " (" + ignored_text + ")"));
   if (!ignored.empty()) out.notes.push_back("ignored " + ignored_text);
   check_distinct_names(out.parts, where);
   return out;
@@ -207,8 +208,7 @@ std::string format_hint(const std::string& format) {
 
 }  // namespace
 
-Assembly parse_assembly_json(const std::string& text, const std::string& source,
-                                 const std::string& base_directory) {
+Assembly parse_assembly_json(const std::string& text, const std::string& source, const std::string& base_directory) {
   const JsonDocument doc(parse_exact_json(text, source), source);
   const json& root = doc.root();
   if (!root.is_object()) doc.fail("", "expected an assembly (a JSON object), got " + doc.describe(root));
@@ -245,7 +245,8 @@ Assembly read_assembly_at(const std::string& path) {
     return parse_assembly_json(read_text_file(path), path, fs::path(path).parent_path().string());
   const std::string where = printable(path, 1000);
   if (extension == ".puz")
-    throw InputError(where, "", "a voxel puzzle; .puz files are read by the voxel reader (`interlock solve`), "
+    throw InputError(where, "",
+                     "a voxel puzzle; .puz files are read by the voxel reader (`interlock solve`), "
                      "not as a mesh assembly");
   if (mesh_format_of(path)) return read_single_mesh(path);
   if (!fs::exists(status)) throw InputError(where, "", "no such file or directory");

@@ -448,8 +448,8 @@ ExactJson parse_exact_json(const std::string& text, const std::string& source) {
       throw invalid(masked.too_deep_at,
                     "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     case DomBuilder::Failure::duplicate_key:
-      throw InputError(where, display_pointer(builder.failure_pointer()), "duplicate key " +
-                       in_quotes(builder.failure_text()));
+      throw InputError(where, display_pointer(builder.failure_pointer()),
+                       "duplicate key " + in_quotes(builder.failure_text()));
     case DomBuilder::Failure::syntax: {
       // position counts the bytes read, the offending one included.
       const std::size_t read = std::min(builder.failure_position(), text.size());

@@ -8,8 +8,8 @@
 #include <unordered_map>
 #include <utility>
 
-#include "json_document.h"
 #include "interlock/kernel/parse_number.h"
+#include "json_document.h"
 
 namespace interlock {
 namespace {
@@ -46,7 +46,8 @@ std::size_t part_reference(const JsonDocument& reader, const json& value, const 
               "expected a part name (string) or a 0-based part index (integer), got " + reader.describe(value));
 }
 
-Halfspace read_halfspace(const JsonDocument& reader, const json& value, const std::string& pointer, std::size_t dimension) {
+Halfspace read_halfspace(const JsonDocument& reader, const json& value, const std::string& pointer,
+                         std::size_t dimension) {
   reader.require_object(value, pointer, "a halfspace {\"a\": [...], \"b\": ...}");
   reader.check_keys(value, pointer, {"a", "b"}, "a halfspace");
   const std::string a_pointer = json_pointer_child(pointer, "a");
@@ -172,10 +173,10 @@ ContactSet parse_contacts(const std::string& text, const std::string& source, Co
   reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
   // "analysis" is what `interlock contacts` reports about how the contacts
   // were found: information for people, not read.
-  reader.check_keys(root, "",
-                    {"format", "description", "parts", "contacts", "union_contacts", "fixed", "groups", "bound",
-                     "analysis"},
-                    "an interlock-contacts/1 file");
+  reader.check_keys(
+      root, "",
+      {"format", "description", "parts", "contacts", "union_contacts", "fixed", "groups", "bound", "analysis"},
+      "an interlock-contacts/1 file");
   reader.check_description();
 
   ContactSet out;
@@ -227,8 +228,8 @@ ContactSet parse_contacts(const std::string& text, const std::string& source, Co
       if (any_of.empty()) reader.fail(any_pointer, "no alternatives; a union contact needs at least one");
       for (std::size_t k = 0; k < any_of.size(); ++k) {
         const std::string alt_pointer = json_pointer_child(any_pointer, k);
-        const json& alternative = reader.require_array(any_of[k], alt_pointer,
-                                                       "an array of {\"point\", \"normal\"} constraints (all must hold)");
+        const json& alternative = reader.require_array(
+            any_of[k], alt_pointer, "an array of {\"point\", \"normal\"} constraints (all must hold)");
         if (alternative.empty()) reader.fail(alt_pointer, "empty alternative; it needs at least one constraint");
         std::vector<PointPlane> constraints;
         for (std::size_t m = 0; m < alternative.size(); ++m) {

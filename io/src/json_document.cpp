@@ -52,14 +52,13 @@ void JsonDocument::check_format(const char* expected, const char* other, const c
   fail("/format", problem);
 }
 
-
 void JsonDocument::check_description() const {
   const json& root = doc_.root;
   if (const auto it = root.find("description"); it != root.end()) require_text(*it, "/description", "a description");
 }
 
-void JsonDocument::check_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> allowed,
-                const std::string& what) const {
+void JsonDocument::check_keys(const json& object, const std::string& pointer,
+                              std::initializer_list<const char*> allowed, const std::string& what) const {
   for (auto it = object.begin(); it != object.end(); ++it) {
     bool known = false;
     for (const char* key : allowed) known = known || it.key() == key;
@@ -82,13 +81,14 @@ const json& JsonDocument::require_array(const json& value, const std::string& po
 }
 
 const json& JsonDocument::require_key(const json& object, const std::string& pointer, const char* key,
-                        const std::string& what) const {
+                                      const std::string& what) const {
   const auto it = object.find(key);
   if (it == object.end()) fail(pointer, std::string("missing key \"") + key + "\" (" + what + ")");
   return *it;
 }
 
-const std::string& JsonDocument::require_text(const json& value, const std::string& pointer, const std::string& what) const {
+const std::string& JsonDocument::require_text(const json& value, const std::string& pointer,
+                                              const std::string& what) const {
   if (!is_text(value)) fail(pointer, "expected " + what + " (a string), got " + describe(value));
   return value.get_ref<const std::string&>();
 }

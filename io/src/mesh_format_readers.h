@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "interlock/model/mesh.h"
 #include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/model/mesh.h"
 #include "text_words.h"
 
 namespace interlock::mesh_reading {

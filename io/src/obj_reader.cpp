@@ -58,7 +58,7 @@ struct ObjFace {
   std::vector<std::size_t> vertices;  // into all vertices of the file
   std::size_t object = kUnnamed;      // name ids
   std::size_t group = kUnnamed;
-  std::size_t object_line = 0;        // of the o statement naming it; 0: none
+  std::size_t object_line = 0;  // of the o statement naming it; 0: none
 };
 
 bool is_signed_integer(std::string_view word) {

@@ -18,7 +18,8 @@ bool all_digits(std::string_view s) { return !s.empty() && std::all_of(s.begin()
 
 class PuzParser {
  public:
-  PuzParser(const std::string& text, const std::string& source) : words_(text_input::TextLines(text)), text_size_(text.size()) {
+  PuzParser(const std::string& text, const std::string& source)
+      : words_(text_input::TextLines(text)), text_size_(text.size()) {
     where_ = printable(source, 1000);
   }
 
@@ -88,8 +89,8 @@ class PuzParser {
     }
     if (grid.cells.size() < total)
       fail(words_.line(), "too few numbers: expected " + std::to_string(total) + " (" + std::to_string(dims[0]) +
-                                    " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) +
-                                    ") after the header, found " + std::to_string(grid.cells.size()));
+                              " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) +
+                              ") after the header, found " + std::to_string(grid.cells.size()));
     if (!any_part) fail(header_line, "no part: every cell is 0");
 
     // Number the parts by increasing id (as numbers: "9" before "010").

@@ -22,9 +22,7 @@ std::vector<std::string> MotionSpace::component_names() const {
   return names;
 }
 
-const char* to_string(MotionKind kind) {
-  return kind == MotionKind::translation ? "translation" : "rigid";
-}
+const char* to_string(MotionKind kind) { return kind == MotionKind::translation ? "translation" : "rigid"; }
 
 namespace {
 
@@ -52,8 +50,7 @@ Vector contact_row(const MotionSpace& space, const Vector& p, const Vector& n) {
 }
 
 Vector point_velocity(const MotionSpace& space, const Vector& x, const Vector& p) {
-  if (x.size() != static_cast<std::size_t>(space.dimension()))
-    throw std::invalid_argument("twist of the wrong length");
+  if (x.size() != static_cast<std::size_t>(space.dimension())) throw std::invalid_argument("twist of the wrong length");
   Vector u(x.begin(), x.begin() + space.ambient);
   if (space.kind == MotionKind::rigid) {
     if (space.ambient == 2) {

@@ -60,8 +60,7 @@ Rational parse_number(std::string_view text) {
       if (exp_digits == 0) fail(text, "exponent without digits");
       for (std::size_t i = pos; i < pos + exp_digits; ++i) {
         exponent = exponent * 10 + (text[i] - '0');
-        if (exponent > kMaxDecimalExponent)
-          fail(text, "exponent beyond +-" + std::to_string(kMaxDecimalExponent));
+        if (exponent > kMaxDecimalExponent) fail(text, "exponent beyond +-" + std::to_string(kMaxDecimalExponent));
       }
       if (exp_negative) exponent = -exponent;
       pos += exp_digits;

@@ -21,7 +21,9 @@ constexpr std::int64_t kSmallMax = std::numeric_limits<std::int64_t>::max();
 mpq_ptr big(void* p) { return static_cast<mpq_ptr>(p); }
 mpq_srcptr big(const void* p) { return static_cast<mpq_srcptr>(p); }
 
-std::uint64_t magnitude(std::int64_t v) { return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v); }
+std::uint64_t magnitude(std::int64_t v) {
+  return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
 
 // Binary gcd; gcd(0, b) = b.
 std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
@@ -259,7 +261,8 @@ Rational Rational::power_of_ten(unsigned long exponent) {
 }
 
 Rational& Rational::operator+=(const Rational& other) {
-  if (big_ == nullptr && other.big_ == nullptr && add_small(num_, den_, other.num_, other.den_, num_, den_)) return *this;
+  if (big_ == nullptr && other.big_ == nullptr && add_small(num_, den_, other.num_, other.den_, num_, den_))
+    return *this;
   through_gmp(*this, *this, other, mpq_add);
   return *this;
 }
@@ -310,8 +313,7 @@ void Rational::accumulate_product(const Rational& a, const Rational& b, bool sub
   if (big_ == nullptr && a.big_ == nullptr && b.big_ == nullptr) {
     std::int64_t n, m;
     // multiply_small never yields INT64_MIN, so -n cannot overflow.
-    if (multiply_small(a.num_, a.den_, b.num_, b.den_, n, m) &&
-        add_small(num_, den_, subtract ? -n : n, m, num_, den_))
+    if (multiply_small(a.num_, a.den_, b.num_, b.den_, n, m) && add_small(num_, den_, subtract ? -n : n, m, num_, den_))
       return;
   }
   mpq_ptr product = product_scratch();
@@ -327,9 +329,7 @@ void Rational::accumulate_product(const Rational& a, const Rational& b, bool sub
   take_mpq(result);
 }
 
-bool Rational::is_integer() const {
-  return big_ == nullptr ? den_ == 1 : mpz_cmp_ui(mpq_denref(big(big_)), 1) == 0;
-}
+bool Rational::is_integer() const { return big_ == nullptr ? den_ == 1 : mpz_cmp_ui(mpq_denref(big(big_)), 1) == 0; }
 
 Rational Rational::abs() const { return sign() < 0 ? -*this : *this; }
 

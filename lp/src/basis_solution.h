@@ -17,7 +17,7 @@
 namespace interlock {
 
 struct BasisSolution {
-  Vector vertex;                               // x_B
+  Vector vertex;                                // x_B
   std::vector<std::vector<int>> inverse_signs;  // signs of A_B^{-1}: column k pairs with row k
   Matrix inverse;                               // A_B^{-1}, only if asked for (d^2 reductions)
 };

@@ -63,7 +63,8 @@ CertificateCheck check_lex_multiplier_signs(const std::vector<std::vector<int>>&
   for (std::size_t k = 0; k < d; ++k) {
     int s = 0;
     for (std::size_t t = 0; t < d && s == 0; ++t) s = -inverse_signs[order[t]][k];
-    if (s <= 0) return fail("basis row " + std::to_string(basis[k]) + " has a lexicographically nonpositive multiplier");
+    if (s <= 0)
+      return fail("basis row " + std::to_string(basis[k]) + " has a lexicographically nonpositive multiplier");
   }
   return CertificateCheck{true, {}};
 }

@@ -56,7 +56,6 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
-
 #include <algorithm>
 #include <atomic>
 #include <limits>
@@ -249,7 +248,7 @@ struct ScaledProgram {
   std::size_t m = 0, d = 0;
   std::vector<ScaledVector> rows;  // entries a_0..a_{d-1}, b, scaled jointly
   ScaledVector objective;
-  bool doubles_exact = true;       // every scaled integer below 2^53
+  bool doubles_exact = true;  // every scaled integer below 2^53
 };
 
 ScaledProgram scale_program(const std::vector<Halfspace>& rows, std::size_t dimension, const Vector& objective) {
@@ -302,13 +301,12 @@ DualAnswer solve_dual_typed(const ScaledProgram& p, bool zero_objective) {
 
   using Relation = CGAL::Const_oneset_iterator<CGAL::Comparison_result>;
   using Program = CGAL::Nonnegative_linear_program_from_iterators<const IT* const*, const IT*, Relation, const IT*>;
-  const Program program(static_cast<int>(m), static_cast<int>(d), columns.data(), rhs.data(),
-                        Relation(CGAL::EQUAL), costs.data(), IT(0));
+  const Program program(static_cast<int>(m), static_cast<int>(d), columns.data(), rhs.data(), Relation(CGAL::EQUAL),
+                        costs.data(), IT(0));
   CGAL::Quadratic_program_options options;
   options.set_pricing_strategy(CGAL::QP_BLAND);
   ++g_lp_count;
-  const CGAL::Quadratic_program_solution<ET> solution =
-      CGAL::solve_nonnegative_linear_program(program, ET(), options);
+  const CGAL::Quadratic_program_solution<ET> solution = CGAL::solve_nonnegative_linear_program(program, ET(), options);
 
   DualAnswer answer;
   if (solution.is_optimal()) {
@@ -409,8 +407,7 @@ bool solve_trivial(const std::vector<Halfspace>& rows, std::size_t dimension, co
 
 }  // namespace
 
-LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_t dimension,
-                                  const Vector& objective) {
+LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_t dimension, const Vector& objective) {
   if (objective.size() != dimension) throw std::invalid_argument("cgal_minimize: objective has wrong dimension");
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (rows[i].a.size() != dimension)

@@ -41,7 +41,8 @@ LexSimplex::LexSimplex(std::shared_ptr<RowFilter> filter, std::vector<std::size_
   std::optional<Matrix> inv = inverse(rows);
   if (!inv) throw std::invalid_argument("LexSimplex: singular starting basis");
   basis_inverse_ = std::move(*inv);
-  if (!is_lex_dual_feasible()) throw std::invalid_argument("LexSimplex: starting basis not lexicographically dual feasible");
+  if (!is_lex_dual_feasible())
+    throw std::invalid_argument("LexSimplex: starting basis not lexicographically dual feasible");
   recompute_point();
 }
 

@@ -106,8 +106,9 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
   // exact union), so the inner analysis is needed only for turning ones.
   PartitionResult outer_result = timed_partition(outer.assembly, settings, result);
   const std::size_t ambient = static_cast<std::size_t>(outer.assembly.ambient);
-  if (!outer_result.separable || std::all_of(outer_result.separations.begin(), outer_result.separations.end(),
-                                             [ambient](const Separation& s) { return is_translation(s.twist, ambient); })) {
+  if (!outer_result.separable ||
+      std::all_of(outer_result.separations.begin(), outer_result.separations.end(),
+                  [ambient](const Separation& s) { return is_translation(s.twist, ambient); })) {
     decide(result, SolveBound::outer, std::move(outer), std::move(outer_result));
     return result;
   }

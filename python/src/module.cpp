@@ -54,9 +54,8 @@ void check_parts(const std::vector<Indices>& groups, const Indices& stationary, 
 }
 
 // The options partition and solve share.
-PartitionOptions partition_options(std::size_t parts, const std::string& method, bool all,
-                                   std::vector<Indices> groups, Indices stationary, bool check_certificates,
-                                   std::size_t threads) {
+PartitionOptions partition_options(std::size_t parts, const std::string& method, bool all, std::vector<Indices> groups,
+                                   Indices stationary, bool check_certificates, std::size_t threads) {
   check_parts(groups, stationary, parts);
   PartitionOptions options;
   options.method = method_named(method);
@@ -126,7 +125,8 @@ py::tuple point_plane_tuple(const Vector& point, const Vector& normal) {
 py::list contact_tuples(const ContactSet& contacts) {
   py::list out;
   for (const Contact& contact : contacts.contacts)
-    out.append(py::make_tuple(contact.moving, contact.fixed, to_fractions(contact.point), to_fractions(contact.normal)));
+    out.append(
+        py::make_tuple(contact.moving, contact.fixed, to_fractions(contact.point), to_fractions(contact.normal)));
   return out;
 }
 
@@ -221,12 +221,13 @@ void bind_contact_set(py::module_& m) {
           "The contact analysis' named counts, in report order (empty for contacts from a file)")
       .def(
           "notes",
-          [](const ContactSet& contacts) {
-            return contacts.explanation ? contacts.explanation->notes : Names{};
-          },
+          [](const ContactSet& contacts) { return contacts.explanation ? contacts.explanation->notes : Names{}; },
           "The contact analysis' repairs and assumptions, one line each")
       .def(
-          "to_json", [](const ContactSet& contacts, const std::string& description) { return contacts_json(contacts, description); },
+          "to_json",
+          [](const ContactSet& contacts, const std::string& description) {
+            return contacts_json(contacts, description);
+          },
           py::arg("description") = "", "The contacts as an interlock-contacts/1 document, exact");
 }
 
@@ -252,7 +253,8 @@ auto without_gil(Function&& function) {
 
 void bind_functions(py::module_& m) {
   m.def(
-      "read_contacts", [](const std::filesystem::path& path) { return without_gil([&] { return read_contacts(path); }); },
+      "read_contacts",
+      [](const std::filesystem::path& path) { return without_gil([&] { return read_contacts(path); }); },
       py::arg("path"));
   m.def(
       "parse_contacts",
@@ -313,7 +315,8 @@ void bind_functions(py::module_& m) {
       py::arg("stationary"), py::arg("check_certificates"), py::arg("threads"));
   m.def(
       "verify",
-      [](const ContactSet& contacts, const std::string& motion, const Names& subset, const std::vector<Rational>& twist) {
+      [](const ContactSet& contacts, const std::string& motion, const Names& subset,
+         const std::vector<Rational>& twist) {
         const Motion kind = motion_named(motion);
         const Verification check = without_gil([&] { return verify(contacts, kind, subset, twist); });
         py::dict out;

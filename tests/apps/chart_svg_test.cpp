@@ -66,8 +66,10 @@ std::vector<std::string> element_names(const std::string& xml, const std::string
       return {};
     }
     names.push_back(name);
-    if (tag.back() != '/') open.push_back(name);
-    else root_closed = open.empty();
+    if (tag.back() != '/')
+      open.push_back(name);
+    else
+      root_closed = open.empty();
   }
   EXPECT_TRUE(open.empty()) << open.size() << " elements left open";
   return names;
@@ -123,8 +125,8 @@ TEST(ChartSvg, PartitionWritesTheChartOfTheSeparatingTwist) {
 
 TEST(ChartSvg, ChosenChartsOfPartitionAndSolve) {
   const std::string out = ::testing::TempDir() + "frame_chart.svg";
-  CliRun r = run_cli("partition " + example("contacts/square_in_frame_2d.json") +
-                     " --motion rigid --svg " + out + " --svg-chart 0");
+  CliRun r = run_cli("partition " + example("contacts/square_in_frame_2d.json") + " --motion rigid --svg " + out +
+                     " --svg-chart 0");
   ASSERT_EQ(r.status, 0) << r.out;
   PartitionOptions rigid;
   rigid.motion = MotionKind::rigid;

@@ -148,8 +148,7 @@ TEST(CliMeshes, FloatExportOverlapIsShortAndSuggestsATolerance) {
   if (!std::filesystem::exists(betweenbars)) GTEST_SKIP() << betweenbars << " is not there";
   const CliRun r = run_cli("solve " + betweenbars + " --quiet");
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("overlap: the point (~-0.1927623, ~0.02388195, ~0.01101868) is inside both"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("overlap: the point (~-0.1927623, ~0.02388195, ~0.01101868) is inside both"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("as float exports do: --tolerance EPS snaps faces"), std::string::npos) << r.out;
   EXPECT_LT(r.out.size(), 500u) << r.out;
@@ -167,16 +166,14 @@ TEST(CliMeshes, PlanarOverlapIsReportedWithAPlanarPoint) {
     {"name": "b", "polygon": [[1, 1], [3, 1], [3, 3], [1, 3]]}]})";
   CliRun r = run_cli("solve " + crossing);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos) << r.out;
   const std::string nested = ::testing::TempDir() + "nested_squares.json";
   std::ofstream(nested) << R"({"format": "interlock-polygons/1", "parts": [
     {"name": "a", "polygon": [[0, 0], [4, 0], [4, 4], [0, 4]]},
     {"name": "b", "polygon": [[1, 1], [2, 1], [2, 2], [1, 2]]}]})";
   r = run_cli("solve " + nested);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("parts \"a\" / \"b\" overlap: the point (3/2, 3/2) is inside both"), std::string::npos) << r.out;
 }
 
 TEST(CliMeshes, OverlappingPartsAreAnInputError) {

@@ -38,11 +38,10 @@ TEST(Cli, PartitionTextAndJson) {
 }
 
 TEST(Cli, PartitionMethodsAgreeOnExamples) {
-  for (const char* name : {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json",
-                           "corner_touch_2d.json"}) {
+  for (const char* name :
+       {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json", "corner_touch_2d.json"}) {
     for (const char* motion : {"translation", "rigid"}) {
-      const CliRun mcc =
-          run_cli(std::string("partition ") + example(name) + " --json --method mcc --motion " + motion);
+      const CliRun mcc = run_cli(std::string("partition ") + example(name) + " --json --method mcc --motion " + motion);
       ASSERT_EQ(mcc.status, 0) << mcc.out;
       EXPECT_EQ(nlohmann::json::parse(mcc.out)["method"], "mcc");
       for (const std::string method : {"subsets", "sides", "auto"}) {
@@ -136,8 +135,7 @@ TEST(Cli, HugeExactNumbersWork) {
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["result"], "separable");
     const CliRun v = run_cli("verify " + path + " --motion " + motion + " --subset " +
-                             j["subset"][0].get<std::string>() + " --twist " +
-                             [&] {
+                             j["subset"][0].get<std::string>() + " --twist " + [&] {
                                std::string t;
                                for (const auto& x : j["twist"]) t += (t.empty() ? "" : ",") + x.get<std::string>();
                                return t;
@@ -148,7 +146,8 @@ TEST(Cli, HugeExactNumbersWork) {
 }
 
 TEST(Cli, SinglePartIsAnInputError) {
-  const std::string path = write_temp("single.json", R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})");
+  const std::string path =
+      write_temp("single.json", R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": []})");
   const CliRun r = run_cli("partition " + path);
   EXPECT_EQ(r.status, 2) << r.out;
 }
@@ -158,8 +157,7 @@ TEST(Cli, SinglePartIsAnInputError) {
 TEST(Cli, OnePartPuzzleIsRefusedByName) {
   const CliRun r = run_cli("solve " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_origin.puz");
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("Cube_4x4x4_origin.puz: only one part (\"1\"); there is nothing to separate"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("Cube_4x4x4_origin.puz: only one part (\"1\"); there is nothing to separate"), std::string::npos)
       << r.out;
 }
 
@@ -168,7 +166,8 @@ TEST(Cli, DotTwistNeedsDotAndAMotion) {
   CliRun r = run_cli("partition " + example("peg_in_hole.json") + " --dot-twist 0,0,1");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("--dot-twist: needs --dot FILE"), std::string::npos) << r.out;
-  r = run_cli("partition " + example("peg_in_hole.json") + " --dot " + ::testing::TempDir() + "zero.dot --dot-twist 0,0/1,0.0");
+  r = run_cli("partition " + example("peg_in_hole.json") + " --dot " + ::testing::TempDir() +
+              "zero.dot --dot-twist 0,0/1,0.0");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("--dot-twist: the zero twist moves nothing"), std::string::npos) << r.out;
 }
@@ -188,7 +187,8 @@ TEST(Cli, StandardInputIsAnInput) {
   CliRun r = run_cli("partition /dev/stdin < " + example("peg_in_hole.json"));
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("SEPARABLE: {peg} moves with twist (0, 0, 1)"), std::string::npos) << r.out;
-  r = run_cli("solve /dev/stdin --quiet < " + std::string(INTERLOCK_TEST_DATA_DIR) + "/datasets/desia/Cube_4x4x4_K9.puz");
+  r = run_cli("solve /dev/stdin --quiet < " + std::string(INTERLOCK_TEST_DATA_DIR) +
+              "/datasets/desia/Cube_4x4x4_K9.puz");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("SEPARABLE: {1} moves"), std::string::npos) << r.out;
   const std::string stack = std::string(INTERLOCK_SOURCE_DIR) + "/examples/meshes/stack";
@@ -208,7 +208,8 @@ TEST(Cli, ProgressForcedWhenStderrIsNotATerminal) {
             "mcc: chart 3 of 3, 2 candidates, 2 LPs, 1 covering set\n");
   r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc 2>&1 >/dev/null | cat");
   EXPECT_EQ(r.out, "");  // not a terminal, not asked
-  r = run_cli("cells " + std::string(INTERLOCK_SOURCE_DIR) + "/examples/polytopes/three_squares.json --progress 2>&1 >/dev/null | cat");
+  r = run_cli("cells " + std::string(INTERLOCK_SOURCE_DIR) +
+              "/examples/polytopes/three_squares.json --progress 2>&1 >/dev/null | cat");
   EXPECT_EQ(r.out.rfind("cells: 1 covering set found\n", 0), 0u) << r.out;
   r = run_cli("partition " + example("peg_in_hole.json") + " --progress --quiet");
   EXPECT_EQ(r.status, 2) << r.out;  // they contradict each other
@@ -293,8 +294,8 @@ TEST(Cli, VersionAndHelp) {
   const CliRun version = run_cli("--version");
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out, "interlock 0.2.0\n");
-  for (const char* cmd : {"--help", "partition --help", "verify --help", "cells --help", "contacts --help",
-                          "solve --help"}) {
+  for (const char* cmd :
+       {"--help", "partition --help", "verify --help", "cells --help", "contacts --help", "solve --help"}) {
     const CliRun r = run_cli(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

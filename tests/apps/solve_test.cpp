@@ -21,11 +21,11 @@ ContactSet turning_only() {
   ContactSet a;
   a.ambient = 2;
   a.parts = {"in", "out"};
-  a.contacts.push_back({0, 1, v2(0, 0), v2(0, 1)});           // vy >= 0
-  a.contacts.push_back({0, 1, v2(1, 0), v2(0, 1)});           // vy + w >= 0
-  a.contacts.push_back({0, 1, v2(1, 1), v2(0, -1)});          // vy + w <= 0
-  a.contacts.push_back({0, 1, half_v2(0, 1), v2(1, 0)});      // vx - w/2 >= 0
-  a.contacts.push_back({0, 1, half_v2(2, 1), v2(-1, 0)});     // vx - w/2 <= 0
+  a.contacts.push_back({0, 1, v2(0, 0), v2(0, 1)});        // vy >= 0
+  a.contacts.push_back({0, 1, v2(1, 0), v2(0, 1)});        // vy + w >= 0
+  a.contacts.push_back({0, 1, v2(1, 1), v2(0, -1)});       // vy + w <= 0
+  a.contacts.push_back({0, 1, half_v2(0, 1), v2(1, 0)});   // vx - w/2 >= 0
+  a.contacts.push_back({0, 1, half_v2(2, 1), v2(-1, 0)});  // vx - w/2 <= 0
   return a;
 }
 
@@ -93,7 +93,9 @@ TEST(Solve, ResponsibleContactsAreTheInnerOnesTheTriedSeparationViolates) {
   // An inner bound of regular rows (the row that stops the turn): the row the
   // outer separation breaks is named, not the other sides' rows.
   const SolveResult r = solve(
-      [](ContactBound bound) { return analysis(bound, bound == ContactBound::inner ? Variant::locked : Variant::plain); },
+      [](ContactBound bound) {
+        return analysis(bound, bound == ContactBound::inner ? Variant::locked : Variant::plain);
+      },
       rigid());
   ASSERT_EQ(r.result, Result::undecided);
   ASSERT_FALSE(r.violated_contacts.empty());

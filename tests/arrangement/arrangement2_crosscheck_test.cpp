@@ -218,7 +218,8 @@ Reference reference_covers(const Instance& inst) {
   std::vector<Point> isolated;
   const std::vector<Point> domain_vertices = clipped_vertices(inst.domain);
   add_boundary(domain_vertices, segments, isolated);
-  for (const Rows& polygon : inst.polygons) add_boundary(clipped_vertices(concat(polygon, inst.domain)), segments, isolated);
+  for (const Rows& polygon : inst.polygons)
+    add_boundary(clipped_vertices(concat(polygon, inst.domain)), segments, isolated);
 
   Arr arr;
   CGAL::insert(arr, segments.begin(), segments.end());
@@ -285,11 +286,10 @@ void expect_point_matches(const Instance& inst, const CoveredCellsProblem& probl
   EXPECT_TRUE(holds_all(inst.domain, x, y)) << context << "point outside the domain";
   EXPECT_TRUE(contains_all(problem.domain, set.point)) << context;
   EXPECT_TRUE(std::is_sorted(set.cover.begin(), set.cover.end())) << context;
-  EXPECT_EQ(covering_set(inst, x, y), set.cover) << context << "point (" << x << ", " << y
-                                                  << ") does not lie in exactly its cover";
+  EXPECT_EQ(covering_set(inst, x, y), set.cover)
+      << context << "point (" << x << ", " << y << ") does not lie in exactly its cover";
   for (std::size_t r = 0; r < inst.polygons.size(); ++r)
-    EXPECT_EQ(polytope_contains(problem, r, set.point),
-              std::binary_search(set.cover.begin(), set.cover.end(), r))
+    EXPECT_EQ(polytope_contains(problem, r, set.point), std::binary_search(set.cover.begin(), set.cover.end(), r))
         << context << "polytope_contains disagrees for polytope " << r;
 }
 
@@ -318,8 +318,8 @@ bool crosscheck(const Instance& inst, FamilyStats& stats, bool certificates) {
   std::set<Cover> streamed;
   const CoveredCellsStats sstats = stream_covering_sets(problem, [&](const CoveringSet& set) {
     EXPECT_TRUE(streamed.insert(set.cover).second) << context << "cover streamed twice";
-    EXPECT_TRUE(ref.all.count(set.cover)) << context << "streamed cover " << covers_text({set.cover})
-                                          << " is the covering set of no cell";
+    EXPECT_TRUE(ref.all.count(set.cover))
+        << context << "streamed cover " << covers_text({set.cover}) << " is the covering set of no cell";
     expect_point_matches(inst, problem, set, context);
     return Visit::proceed;
   });
@@ -514,7 +514,8 @@ Instance rational(Rng& g) {
   const NT y1 = q(rint(g, 3 * d, 7 * d), d);
   inst.domain = box_rows(x0, y0, x1, y1);
   const long k = rint(g, 1, 8);
-  for (long i = 0; i < k; ++i) inst.polygons.push_back(rerepresent(g, random_halfspace_polygon(g, -1, 5, rint(g, 2, 6))));
+  for (long i = 0; i < k; ++i)
+    inst.polygons.push_back(rerepresent(g, random_halfspace_polygon(g, -1, 5, rint(g, 2, 6))));
   return inst;
 }
 
@@ -544,7 +545,8 @@ Instance nested(Rng& g) {
     const long n = rint(g, 3, 5);
     for (long i = 0; i < n; ++i) pts.push_back(rpoint(g, -2, 8));
     Point centre = pts[0];
-    if (coin(g, 50)) centre = Point((pts[0].x() + pts[1].x() + pts[2].x()) / 3, (pts[0].y() + pts[1].y() + pts[2].y()) / 3);
+    if (coin(g, 50))
+      centre = Point((pts[0].x() + pts[1].x() + pts[2].x()) / 3, (pts[0].y() + pts[1].y() + pts[2].y()) / 3);
     inst.polygons.push_back(hull_rows(pts));
     const long copies = rint(g, 1, 3);
     for (long c = 0; c < copies && static_cast<long>(inst.polygons.size()) < k; ++c) {
@@ -565,7 +567,8 @@ Instance nested(Rng& g) {
 
 Instance grid_shared(Rng& g) {
   Instance inst;
-  inst.domain = coin(g, 70) ? box_rows(0, 0, 6, 6) : hull_rows({Point(0, 0), Point(6, 0), Point(6, 4), Point(2, 6), Point(0, 4)});
+  inst.domain =
+      coin(g, 70) ? box_rows(0, 0, 6, 6) : hull_rows({Point(0, 0), Point(6, 0), Point(6, 4), Point(2, 6), Point(0, 4)});
   const long k = rint(g, 2, 8);
   for (long i = 0; i < k; ++i) {
     auto c = [&g] { return 2 * rint(g, 0, 3); };  // coordinates in {0, 2, 4, 6}
@@ -611,12 +614,12 @@ Instance segments_points(Rng& g) {
         break;
       }
       case 3:  // three collinear points: a segment described by a hull
-        {
-          const Point p = rpoint(g, 0, 3);
-          const long dx = rint(g, -1, 1), dy = rint(g, -1, 1);
-          inst.polygons.push_back(hull_rows({p, Point(p.x() + dx, p.y() + dy), Point(p.x() + 3 * dx, p.y() + 3 * dy)}));
-          break;
-        }
+      {
+        const Point p = rpoint(g, 0, 3);
+        const long dx = rint(g, -1, 1), dy = rint(g, -1, 1);
+        inst.polygons.push_back(hull_rows({p, Point(p.x() + dx, p.y() + dy), Point(p.x() + 3 * dx, p.y() + 3 * dy)}));
+        break;
+      }
       default:
         inst.polygons.push_back(random_hull_polygon(g, 0, 6, 0, 6));
     }
@@ -707,19 +710,19 @@ Instance zero_rows(Rng& g) {
         inst.polygons.push_back({Row{NT(0), NT(0), q(rint(g, -1, 2), 2)}});
         break;
       case 1:  // zero rows with b = 0 around a polygon
-        {
-          Rows p = random_hull_polygon(g, -2, 8, -2, 8);
-          p.insert(p.begin() + rint(g, 0, p.size()), row(0, 0, 0));
-          inst.polygons.push_back(p);
-          break;
-        }
+      {
+        Rows p = random_hull_polygon(g, -2, 8, -2, 8);
+        p.insert(p.begin() + rint(g, 0, p.size()), row(0, 0, 0));
+        inst.polygons.push_back(p);
+        break;
+      }
       case 2:  // a zero row with b < 0 makes a real polygon empty
-        {
-          Rows p = random_hull_polygon(g, -2, 8, -2, 8);
-          p.push_back(Row{NT(0), NT(0), q(-1, rint(g, 1, 3))});
-          inst.polygons.push_back(p);
-          break;
-        }
+      {
+        Rows p = random_hull_polygon(g, -2, 8, -2, 8);
+        p.push_back(Row{NT(0), NT(0), q(-1, rint(g, 1, 3))});
+        inst.polygons.push_back(p);
+        break;
+      }
       default:
         inst.polygons.push_back(random_halfspace_polygon(g, -1, 7));
     }
@@ -745,7 +748,8 @@ Instance degenerate_domain(Rng& g) {
   }
   const long k = rint(g, 1, 6);
   for (long i = 0; i < k; ++i)
-    inst.polygons.push_back(coin(g, 50) ? random_hull_polygon(g, -1, 7, -1, 7) : hull_rows({rpoint(g, 0, 6), rpoint(g, 0, 6)}));
+    inst.polygons.push_back(coin(g, 50) ? random_hull_polygon(g, -1, 7, -1, 7)
+                                        : hull_rows({rpoint(g, 0, 6), rpoint(g, 0, 6)}));
   return inst;
 }
 
@@ -763,9 +767,9 @@ FamilyStats run_family(const std::string& name, unsigned base_seed, int count, c
       break;
     }
   }
-  std::cout << "[ family   ] " << name << ": " << stats.instances << " instances, " << stats.polygons
-            << " polygons, " << stats.cells << " cells in the domain, " << stats.maximal << " maximal sets, "
-            << stats.streamed << " streamed covers, " << stats.empty_domains << " empty domains\n";
+  std::cout << "[ family   ] " << name << ": " << stats.instances << " instances, " << stats.polygons << " polygons, "
+            << stats.cells << " cells in the domain, " << stats.maximal << " maximal sets, " << stats.streamed
+            << " streamed covers, " << stats.empty_domains << " empty domains\n";
   return stats;
 }
 
@@ -843,7 +847,9 @@ TEST(Arrangement2Known, ThreePairwiseButNoTriple) {
 }
 
 TEST(Arrangement2Known, NoPolygonMeetsTheDomain) {
-  expect_known(known(box_rows(0, 0, 4, 4), {box_rows(5, 5, 6, 6), Rows{row(-1, 0, -3), row(0, -1, -3), row(1, 1, 5)}, box_rows(-3, 0, -1, 4)}), {{}});
+  expect_known(known(box_rows(0, 0, 4, 4), {box_rows(5, 5, 6, 6), Rows{row(-1, 0, -3), row(0, -1, -3), row(1, 1, 5)},
+                                            box_rows(-3, 0, -1, 4)}),
+               {{}});
 }
 
 TEST(Arrangement2Known, EmptyDomainHasNoCells) {
@@ -866,7 +872,8 @@ TEST(Arrangement2Known, PointAndSegmentOnTheDomainCorner) {
 }
 
 TEST(Arrangement2Known, StreamingStopsWhenAsked) {
-  const Instance inst = known(box_rows(0, 0, 10, 10), {box_rows(1, 1, 2, 2), box_rows(4, 4, 5, 5), box_rows(7, 7, 8, 8)});
+  const Instance inst =
+      known(box_rows(0, 0, 10, 10), {box_rows(1, 1, 2, 2), box_rows(4, 4, 5, 5), box_rows(7, 7, 8, 8)});
   int calls = 0;
   stream_covering_sets(to_problem(inst), [&calls](const CoveringSet&) {
     ++calls;

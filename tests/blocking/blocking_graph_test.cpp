@@ -45,7 +45,7 @@ TEST(BlockingGraph, StrongConnectivityAgreesWithSinkComponents) {
       connected += expected;
     }
   }
-  EXPECT_GT(connected, trials / 10);          // both answers occur often
+  EXPECT_GT(connected, trials / 10);  // both answers occur often
   EXPECT_LT(connected, trials - trials / 10);
 }
 

@@ -79,8 +79,8 @@ TEST(ChartView, RampPolygonsAreCutExactlyByTheContactPlane) {
   EXPECT_EQ(block_moves.fixed, 1u);
   EXPECT_EQ(block_moves.pair, 0u);
   EXPECT_EQ(block_moves.piece, 0u);
-  EXPECT_EQ(block_moves.vertices, (std::vector<Vector>{ints({1, -1}), ints({1, 1}), ints({-1, 1}),
-                                                        rationals({-1, Rational(1, 3)})}));
+  EXPECT_EQ(block_moves.vertices,
+            (std::vector<Vector>{ints({1, -1}), ints({1, 1}), ints({-1, 1}), rationals({-1, Rational(1, 3)})}));
   const ChartPolygon& ramp_moves = view.polygons[1];
   EXPECT_EQ(ramp_moves.moving, 1u);
   EXPECT_EQ(ramp_moves.fixed, 0u);
@@ -143,7 +143,8 @@ TEST(ChartView, PlanarRigidUnionsGiveOnePolygonPerPiece) {
   // or -vy - 1 >= 0 (its bottom edge); B against A with vx - 1 >= 0 (the
   // right edge) or vy + 1 >= 0 (the whole square).
   std::vector<std::vector<Vector>> a_moves, b_moves;
-  for (const ChartPolygon& polygon : view.polygons) (polygon.moving == 0 ? a_moves : b_moves).push_back(polygon.vertices);
+  for (const ChartPolygon& polygon : view.polygons)
+    (polygon.moving == 0 ? a_moves : b_moves).push_back(polygon.vertices);
   std::sort(a_moves.begin(), a_moves.end());
   std::sort(b_moves.begin(), b_moves.end());
   const std::vector<Vector> bottom = {ints({-1, -1}), ints({1, -1})}, right = {ints({1, -1}), ints({1, 1})};
@@ -162,9 +163,9 @@ bool polygon_contains(const std::vector<Vector>& vertices, const Vector& x) {
     case 1:
       return vertices[0] == x;
     case 2:
-      return cross(vertices[0], vertices[1], x).is_zero() &&
-             std::min(vertices[0][0], vertices[1][0]) <= x[0] && x[0] <= std::max(vertices[0][0], vertices[1][0]) &&
-             std::min(vertices[0][1], vertices[1][1]) <= x[1] && x[1] <= std::max(vertices[0][1], vertices[1][1]);
+      return cross(vertices[0], vertices[1], x).is_zero() && std::min(vertices[0][0], vertices[1][0]) <= x[0] &&
+             x[0] <= std::max(vertices[0][0], vertices[1][0]) && std::min(vertices[0][1], vertices[1][1]) <= x[1] &&
+             x[1] <= std::max(vertices[0][1], vertices[1][1]);
     default:
       for (std::size_t i = 0; i < vertices.size(); ++i)
         if (cross(vertices[i], vertices[(i + 1) % vertices.size()], x).sign() < 0) return false;
@@ -175,7 +176,8 @@ bool polygon_contains(const std::vector<Vector>& vertices, const Vector& x) {
 // Strictly convex and counter-clockwise from the lowest vertex.
 void expect_well_formed(const std::vector<Vector>& vertices) {
   for (std::size_t i = 1; i < vertices.size(); ++i) {
-    EXPECT_TRUE(vertices[0][1] < vertices[i][1] || (vertices[0][1] == vertices[i][1] && vertices[0][0] < vertices[i][0]));
+    EXPECT_TRUE(vertices[0][1] < vertices[i][1] ||
+                (vertices[0][1] == vertices[i][1] && vertices[0][0] < vertices[i][0]));
   }
   if (vertices.size() < 3) return;
   for (std::size_t i = 0; i < vertices.size(); ++i) {

@@ -19,8 +19,8 @@ struct Family {
   int instances;
 };
 
-testing::RandomAssemblyOptions generator(int ambient, std::size_t max_parts, std::size_t max_contacts,
-                                         bool degenerate, bool dense = false) {
+testing::RandomAssemblyOptions generator(int ambient, std::size_t max_parts, std::size_t max_contacts, bool degenerate,
+                                         bool dense = false) {
   testing::RandomAssemblyOptions gen;
   gen.ambient = ambient;
   gen.max_parts = max_parts;
@@ -108,7 +108,8 @@ TEST(CrossCheck, MccAndSidesAgreeWithSubsets) {
     EXPECT_GT(family_separable, 0) << f.name;
     EXPECT_LT(family_separable, f.instances) << f.name;
     separable += family_separable;
-    RecordProperty(std::string(f.name), std::to_string(family_separable) + "/" + std::to_string(f.instances) + " separable");
+    RecordProperty(std::string(f.name),
+                   std::to_string(family_separable) + "/" + std::to_string(f.instances) + " separable");
   }
   EXPECT_GE(total, 500);
   RecordProperty("instances", total);

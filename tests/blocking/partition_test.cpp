@@ -99,8 +99,10 @@ TEST(PairCones, TooManyPiecesNameTheParts) {
   };
   EXPECT_EQ(message(glue(3, {})), "the union contacts of part lid and part box expand to more than " +
                                       std::to_string(kMaxPiecesPerPair) + " convex pieces");
-  EXPECT_EQ(message(glue(3, {{1, 2}})), "the union contacts of part lid and the body of parts box, pin expand to "
-                                        "more than " + std::to_string(kMaxPiecesPerPair) + " convex pieces");
+  EXPECT_EQ(message(glue(3, {{1, 2}})),
+            "the union contacts of part lid and the body of parts box, pin expand to "
+            "more than " +
+                std::to_string(kMaxPiecesPerPair) + " convex pieces");
 }
 
 TEST(Partition, UnionContactsDecideLikeTheirPieces) {
@@ -205,8 +207,10 @@ TEST(Partition, PegInHoleOnlyRises) {
   ASSERT_EQ(r.separations.size(), 1u);
   const Separation& s = r.separations[0];
   // Either the peg rises or the block drops.
-  if (s.subset == std::vector<std::size_t>{0}) EXPECT_EQ(s.twist, ints({0, 0, 1}));
-  else EXPECT_EQ(s.twist, ints({0, 0, -1}));
+  if (s.subset == std::vector<std::size_t>{0})
+    EXPECT_EQ(s.twist, ints({0, 0, 1}));
+  else
+    EXPECT_EQ(s.twist, ints({0, 0, -1}));
   const PartitionResult rigid = run(a, MotionKind::rigid);
   ASSERT_TRUE(rigid.separable);
   expect_valid(a, MotionKind::rigid, rigid);

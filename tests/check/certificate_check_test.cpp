@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
-#include <nlohmann/json.hpp>
 
-#include "interlock/io/input_error.h"
 #include "interlock/blocking/multi_hand.h"
+#include "interlock/io/input_error.h"
 #include "support/assemblies.h"
 #include "support/certificates.h"
 #include "support/cli.h"
@@ -200,17 +200,18 @@ struct Mutation {
 };
 
 std::vector<Mutation> mutations() {
-  return {{"weight_zero", with_weight(interlocked_frame(), "0"), "weight 0 is 0, not positive"},
-          {"weight_negative", with_weight(interlocked_frame(), "-1"), "weight 0 is -1, not positive"},
-          {"row_dropped", with_row_dropped(interlocked_frame()), "do not sum to zero"},
-          {"row_within_one_side", with_row_within_one_side(interlocked_frame()), "not between bodies on opposite sides"},
-          {"split_branch_missing", with_branch_removed(interlocked_frame()), "no \"stays\" branch"},
-          {"union_option_left_out", with_choice_removed(channel()), "has 2 alternatives but 1 options"},
-          {"normal_changed", with_normal_changed(interlocked_frame()), "do not sum to zero"},
-          {"part_missing", with_part_missing(interlocked_frame()), "is in no body"},
-          {"span_weight_changed", with_span_weight_doubled(spans_certificate()), "combination 1 is not its unit vector"},
-          {"multi_handed_weight_zero", with_first_weight_zero(multi_handed(MotionKind::translation)), "not positive"},
-          {"motion_field_violates", with_field_translating(), "the motion field violates contact"}};
+  return {
+      {"weight_zero", with_weight(interlocked_frame(), "0"), "weight 0 is 0, not positive"},
+      {"weight_negative", with_weight(interlocked_frame(), "-1"), "weight 0 is -1, not positive"},
+      {"row_dropped", with_row_dropped(interlocked_frame()), "do not sum to zero"},
+      {"row_within_one_side", with_row_within_one_side(interlocked_frame()), "not between bodies on opposite sides"},
+      {"split_branch_missing", with_branch_removed(interlocked_frame()), "no \"stays\" branch"},
+      {"union_option_left_out", with_choice_removed(channel()), "has 2 alternatives but 1 options"},
+      {"normal_changed", with_normal_changed(interlocked_frame()), "do not sum to zero"},
+      {"part_missing", with_part_missing(interlocked_frame()), "is in no body"},
+      {"span_weight_changed", with_span_weight_doubled(spans_certificate()), "combination 1 is not its unit vector"},
+      {"multi_handed_weight_zero", with_first_weight_zero(multi_handed(MotionKind::translation)), "not positive"},
+      {"motion_field_violates", with_field_translating(), "the motion field violates contact"}};
 }
 
 TEST(CertificateCheck, TheCheckerRejectsEveryMutation) {

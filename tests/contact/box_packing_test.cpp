@@ -16,8 +16,8 @@
 #include "interlock/blocking/partition.h"
 #include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/contact/voxel_contacts.h"
-#include "support/voxel_crosscheck.h"
 #include "support/meshes.h"
+#include "support/voxel_crosscheck.h"
 
 namespace interlock {
 namespace {
@@ -41,12 +41,12 @@ void cut(std::mt19937& rng, const Box& box, int depth, std::vector<Box>& out) {
   cut(rng, high, depth - 1, out);
 }
 
-
 TEST(BoxPackings, AgreeWithTheVoxelAnalysis) {
   std::mt19937 rng(7);
   testing::CrosscheckTally tally;
   for (int trial = 0; trial < 50; ++trial) {
-    const Box whole{0, 0, 0, 2 + static_cast<long>(rng() % 4), 2 + static_cast<long>(rng() % 3), 1 + static_cast<long>(rng() % 3)};
+    const Box whole{
+        0, 0, 0, 2 + static_cast<long>(rng() % 4), 2 + static_cast<long>(rng() % 3), 1 + static_cast<long>(rng() % 3)};
     std::vector<Box> pieces;
     cut(rng, whole, 5, pieces);
     std::vector<Box> boxes;
@@ -83,8 +83,7 @@ TEST(BoxPackings, AgreeWithTheVoxelAnalysis) {
   EXPECT_GT(tally.decisions, 100u);
   EXPECT_GT(tally.unions, 10u);      // degenerate contacts occurred
   EXPECT_GT(tally.interlocked, 0u);  // both answers occur
-  std::printf("%zu decisions, %zu interlocked, %zu union contacts\n", tally.decisions, tally.interlocked,
-              tally.unions);
+  std::printf("%zu decisions, %zu interlocked, %zu union contacts\n", tally.decisions, tally.interlocked, tally.unions);
 }
 
 }  // namespace

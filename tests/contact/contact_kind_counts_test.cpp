@@ -25,8 +25,16 @@ ContactKinds kinds_of(const std::vector<PartMesh>& parts) {
 
 // Every count, in declaration order, so that one comparison checks them all.
 std::vector<std::size_t> counts(const ContactKinds& k) {
-  return {k.regions,     k.face_face_polygons,  k.face_face_vertices, k.edge_face, k.vertex_face, k.crossing_edge_edge,
-          k.collinear_edge_edge, k.vertex_edge, k.vertex_vertex,      k.other};
+  return {k.regions,
+          k.face_face_polygons,
+          k.face_face_vertices,
+          k.edge_face,
+          k.vertex_face,
+          k.crossing_edge_edge,
+          k.collinear_edge_edge,
+          k.vertex_edge,
+          k.vertex_vertex,
+          k.other};
 }
 
 ContactKinds only_region_with(std::size_t ContactKinds::*kind) {
@@ -55,9 +63,9 @@ TEST(ContactKindCounts, CubeOnCubeIsOneFaceFacePolygonWithFourVertices) {
 TEST(ContactKindCounts, OverlappingSquaresGiveTheirOverlapsCorners) {
   // The top cube shifted by (1/2, 1/2): the contact [1/2, 1]^2 has two
   // corners from each cube's edges crossing and one vertex of each.
-  const ContactKinds k = kinds_of({box_mesh("top", {Rational(1, 2), Rational(1, 2), Rational(1)},
-                                             {Rational(3, 2), Rational(3, 2), Rational(2)}),
-                                    box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
+  const ContactKinds k = kinds_of(
+      {box_mesh("top", {Rational(1, 2), Rational(1, 2), Rational(1)}, {Rational(3, 2), Rational(3, 2), Rational(2)}),
+       box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
   EXPECT_EQ(k.face_face_polygons, 1u);
   EXPECT_EQ(k.face_face_vertices, 4u);
   EXPECT_EQ(k.regions, 1u);
@@ -80,8 +88,8 @@ TEST(ContactKindCounts, CubesSharingOnlyAVertexAreOneVertexVertex) {
 TEST(ContactKindCounts, EdgeOnFaceVertexOnFaceAndCrossingEdges) {
   const PartMesh prism = triangular_prism("prism", 1, 1, 3, {{{1, 3}, {0, 2}, {1, 1}}});  // lying on its edge
   EXPECT_EQ(counts(kinds_of({prism, kTable})), counts(only_region_with(&ContactKinds::edge_face)));
-  const PartMesh spike = mesh_of("spike", {{2, 2, 0}, {1, 1, 1}, {3, 1, 1}, {2, 3, 1}},
-                                 {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}});
+  const PartMesh spike =
+      mesh_of("spike", {{2, 2, 0}, {1, 1, 1}, {3, 1, 1}, {2, 3, 1}}, {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}});
   EXPECT_EQ(counts(kinds_of({spike, kTable})), counts(only_region_with(&ContactKinds::vertex_face)));
   const PartMesh along_x = triangular_prism("upper", 0, -2, 2, {{{0, 0}, {1, 1}, {-1, 1}}});
   const PartMesh along_y = triangular_prism("lower", 1, -2, 2, {{{0, 0}, {-1, -1}, {-1, 1}}});
@@ -104,8 +112,8 @@ PartMesh prism_along_x(const std::string& name, const std::vector<std::array<lon
   const std::size_t n = section.size();
   std::vector<std::vector<std::size_t>> faces(2);
   for (std::size_t i = 0; i < n; ++i) {
-    faces[0].push_back(n + i);          // the end x = hi, seen from +x
-    faces[1].push_back(n - 1 - i);      // the end x = lo, seen from -x
+    faces[0].push_back(n + i);      // the end x = hi, seen from +x
+    faces[1].push_back(n - 1 - i);  // the end x = lo, seen from -x
     faces.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
   }
   return mesh_of(name, points, faces);
@@ -125,8 +133,7 @@ TEST(ContactKindCounts, OnePairWithAFaceContactAndAnEdgeContactApart) {
   // The cube [0,2]^3 sits on the part below, which also reaches round to
   // touch the cube's edge y = 2, z = 2 from outside (edge on edge).
   const PartMesh cube = prism_along_x("cube", {{0, 0}, {2, 0}, {2, 2}, {0, 2}}, 0, 2);
-  const PartMesh hook =
-      prism_along_x("hook", {{0, -2}, {4, -2}, {4, 4}, {2, 4}, {2, 2}, {3, 1}, {3, 0}, {0, 0}}, 0, 2);
+  const PartMesh hook = prism_along_x("hook", {{0, -2}, {4, -2}, {4, 4}, {2, 4}, {2, 2}, {3, 1}, {3, 0}, {0, 0}}, 0, 2);
   ContactKinds expected;
   expected.regions = 2;
   expected.face_face_polygons = 1;
@@ -134,7 +141,6 @@ TEST(ContactKindCounts, OnePairWithAFaceContactAndAnEdgeContactApart) {
   expected.collinear_edge_edge = 1;
   EXPECT_EQ(counts(kinds_of({cube, hook})), counts(expected));
 }
-
 
 // A square ring, [0,6]^2 minus (2,4)^2, from z = 0 to 1. Its flat faces are
 // trapezoids (a face cannot have a hole); the bottom is split once more

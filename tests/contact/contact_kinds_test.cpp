@@ -40,7 +40,8 @@ TEST(ContactKinds, EdgeOnFace) {
 }
 
 TEST(ContactKinds, VertexOnFace) {
-  const PartMesh spike = mesh_of("spike", {{2, 2, 0}, {1, 1, 1}, {3, 1, 1}, {2, 3, 1}}, {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}});
+  const PartMesh spike =
+      mesh_of("spike", {{2, 2, 0}, {1, 1, 1}, {3, 1, 1}, {2, 3, 1}}, {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}, {1, 2, 3}});
   const ContactAnalysis c = analyse({spike, kTable});
   EXPECT_EQ(rows(c), (std::set<std::pair<Vector, Vector>>{{v3(2, 2, 0), v3(0, 0, 1)}}));
   EXPECT_TRUE(c.assembly.union_contacts.empty());
@@ -49,7 +50,7 @@ TEST(ContactKinds, VertexOnFace) {
 TEST(ContactKinds, CrossingEdges) {
   // A wedge along x with its edge down, on a wedge along y with its edge up:
   // they touch at the origin, and the plane of both edges separates them.
-  const PartMesh upper = triangular_prism("upper", 0, -2, 2, {{{0, 0}, {1, 1}, {-1, 1}}});   // (y, z)
+  const PartMesh upper = triangular_prism("upper", 0, -2, 2, {{{0, 0}, {1, 1}, {-1, 1}}});    // (y, z)
   const PartMesh lower = triangular_prism("lower", 1, -2, 2, {{{0, 0}, {-1, -1}, {-1, 1}}});  // (z, x)
   const ContactAnalysis c = analyse({upper, lower});
   EXPECT_EQ(rows(c), (std::set<std::pair<Vector, Vector>>{{v3(0, 0, 0), v3(0, 0, 1)}}));
@@ -66,9 +67,7 @@ TEST(ContactKinds, ParallelEdgesTouchingAlongALineAreAUnion) {
   // Along the line K_upper = {z >= |y|}, K_lower = {z <= -|y|}, so
   // int(K_lower - K_upper) = int(K_lower), whose facets z = -y and z = y give
   // "u_y + u_z >= 0 or u_z - u_y >= 0"; outer bound: at both ends.
-  const auto pieces_at = [](const Vector& p) {
-    return UnionPieces{{{p, v3(0, 1, 1)}}, {{p, v3(0, -1, 1)}}};
-  };
+  const auto pieces_at = [](const Vector& p) { return UnionPieces{{{p, v3(0, 1, 1)}}, {{p, v3(0, -1, 1)}}}; };
   EXPECT_EQ(unions_of(c), (std::set<UnionPieces>{pieces_at(v3(-1, 0, 0)), pieces_at(v3(1, 0, 0))}));
   for (const UnionContactNote& note : c.union_notes) EXPECT_TRUE(note.from_segment);
 }
@@ -93,10 +92,9 @@ TEST(ContactKinds, PyramidsApexToApexAreAFourWayUnion) {
   // of its four facets one allowed halfspace, e.g. z = -x gives
   // u_x + u_z >= 0. Each contains straight up and excludes straight down.
   const Vector o = v3(0, 0, 0);
-  EXPECT_EQ(unions_of(c), (std::set<UnionPieces>{{{{o, v3(1, 0, 1)}},
-                                                  {{o, v3(-1, 0, 1)}},
-                                                  {{o, v3(0, 1, 1)}},
-                                                  {{o, v3(0, -1, 1)}}}}));
+  EXPECT_EQ(
+      unions_of(c),
+      (std::set<UnionPieces>{{{{o, v3(1, 0, 1)}}, {{o, v3(-1, 0, 1)}}, {{o, v3(0, 1, 1)}}, {{o, v3(0, -1, 1)}}}}));
 }
 
 // Vertex on edge: the apex of a pyramid on the interior of an edge of the
@@ -180,8 +178,8 @@ TEST(ContactKinds, RingOnTableTouchesAlongAnAreaWithAHole) {
 }
 
 TEST(ContactKinds, SeparatePartsOnOnePlaneHaveOneHullEach) {
-  const ContactAnalysis c = analyse({box_mesh("left", at(0, 0, 0), at(1, 1, 1)), box_mesh("right", at(3, 0, 0), at(4, 1, 1)),
-                                     kTable});
+  const ContactAnalysis c =
+      analyse({box_mesh("left", at(0, 0, 0), at(1, 1, 1)), box_mesh("right", at(3, 0, 0), at(4, 1, 1)), kTable});
   // Each block has its own pair; each pair's hull is its square.
   EXPECT_EQ(c.assembly.contacts.size(), 8u);
   EXPECT_EQ(c.pairs.size(), 2u);
@@ -260,7 +258,8 @@ TEST(ContactKinds, TriangulatedFacesGiveTheSameContacts) {
                                                           {v3(1, 3, 0), v3(0, 0, 1)}}));
   EXPECT_TRUE(c.assembly.union_contacts.empty());
   // Shifted so that the diagonals of the two parts cross: still the corners of the overlap.
-  const ContactAnalysis shifted = analyse({triangulated(box_mesh("top", at(3, 3, 0), at(5, 5, 1))), triangulated(kTable)});
+  const ContactAnalysis shifted =
+      analyse({triangulated(box_mesh("top", at(3, 3, 0), at(5, 5, 1))), triangulated(kTable)});
   EXPECT_EQ(rows(shifted), (std::set<std::pair<Vector, Vector>>{{v3(3, 3, 0), v3(0, 0, 1)},
                                                                 {v3(4, 3, 0), v3(0, 0, 1)},
                                                                 {v3(4, 4, 0), v3(0, 0, 1)},
@@ -276,9 +275,8 @@ PolygonPart polygon(const std::string& name, const std::vector<std::array<long, 
 }
 
 TEST(ContactKinds, PlanarEdgeContact) {
-  const ContactAnalysis c = planar_contacts({polygon("a", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}),
-                                             polygon("b", {{1, 0}, {2, 0}, {2, 2}, {1, 2}})},
-                                            {});
+  const ContactAnalysis c = planar_contacts(
+      {polygon("a", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}), polygon("b", {{1, 0}, {2, 0}, {2, 2}, {1, 2}})}, {});
   EXPECT_EQ(c.assembly.ambient, 2);
   std::set<std::pair<Vector, Vector>> expected{{{Rational(1), Rational(0)}, {Rational(-1), Rational(0)}},
                                                {{Rational(1), Rational(1)}, {Rational(-1), Rational(0)}}};
@@ -287,9 +285,8 @@ TEST(ContactKinds, PlanarEdgeContact) {
 }
 
 TEST(ContactKinds, PlanarCornerContactIsAnExactUnion) {
-  const ContactAnalysis c = planar_contacts({polygon("a", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}),
-                                             polygon("b", {{1, 1}, {2, 1}, {2, 2}, {1, 2}})},
-                                            {});
+  const ContactAnalysis c = planar_contacts(
+      {polygon("a", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}), polygon("b", {{1, 1}, {2, 1}, {2, 2}, {1, 2}})}, {});
   EXPECT_TRUE(c.assembly.contacts.empty());
   ASSERT_EQ(c.assembly.union_contacts.size(), 1u);
   const UnionContact& u = c.assembly.union_contacts[0];

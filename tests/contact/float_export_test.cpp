@@ -133,8 +133,7 @@ struct Tally {
 
 // One export at one EPS and motion against the exact answer; failures say which.
 void check(const ExampleCase& c, const Outcome& exact, const Outcome& snapped, MotionKind motion,
-           const Placement& placement, bool rotated, double eps, double noise, const std::string& label,
-           Tally& tally) {
+           const Placement& placement, bool rotated, double eps, double noise, const std::string& label, Tally& tally) {
   ++tally.runs;
   if (snapped.error) {
     ++tally.refused;
@@ -146,8 +145,7 @@ void check(const ExampleCase& c, const Outcome& exact, const Outcome& snapped, M
   const bool same_answer = snapped.separable == exact.separable;
   // The design's direction, where the same bodies move (another subset may
   // be found first: the search order depends on the coordinates).
-  const bool same_subset = snapped.subset == exact.subset ||
-                           snapped.subset == complement(exact.subset, c.parts.size());
+  const bool same_subset = snapped.subset == exact.subset || snapped.subset == complement(exact.subset, c.parts.size());
   bool design_direction = true;
   if (same_answer && same_subset && exact.separable && motion == MotionKind::translation) {
     if (rotated) {
@@ -162,8 +160,8 @@ void check(const ExampleCase& c, const Outcome& exact, const Outcome& snapped, M
     return;
   }
   ++tally.wrong;
-  ADD_FAILURE() << label << ": " << (snapped.separable ? "separable" : "interlocked") << " (exact: "
-                << (exact.separable ? "separable" : "interlocked") << ")"
+  ADD_FAILURE() << label << ": " << (snapped.separable ? "separable" : "interlocked")
+                << " (exact: " << (exact.separable ? "separable" : "interlocked") << ")"
                 << (same_answer ? ", direction " + to_text_twist(snapped.twist) + " not the design's" : "");
 }
 
@@ -187,12 +185,11 @@ Tally run_exports(const std::vector<MotionKind>& motions, const std::vector<unsi
               ToleranceOptions options;
               options.distance = Rational::from_double(eps);
               const Outcome snapped = solve(c, exported, motion, &options);
-              const std::string label = c.name + (motion == MotionKind::rigid ? " rigid" : " translation") +
-                                        (rotated ? " rotated" : " unrotated") +
-                                        (kind == ExportKind::float32 ? " float32" : " noisy") + " seed " +
-                                        std::to_string(seed) + " eps " + std::to_string(eps) + " (noise " +
-                                        std::to_string(noise) + ")" +
-                                        (snapped.error ? "" : " twist " + to_text_twist(snapped.twist));
+              const std::string label =
+                  c.name + (motion == MotionKind::rigid ? " rigid" : " translation") +
+                  (rotated ? " rotated" : " unrotated") + (kind == ExportKind::float32 ? " float32" : " noisy") +
+                  " seed " + std::to_string(seed) + " eps " + std::to_string(eps) + " (noise " + std::to_string(noise) +
+                  ")" + (snapped.error ? "" : " twist " + to_text_twist(snapped.twist));
               check(c, exact, snapped, motion, placement, rotated, eps, noise, label, tally);
             }
           }

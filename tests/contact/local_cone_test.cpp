@@ -164,8 +164,10 @@ TEST(PlaneView, TurnSignAgreesWithExactEvaluation) {
 // plane_side certifies vertices on a face's plane without exact arithmetic
 // and still agrees with it.
 TEST(PlaneView, PlaneSideAgreesWithExactEvaluation) {
-  const Solid a = make_solid(box_mesh("a", {Rational(0), Rational(0), Rational(0)}, {Rational(1, 2), Rational(3, 4), Rational(1)}));
-  const Solid b = make_solid(box_mesh("b", {Rational(1, 2), Rational(-1, 4), Rational(1, 3)}, {Rational(1), Rational(3, 4), Rational(5, 3)}));
+  const Solid a =
+      make_solid(box_mesh("a", {Rational(0), Rational(0), Rational(0)}, {Rational(1, 2), Rational(3, 4), Rational(1)}));
+  const Solid b = make_solid(
+      box_mesh("b", {Rational(1, 2), Rational(-1, 4), Rational(1, 3)}, {Rational(1), Rational(3, 4), Rational(5, 3)}));
   for (const Solid* s : {&a, &b})
     for (const Solid* t : {&a, &b})
       for (const SolidFace& f : t->faces)

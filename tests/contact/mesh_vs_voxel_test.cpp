@@ -17,13 +17,12 @@
 #include "interlock/blocking/partition.h"
 #include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/contact/voxel_contacts.h"
-#include "support/voxel_crosscheck.h"
 #include "support/meshes.h"
+#include "support/voxel_crosscheck.h"
 #include "support/voxel_puzzles.h"
 
 namespace interlock {
 namespace {
-
 
 VoxelGrid random_grid(std::mt19937& rng, std::size_t parts) {
   VoxelGrid grid;
@@ -76,8 +75,8 @@ TEST(MeshVsVoxel, RegionGrownPuzzlesAgree) {
     options.seed = seed;
     const VoxelGrid grid = testing::random_voxel_puzzle(options);
     testing::expect_mesh_matches_voxel(
-        meshes_of(grid), grid, [] { return std::vector<std::vector<std::size_t>>{}; },
-        "seed " + std::to_string(seed), tally);
+        meshes_of(grid), grid, [] { return std::vector<std::vector<std::size_t>>{}; }, "seed " + std::to_string(seed),
+        tally);
     if (::testing::Test::HasFatalFailure()) return;
   }
   EXPECT_EQ(tally.decisions, 8u * 3u);

@@ -26,7 +26,8 @@ ContactAnalysis analyse(const std::vector<PartMesh>& parts, ContactBound bound =
 }
 
 TEST(PolyhedralContacts, StackedCubesTouchOnTheirWholeFace) {
-  const ContactAnalysis c = analyse({box_mesh("top", at(0, 0, 1), at(1, 1, 2)), box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
+  const ContactAnalysis c =
+      analyse({box_mesh("top", at(0, 0, 1), at(1, 1, 2)), box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
   ASSERT_EQ(c.assembly.contacts.size(), 4u);
   EXPECT_TRUE(c.assembly.union_contacts.empty());
   for (const Contact& k : c.assembly.contacts) {
@@ -39,9 +40,9 @@ TEST(PolyhedralContacts, StackedCubesTouchOnTheirWholeFace) {
 
 TEST(PolyhedralContacts, OffsetFacesGiveTheOverlapSquare) {
   // The top cube is shifted by (1/2, 1/2): the contact is [1/2,1]^2.
-  const ContactAnalysis c = analyse({box_mesh("top", {Rational(1, 2), Rational(1, 2), Rational(1)},
-                                              {Rational(3, 2), Rational(3, 2), Rational(2)}),
-                                     box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
+  const ContactAnalysis c = analyse(
+      {box_mesh("top", {Rational(1, 2), Rational(1, 2), Rational(1)}, {Rational(3, 2), Rational(3, 2), Rational(2)}),
+       box_mesh("bottom", at(0, 0, 0), at(1, 1, 1))});
   ASSERT_EQ(c.assembly.contacts.size(), 4u);
   for (const Contact& k : c.assembly.contacts)
     for (int i = 0; i < 2; ++i) EXPECT_TRUE(k.point[i] == Rational(1, 2) || k.point[i] == Rational(1));
@@ -74,8 +75,7 @@ TEST(PolyhedralContacts, CubesSharingOnlyAVertexGiveAThreeWayUnion) {
   const ContactAnalysis c = analyse({box_mesh("a", at(0, 0, 0), at(1, 1, 1)), box_mesh("b", at(1, 1, 1), at(2, 2, 2))});
   EXPECT_TRUE(c.assembly.contacts.empty());
   const Vector p = v3(1, 1, 1);
-  EXPECT_EQ(unions_of(c),
-            (std::set<UnionPieces>{{{{p, v3(-1, 0, 0)}}, {{p, v3(0, -1, 0)}}, {{p, v3(0, 0, -1)}}}}));
+  EXPECT_EQ(unions_of(c), (std::set<UnionPieces>{{{{p, v3(-1, 0, 0)}}, {{p, v3(0, -1, 0)}}, {{p, v3(0, 0, -1)}}}}));
   ASSERT_EQ(c.union_notes.size(), 1u);
   EXPECT_FALSE(c.union_notes[0].from_segment);
 }
@@ -90,7 +90,8 @@ TEST(PolyhedralContacts, OverlappingCubesAreAnError) {
 }
 
 TEST(PolyhedralContacts, NestedPartsAreAnError) {
-  EXPECT_THROW(analyse({box_mesh("a", at(0, 0, 0), at(3, 3, 3)), box_mesh("b", at(1, 1, 1), at(2, 2, 2))}), ContactError);
+  EXPECT_THROW(analyse({box_mesh("a", at(0, 0, 0), at(3, 3, 3)), box_mesh("b", at(1, 1, 1), at(2, 2, 2))}),
+               ContactError);
 }
 
 TEST(PolyhedralContacts, InwardMeshIsFlippedAndSaidSo) {

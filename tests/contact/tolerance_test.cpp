@@ -342,8 +342,8 @@ TEST(ToleranceFaces, DuplicatedVerticesAreMergedAndSaidSo) {
   }
   const PartMesh top = float_mesh("top", points, faces);
   ToleranceReport report;
-  const std::vector<PartMesh> snapped = snap_to_tolerance({top, float_box("bottom", {0, 0, 0}, {1, 1, 1})},
-                                                          tolerance(1e-6), report);
+  const std::vector<PartMesh> snapped =
+      snap_to_tolerance({top, float_box("bottom", {0, 0, 0}, {1, 1, 1})}, tolerance(1e-6), report);
   ASSERT_EQ(report.repairs.size(), 1u);
   EXPECT_EQ(report.repairs[0].part, 0u);
   EXPECT_EQ(report.repairs[0].merged_vertices, 4u);

@@ -289,7 +289,7 @@ TEST(VoxelContacts, NoContactsWithoutTouchingOrWithinAPart) {
                   .contacts.empty());
   // Two parts two cells apart, and a part id without cells.
   const ContactSet a = voxel_assembly(make_grid(3, 3, 3, 3, {{0, 0, 0, 1}, {2, 2, 2, 2}, {2, 0, 0, 2}, {0, 2, 1, 1}}),
-                                    ContactBound::inner);
+                                      ContactBound::inner);
   EXPECT_EQ(a.parts.size(), 3u);
   EXPECT_TRUE(a.contacts.empty());
   EXPECT_TRUE(a.union_contacts.empty());

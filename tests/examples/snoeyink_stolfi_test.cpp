@@ -7,10 +7,10 @@
 #include <set>
 #include <string>
 
+#include "interlock/blocking/verify.h"
 #include "interlock/io/assembly_input.h"
 #include "interlock/pipeline/contacts.h"
 #include "interlock/pipeline/solve.h"
-#include "interlock/blocking/verify.h"
 #include "support/decisions.h"
 
 namespace interlock {
@@ -19,7 +19,8 @@ namespace {
 std::string example(const std::string& name) { return std::string(INTERLOCK_SOURCE_DIR) + "/examples/" + name; }
 
 SolveResult solve_example(const std::string& name, MotionKind motion, PartitionMethod method) {
-  const ContactAnalysis contacts = analyse_contacts(read_assembly_file(example(name + "/assembly.json")), ContactBound::outer);
+  const ContactAnalysis contacts =
+      analyse_contacts(read_assembly_file(example(name + "/assembly.json")), ContactBound::outer);
   PartitionOptions options;
   options.motion = motion;
   options.method = method;
@@ -78,7 +79,8 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
   }
   // As in the paper, one tetrahedron alone can be taken out; by the
   // symmetry any of them, and each only with a rotation.
-  const ContactSet assembly = analyse_contacts(read_assembly_file(example("six_tetrahedra/assembly.json")), ContactBound::outer).assembly;
+  const ContactSet assembly =
+      analyse_contacts(read_assembly_file(example("six_tetrahedra/assembly.json")), ContactBound::outer).assembly;
   for (std::size_t p = 0; p < assembly.parts.size(); ++p) {
     SCOPED_TRACE(assembly.parts[p]);
     EXPECT_TRUE(testing::single_part_moves(assembly, p, MotionKind::rigid));
@@ -87,7 +89,8 @@ TEST(SnoeyinkStolfi, SixTetrahedraComeApartUnderRigidMotion) {
 }
 
 TEST(SnoeyinkStolfi, ThirtyPartsTouchTenEachInQuadrilaterals) {
-  const ContactAnalysis contacts = analyse_contacts(read_assembly_file(example("thirty_parts/assembly.json")), ContactBound::outer);
+  const ContactAnalysis contacts =
+      analyse_contacts(read_assembly_file(example("thirty_parts/assembly.json")), ContactBound::outer);
   ASSERT_EQ(contacts.assembly.parts.size(), 30u);
   EXPECT_EQ(contacts.pairs.size(), 150u);  // K = 300 ordered pairs
   expect_quadrilateral_contacts(contacts);
@@ -111,8 +114,7 @@ TEST(SnoeyinkStolfi, ThirtyPartsAreInterlockedUnderTranslation) {
         << r.contacts.assembly.parts[p];
   RecordProperty("seconds", std::to_string(seconds));
   // The side search agrees.
-  EXPECT_EQ(solve_example("thirty_parts", MotionKind::translation, PartitionMethod::sides).result,
-            Result::interlocked);
+  EXPECT_EQ(solve_example("thirty_parts", MotionKind::translation, PartitionMethod::sides).result, Result::interlocked);
 }
 
 // auto starts with the side search, which needs less than its first budget here.

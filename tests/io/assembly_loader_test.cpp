@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <array>
-#include <filesystem>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -173,12 +173,11 @@ std::string one_polygon(const std::string& points) {
 }
 
 TEST(AssemblyLoaderPolygons, GroupsAndCollinearCorners) {
-  const Assembly a =
-      parse_assembly_json(polygons_doc(R"([{"name": "a", "polygon": [[0, 0], [1, 0], [2, 0], [2, 1]]},
+  const Assembly a = parse_assembly_json(polygons_doc(R"([{"name": "a", "polygon": [[0, 0], [1, 0], [2, 0], [2, 1]]},
                         {"name": "b", "polygon": [[3, 0], [4, 0], [4, 1]]},
                         {"name": "c", "polygon": [[5, 0], [6, 0], [6, 1]]}])",
-                                       R"(, "groups": [["a", "c"]], "fixed": ["b"])"),
-                          kSource, "");
+                                                      R"(, "groups": [["a", "c"]], "fixed": ["b"])"),
+                                         kSource, "");
   ASSERT_EQ(a.polygons.size(), 3u);
   EXPECT_EQ(a.polygons[0].boundary.size(), 4u);  // (1, 0) on a straight edge is kept
   EXPECT_EQ(a.groups, (std::vector<std::vector<std::string>>{{"a", "c"}}));
@@ -274,7 +273,7 @@ TEST(AssemblyLoaderManifest, ReflectionReversesFaces) {
 TEST(AssemblyLoaderManifest, FourByFourTransformAndObjectSelection) {
   const Assembly a = parse_assembly_json(manifest(R"([{"name": "p", "file": "dir_blocks/c.obj", "object": "peg",
                     "transform": [[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 5], ["0", "0", "0", "1"]]}])"),
-                                             kSource, kData);
+                                         kSource, kData);
   ASSERT_EQ(a.parts.size(), 1u);
   EXPECT_EQ(a.parts[0].name, "p");
   // peg's corners (2, 0, 0) and (2, 0, 1/2) rotated a quarter turn about z and lifted by 5.
@@ -415,7 +414,8 @@ TEST(AssemblyLoaderDirectory, Errors) {
 class ScratchDirectory {
  public:
   explicit ScratchDirectory(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("interlock_loader_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() /
+              ("interlock_loader_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -470,7 +470,8 @@ TEST(AssemblyLoaderMeshFile, TwoSolidsInOneStlAreTwoPartsWithANote) {
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "a");
   EXPECT_EQ(a.parts[1].name, "b");
-  EXPECT_EQ(a.notes, std::vector<std::string>{dir.file("pair.stl") + ": 2 solids, read as one part each: \"a\", \"b\""});
+  EXPECT_EQ(a.notes,
+            std::vector<std::string>{dir.file("pair.stl") + ": 2 solids, read as one part each: \"a\", \"b\""});
 }
 
 // A part made of two cubes used to be taken as one body without a word.

@@ -30,14 +30,14 @@ TEST(InputError, WhatJoinsFilePlaceAndProblem) {
 }
 
 TEST(InputError, ReadersFillTheParts) {
-  const InputError json = error_of([] {
-    parse_contacts(R"({"format": "interlock-contacts/1", "parts": "A", "contacts": []})", "c.json");
-  });
+  const InputError json =
+      error_of([] { parse_contacts(R"({"format": "interlock-contacts/1", "parts": "A", "contacts": []})", "c.json"); });
   EXPECT_EQ(json.file(), "c.json");
   EXPECT_EQ(json.place(), "/parts");
   EXPECT_EQ(std::string(json.what()), json.file() + ": " + json.place() + ": " + json.problem());
 
-  const InputError off = error_of([] { parse_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", MeshFormat::off, "t.off", "t"); });
+  const InputError off =
+      error_of([] { parse_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", MeshFormat::off, "t.off", "t"); });
   EXPECT_EQ(off.file(), "t.off");
   EXPECT_EQ(off.place(), "line 6");
   EXPECT_NE(off.problem().find("out of range"), std::string::npos) << off.what();

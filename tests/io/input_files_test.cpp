@@ -71,9 +71,9 @@ TEST(ParseContacts, ReadsNamesIndicesAndExactNumbers) {
       {"moving": "A", "fixed": "B", "point": ["1", "1/2", "0"], "normal": ["0", "0", "1"]},
       {"moving": 2, "fixed": "A", "point": [0.1, "-3/6", "1e400"], "normal": ["+2", "1E-3", ".5"]},
       {"moving": "B", "fixed": 0, "point": [12345678901234567890123, ")" +
-                                                 k500Digits + R"(", )" + k500Digits + R"(],
+                                                   k500Digits + R"(", )" + k500Digits + R"(],
        "normal": [1e400, -0, "-0.25"]}])"),
-                                    kSource);
+                                      kSource);
   EXPECT_EQ(a.ambient, 3);
   ASSERT_EQ(a.parts, (std::vector<std::string>{"A", "B", "C"}));
   ASSERT_EQ(a.contacts.size(), 3u);
@@ -105,8 +105,8 @@ TEST(ParseContacts, PlanarContacts) {
   const ContactSet a = parse_contacts(contacts_doc(R"([
       {"moving": 0, "fixed": 1, "point": [0, 0], "normal": [1, 0]},
       {"moving": 1, "fixed": 0, "point": ["1/3", "2"], "normal": ["-1", "1"]}])",
-                                                 R"(["A", "B"])"),
-                                    kSource);
+                                                   R"(["A", "B"])"),
+                                      kSource);
   EXPECT_EQ(a.ambient, 2);
   ASSERT_EQ(a.contacts.size(), 2u);
   EXPECT_EQ(a.contacts[1].point, (Vector{Rational(1, 3), 2}));
@@ -258,15 +258,14 @@ TEST(ParseContacts, Errors) {
 
 // A contacts document with the given "union_contacts" array text.
 std::string unions_doc(const std::string& unions) {
-  return R"({"format": "interlock-contacts/1", "parts": ["A", "B"], "contacts": [], "union_contacts": )" + unions +
-         "}";
+  return R"({"format": "interlock-contacts/1", "parts": ["A", "B"], "contacts": [], "union_contacts": )" + unions + "}";
 }
 
 TEST(ParseContacts, UnionContacts) {
   const ContactSet a = parse_contacts(unions_doc(R"([{"moving": "B", "fixed": 0, "any_of": [
       [{"point": ["1", "1"], "normal": ["1", "0"]}],
       [{"point": ["1", "1"], "normal": ["0", "1"]}, {"point": ["1", "2"], "normal": ["0", "1/2"]}]]}])"),
-                                    kSource);
+                                      kSource);
   EXPECT_EQ(a.ambient, 2);
   ASSERT_EQ(a.union_contacts.size(), 1u);
   const UnionContact& u = a.union_contacts[0];
@@ -329,12 +328,11 @@ TEST(ParseContacts, FixedGroupsAndBound) {
 TEST(ParseContacts, OnlyIntegerLiteralsAreIndices) {
   for (const std::string index : {"0.0", "1e0", "0e5", "1.00"})
     expect_error(contacts_error(one_contact(R"("moving": )" + index + R"(, "fixed": "B", )" + kPoint + ", " + kNormal)),
-                 {"", "/contacts/0/moving", "a part index must be a nonnegative integer written with digits only, got " +
-                                                index});
-  EXPECT_EQ(parse_contacts(one_contact(R"("moving": 0, "fixed": 1, )" + kPoint + ", " + kNormal), kSource)
-                .contacts[0]
-                .fixed,
-            1u);
+                 {"", "/contacts/0/moving",
+                  "a part index must be a nonnegative integer written with digits only, got " + index});
+  EXPECT_EQ(
+      parse_contacts(one_contact(R"("moving": 0, "fixed": 1, )" + kPoint + ", " + kNormal), kSource).contacts[0].fixed,
+      1u);
 }
 
 TEST(ParseContacts, TooDeep) {

@@ -12,7 +12,9 @@
 namespace interlock {
 namespace {
 
-Vector point(const char* x, const char* y, const char* z) { return {parse_number(x), parse_number(y), parse_number(z)}; }
+Vector point(const char* x, const char* y, const char* z) {
+  return {parse_number(x), parse_number(y), parse_number(z)};
+}
 
 // A tetrahedron with non-integer coordinates, its vertices in the order
 // the faces first use them (as the readers return them).
@@ -64,8 +66,10 @@ TEST(Writers, ContactsReadBackExactly) {
   c.parts = {"A", "B", "C"};
   c.contacts = {{0, 1, {parse_number("1/3"), parse_number("0")}, {parse_number("0"), parse_number("1")}},
                 {1, 2, {parse_number("-2"), parse_number("5e-3")}, {parse_number("1"), parse_number("-1/7")}}};
-  c.union_contacts = {{0, 2, {{{{parse_number("1"), parse_number("1")}, {parse_number("1"), parse_number("0")}}},
-                              {{{parse_number("1"), parse_number("1")}, {parse_number("0"), parse_number("1")}}}}}};
+  c.union_contacts = {{0,
+                       2,
+                       {{{{parse_number("1"), parse_number("1")}, {parse_number("1"), parse_number("0")}}},
+                        {{{parse_number("1"), parse_number("1")}, {parse_number("0"), parse_number("1")}}}}}};
   const ContactSet read = parse_contacts(contacts_json(c, "round trip"), "c.json");
   EXPECT_EQ(read.ambient, 2);
   EXPECT_EQ(read.parts, c.parts);

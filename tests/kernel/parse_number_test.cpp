@@ -36,8 +36,8 @@ TEST(ParseNumber, HugeValuesAreExact) {
 }
 
 TEST(ParseNumber, MalformedTextIsRejected) {
-  for (const char* bad : {"", "1.2.3", "1/0", "nan", "inf", "-", "+", ".", "e5", "1e", "1e+", "1/", "/2", "1/2/3",
-                          "1.5/2", " 1", "1 ", "0x10", "1,5", "--1", "1e5.5", "3/-4"}) {
+  for (const char* bad : {"",   "1.2.3", "1/0",   "nan",   "inf", "-",  "+",    ".",   "e5",  "1e",    "1e+",
+                          "1/", "/2",    "1/2/3", "1.5/2", " 1",  "1 ", "0x10", "1,5", "--1", "1e5.5", "3/-4"}) {
     EXPECT_THROW(parse_number(bad), NumberSyntaxError) << bad;
   }
 }

@@ -24,11 +24,21 @@ mpz_class random_integer(std::mt19937_64& rng) {
   const std::int64_t max = std::numeric_limits<std::int64_t>::max();
   mpz_class v;
   switch (rng() % 6) {
-    case 0: v = static_cast<long>(rng() % 10); break;
-    case 1: v = static_cast<long>(rng() % 2000); break;
-    case 2: v = static_cast<long>(rng() >> (rng() % 64)); break;
-    case 3: v = static_cast<long>(max - static_cast<std::int64_t>(rng() % 3)); break;
-    case 4: v = static_cast<long>((std::int64_t(1) << 62) + static_cast<std::int64_t>(rng() % 5) - 2); break;
+    case 0:
+      v = static_cast<long>(rng() % 10);
+      break;
+    case 1:
+      v = static_cast<long>(rng() % 2000);
+      break;
+    case 2:
+      v = static_cast<long>(rng() >> (rng() % 64));
+      break;
+    case 3:
+      v = static_cast<long>(max - static_cast<std::int64_t>(rng() % 3));
+      break;
+    case 4:
+      v = static_cast<long>((std::int64_t(1) << 62) + static_cast<std::int64_t>(rng() % 5) - 2);
+      break;
     default: {
       v = static_cast<unsigned long>(rng());
       v <<= static_cast<unsigned>(rng() % 3);

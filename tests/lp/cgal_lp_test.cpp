@@ -14,9 +14,9 @@
 
 #include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/lp/cgal_lp.h"
 #include "interlock/lp/halfspace.h"
 #include "interlock/lp/lexmin.h"
-#include "interlock/lp/cgal_lp.h"
 
 namespace interlock {
 namespace {
@@ -269,8 +269,7 @@ TEST(CgalLp, HugeNumbers) {
   const std::vector<Halfspace> bad = {Halfspace{vec({1}), n}, Halfspace{vec({-1}), -(n + Rational(1) / n)}};
   expect_infeasible(bad, 1, cgal_minimize(bad, 1, vec({1})));
   // 1/3-type fractions: x0 <= 1/3, x1 <= 2/7, x0 + x1 >= 1/11 + 1/13.
-  const std::vector<Halfspace> frac = {Halfspace{vec({1, 0}), Rational(1, 3)},
-                                       Halfspace{vec({0, 1}), Rational(2, 7)},
+  const std::vector<Halfspace> frac = {Halfspace{vec({1, 0}), Rational(1, 3)}, Halfspace{vec({0, 1}), Rational(2, 7)},
                                        Halfspace{vec({-1, -1}), -(Rational(1, 11) + Rational(1, 13))},
                                        Halfspace{Vector{Rational(-1, 3), Rational(0)}, Rational(1, 9)}};
   expect_optimal(frac, vec({-1, -1}), cgal_minimize(frac, 2, vec({-1, -1})), -(Rational(1, 3) + Rational(2, 7)));

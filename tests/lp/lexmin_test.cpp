@@ -36,9 +36,7 @@ LexminResult cold_lexmin(std::vector<Halfspace> table, std::size_t d) {
   return result;
 }
 
-std::vector<Halfspace> unit_square() {
-  return {row({1, 0}, 1), row({-1, 0}, 0), row({0, 1}, 1), row({0, -1}, 0)};
-}
+std::vector<Halfspace> unit_square() { return {row({1, 0}, 1), row({-1, 0}, 0), row({0, 1}, 1), row({0, -1}, 0)}; }
 
 TEST(Lexmin, SquareTieOnEdgeIsResolvedByTheNextCoordinate) {
   // min x1 is the whole bottom edge; the tie goes to the smallest x0.
@@ -175,7 +173,8 @@ TEST(Lexmin, RandomAgainstCgalWithWarmStarts) {
       const CertificateCheck check = check_lexmin(table, active, r);
       ASSERT_TRUE(check.valid) << check.reason;
       std::vector<Halfspace> flat;
-      for (const RowRange& range : active) flat.insert(flat.end(), table.begin() + range.first, table.begin() + range.second);
+      for (const RowRange& range : active)
+        flat.insert(flat.end(), table.begin() + range.first, table.begin() + range.second);
       const LexminResult reference = cgal_lexmin(flat, d);
       ASSERT_EQ(r.status, reference.status) << "trial " << trial;
       if (r.status == LpStatus::infeasible) {

@@ -4,12 +4,12 @@
 
 #include <numeric>
 
+#include "interlock/blocking/verify.h"
+#include "interlock/contact/voxel_contacts.h"
 #include "interlock/io/puz_reader.h"
 #include "interlock/pipeline/contacts.h"
 #include "interlock/pipeline/solve.h"
-#include "interlock/blocking/verify.h"
 #include "support/decisions.h"
-#include "interlock/contact/voxel_contacts.h"
 
 namespace interlock {
 namespace {
@@ -18,7 +18,6 @@ std::string data(const std::string& name) { return std::string(INTERLOCK_TEST_DA
 
 const char* const kPuzzles[] = {"desia/Cube_4x4x4_K9.puz", "desia/Cube_Hollow_4x4x4_K7", "desia/cube_5x5x5_K16.puz",
                                 "desia/cartoon_dog.puz", "desia/bunny_15x14x11_K80.puz"};
-
 
 TEST(VoxelDataSets, TheKeyPartTranslatesOutAndNoOtherSinglePartMoves) {
   for (const char* name : kPuzzles) {

@@ -5,14 +5,14 @@
 
 #include <algorithm>
 
-#include "interlock/io/assembly_input.h"
-#include "interlock/pipeline/contacts.h"
-#include "interlock/io/puz_reader.h"
-#include "interlock/pipeline/solve.h"
 #include "interlock/blocking/verify.h"
-#include "support/decisions.h"
 #include "interlock/contact/tolerance.h"
 #include "interlock/contact/voxel_contacts.h"
+#include "interlock/io/assembly_input.h"
+#include "interlock/io/puz_reader.h"
+#include "interlock/pipeline/contacts.h"
+#include "interlock/pipeline/solve.h"
+#include "support/decisions.h"
 
 namespace interlock {
 namespace {
@@ -26,7 +26,6 @@ std::size_t index_of(const Assembly& input, const std::string& name) {
   return static_cast<std::size_t>(it - names.begin());
 }
 
-
 TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
   const Assembly input = read_assembly_file(data("topolite/cube4x4x4_K9"));
   ASSERT_EQ(input.parts.size(), 9u);
@@ -38,7 +37,8 @@ TEST(MeshDataSets, CubeObjPartsWithTJunctionsMatchTheVoxelPuzzle) {
   EXPECT_EQ(mesh.pairs.size(), voxel.pairs.size());
   std::vector<std::string> movable;
   for (std::size_t p = 0; p < mesh.assembly.parts.size(); ++p)
-    if (testing::single_part_moves(mesh.assembly, p, MotionKind::translation)) movable.push_back(mesh.assembly.parts[p]);
+    if (testing::single_part_moves(mesh.assembly, p, MotionKind::translation))
+      movable.push_back(mesh.assembly.parts[p]);
   EXPECT_EQ(movable, std::vector<std::string>{"cube4x4x4_K9_part_1"});
 }
 
@@ -114,7 +114,8 @@ TEST(MeshDataSets, CompasBlocksLiftOff) {
     std::size_t lifted = 0;
     for (std::size_t p = 0; p < contacts.assembly.parts.size(); ++p) {
       if (supports_something[p]) continue;
-      EXPECT_TRUE(testing::single_part_moves(contacts.assembly, p, MotionKind::translation)) << contacts.assembly.parts[p];
+      EXPECT_TRUE(testing::single_part_moves(contacts.assembly, p, MotionKind::translation))
+          << contacts.assembly.parts[p];
       ++lifted;
     }
     EXPECT_GT(lifted, 0u);
@@ -147,7 +148,8 @@ TEST(MeshDataSets, BetweenbarsInToleranceModeLetsTheTriangleMove) {
   // SOURCES.md: with every part fixed except piece4_tri it is not
   // interlocking (TopoLite's 6-DOF model): piece4_tri moves.
   const std::string dir = data("topolite/Ania_200127_betweenbars");
-  EXPECT_THROW(analyse_contacts(read_assembly_file(dir), ContactBound::outer), InputError);  // exact: overlapping floats
+  EXPECT_THROW(analyse_contacts(read_assembly_file(dir), ContactBound::outer),
+               InputError);  // exact: overlapping floats
   const ToleranceOptions options = tolerance(1, 100000);
   Assembly input = read_assembly_file(dir);
   apply_tolerance(input, options);

@@ -44,7 +44,8 @@ inline ContactSet peg_in_hole() {
       add_contact(a, 0, 1, ints({t, -1, z}), ints({0, 1, 0}));
     }
   }
-  for (auto [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) add_contact(a, 0, 1, ints({x, y, 0}), ints({0, 0, 1}));
+  for (auto [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+    add_contact(a, 0, 1, ints({x, y, 0}), ints({0, 0, 1}));
   return a;
 }
 
@@ -154,8 +155,8 @@ inline ContactSet random_assembly(std::mt19937& rng, const RandomAssemblyOptions
     for (std::size_t c = 0; c < count; ++c) {
       Vector point = random_vector(coord, false);
       Vector normal = options.degenerate && c > 0 && coin(rng) ? plane_normal
-                      : options.open_pair_cones                  ? normal_along_axis()
-                                                                 : random_vector(small, true);
+                      : options.open_pair_cones                ? normal_along_axis()
+                                                               : random_vector(small, true);
       const bool flip = coin(rng);
       if (options.open_pair_cones && flip) normal = -normal;  // stated from j's side: the same halfspace of C_ij
       add_contact(a, flip ? j : i, flip ? i : j, point, normal);

@@ -20,7 +20,7 @@ namespace interlock::test {
 using Matrix3 = std::array<std::array<double, 3>, 3>;
 
 struct Placement {
-  Matrix3 rotation{};  // entries are floats: a rotation rounded to float32, so not exactly orthogonal
+  Matrix3 rotation{};              // entries are floats: a rotation rounded to float32, so not exactly orthogonal
   std::array<double, 3> offset{};  // float32 values
 };
 
@@ -83,8 +83,8 @@ inline std::vector<PartMesh> float_export(const std::vector<PartMesh>& parts, co
       const std::array<double, 3> placed = place(placement, {v[0].to_double(), v[1].to_double(), v[2].to_double()});
       Vector coordinates;
       for (const double c : placed) {
-        const double value = kind == ExportKind::float32 ? static_cast<double>(static_cast<float>(c))
-                                                         : c * (1 + 1e-7 * unit(rng));
+        const double value =
+            kind == ExportKind::float32 ? static_cast<double>(static_cast<float>(c)) : c * (1 + 1e-7 * unit(rng));
         noise = std::max(noise, std::abs(value - c));
         coordinates.push_back(Rational::from_double(value));
       }

@@ -13,7 +13,8 @@ namespace interlock::test {
 inline Vector point3(const Rational& x, const Rational& y, const Rational& z) { return {x, y, z}; }
 
 // The box [lo, hi] as six outward quads.
-inline PartMesh box_mesh(const std::string& name, const std::array<Rational, 3>& lo, const std::array<Rational, 3>& hi) {
+inline PartMesh box_mesh(const std::string& name, const std::array<Rational, 3>& lo,
+                         const std::array<Rational, 3>& hi) {
   PartMesh m;
   m.name = name;
   m.source = "test box " + name;

@@ -69,9 +69,9 @@ struct SolveOptions {
 
 struct Partition {
   Result result = Result::interlocked;
-  std::vector<std::string> subset;  // separable: parts that move (the side without the ground, if any)
-  std::vector<Rational> twist;      // separable: exact, D components (a primitive integer vector)
-  SolveBound bound = SolveBound::exact;  // which contacts decided (partition: always exact)
+  std::vector<std::string> subset;                // separable: parts that move (the side without the ground, if any)
+  std::vector<Rational> twist;                    // separable: exact, D components (a primitive integer vector)
+  SolveBound bound = SolveBound::exact;           // which contacts decided (partition: always exact)
   PartitionMethod method = PartitionMethod::mcc;  // the engine's method that decided
   PartitionStats stats;
   std::vector<Separation> separations;  // every separation found (one unless options.all); part indices

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/blocking/certificate.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

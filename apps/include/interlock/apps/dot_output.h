@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

@@ -4,10 +4,10 @@
 #include <optional>
 #include <string>
 
-#include "interlock/io/input_files.h"
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/blocking/verify.h"
+#include "interlock/io/input_files.h"
 
 namespace interlock {
 

@@ -37,7 +37,7 @@ namespace interlock {
 
 struct CoveredCellsProblem {
   std::size_t dimension = 0;
-  std::vector<Halfspace> domain;                 // must describe a bounded set
+  std::vector<Halfspace> domain;                  // must describe a bounded set
   std::vector<std::vector<Halfspace>> polytopes;  // may be empty, lower-dimensional, repeated
 };
 
@@ -57,13 +57,13 @@ struct CoveredCellsStats {
   // containing the whole domain) that meet inside it; index 0 unused. Without
   // may_matter and a budget, that is every such set with k <= d.
   std::vector<std::size_t> meeting_sets;
-  std::size_t pruned = 0;         // subtrees skipped because may_matter said no (or must_contain_one_of ruled out)
-  std::size_t alternative_lps = 0;  // LPs of must_contain_one_of's sets (included in lps)
-  std::size_t covering_sets = 0;  // distinct covering sets met at candidate points
-  std::size_t float_certified = 0;  // LPs answered in doubles and certified exactly (float_lp)
-  std::size_t float_fallbacks = 0;  // LPs whose double answer failed its certificate: solved exactly
+  std::size_t pruned = 0;              // subtrees skipped because may_matter said no (or must_contain_one_of ruled out)
+  std::size_t alternative_lps = 0;     // LPs of must_contain_one_of's sets (included in lps)
+  std::size_t covering_sets = 0;       // distinct covering sets met at candidate points
+  std::size_t float_certified = 0;     // LPs answered in doubles and certified exactly (float_lp)
+  std::size_t float_fallbacks = 0;     // LPs whose double answer failed its certificate: solved exactly
   std::size_t containment_checks = 0;  // point-in-polytope tests (witnesses, covers, inherited points)
-  double lp_seconds = 0;            // wall time inside the LPs of the search (root included)
+  double lp_seconds = 0;               // wall time inside the LPs of the search (root included)
 };
 
 // The search's work in LP equivalents, what lp_budget limits: its LPs plus
@@ -135,8 +135,7 @@ struct CoveredCellsResult {
   CoveredCellsStats stats;
 };
 
-CoveredCellsResult maximal_covering_sets(const CoveredCellsProblem& problem,
-                                         const CoveredCellsOptions& options = {});
+CoveredCellsResult maximal_covering_sets(const CoveredCellsProblem& problem, const CoveredCellsOptions& options = {});
 
 // Keeps the sets that no other set strictly contains; input and output sorted by cover.
 std::vector<CoveringSet> keep_maximal(std::vector<CoveringSet> sets);

@@ -12,8 +12,7 @@ using Arc = std::pair<std::size_t, std::size_t>;
 
 // Strongly connected components (Boost.Graph); returns the component id of
 // each node and the number of components.
-std::pair<std::vector<std::size_t>, std::size_t> strong_components_of(std::size_t nodes,
-                                                                      const std::vector<Arc>& arcs);
+std::pair<std::vector<std::size_t>, std::size_t> strong_components_of(std::size_t nodes, const std::vector<Arc>& arcs);
 
 // Whether every node reaches every other (true for 0 or 1 nodes): the same
 // as sink_components(nodes, arcs).empty(), by bit-parallel reachability from

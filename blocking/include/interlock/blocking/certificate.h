@@ -14,9 +14,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 
@@ -73,6 +73,7 @@ struct Certificate {
 // else a certifying run over those bodies, rooted at the ground body (else
 // the body with the most contacts, listed first). Throws std::logic_error
 // if that run separates (an engine error).
-Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options, const PartitionResult& result);
+Certificate make_certificate(const ContactSet& assembly, const PartitionOptions& options,
+                             const PartitionResult& result);
 
 }  // namespace interlock

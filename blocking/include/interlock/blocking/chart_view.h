@@ -11,17 +11,17 @@
 #include <cstddef>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 
 struct ChartPolygon {
   std::size_t moving = 0;  // the body whose twist relative to `fixed` the polygon allows
   std::size_t fixed = 0;
-  std::size_t pair = 0;    // index of the unordered pair {moving, fixed} among the pair cones
-  std::size_t piece = 0;   // which convex piece of the pair's cone
+  std::size_t pair = 0;   // index of the unordered pair {moving, fixed} among the pair cones
+  std::size_t piece = 0;  // which convex piece of the pair's cone
   // The exact polygon (the piece's chart halfplanes within the domain),
   // counter-clockwise from its lowest vertex (least y, then least x), no
   // repeated or collinear vertices: 0 vertices when empty, 1 for a point,
@@ -40,12 +40,12 @@ struct ChartPoint {
 
 struct ChartView {
   MotionSpace space;
-  std::size_t chart = 0;                        // the component fixed to 1
-  std::vector<std::size_t> axes;                // the twist components of the chart coordinates x, y
+  std::size_t chart = 0;                         // the component fixed to 1
+  std::vector<std::size_t> axes;                 // the twist components of the chart coordinates x, y
   std::vector<std::vector<std::size_t>> bodies;  // parts of each body (options.groups glued)
-  std::vector<Vector> domain;                   // the square's vertices, as polygon vertices are ordered
+  std::vector<Vector> domain;                    // the square's vertices, as polygon vertices are ordered
   std::vector<ChartPolygon> polygons;
-  std::vector<ChartPoint> points;               // one per distinct covering set met, in search order
+  std::vector<ChartPoint> points;  // one per distinct covering set met, in search order
 };
 
 // Chart `chart` of the motion space of options.motion: the polygons and every

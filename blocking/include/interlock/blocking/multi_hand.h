@@ -17,9 +17,9 @@
 
 #include <cstddef>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/blocking/certificate.h"
 #include "interlock/blocking/partition.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 

@@ -12,15 +12,15 @@
 #include <vector>
 
 #include "interlock/arrangement/covered_cells.h"
-#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 
 enum class PartitionMethod {
-  mcc,      // maximally covered cells: lexmin vertices of <= d pair polytopes per chart
-  subsets,  // baseline: one exact LP per subset (up to complement); n <= 20 bodies
-  sides,    // branch and bound over the side of each body, pruned when the cut pairs allow no twist
+  mcc,        // maximally covered cells: lexmin vertices of <= d pair polytopes per chart
+  subsets,    // baseline: one exact LP per subset (up to complement); n <= 20 bodies
+  sides,      // branch and bound over the side of each body, pruned when the cut pairs allow no twist
   automatic,  // "auto": sides and mcc in turn with growing work budgets until one decides
 };
 
@@ -28,18 +28,18 @@ enum class PartitionMethod {
 std::optional<PartitionMethod> parse_partition_method(const std::string& name);
 
 struct PartitionStats {
-  std::size_t bodies = 0;         // after gluing (groups, and bodies locked to each other)
-  std::size_t locked = 0;         // bodies glued to others because no relative motion is possible
-  std::size_t pairs = 0;          // ordered pairs in contact (the paper's K)
-  std::size_t constraints = 0;    // distinct contact rows over all pairs (the paper's N)
-  std::size_t charts = 0;         // charts of the direction sphere searched
-  std::size_t candidates = 0;     // candidate sets visited (mcc) or subsets tried
-  std::size_t lps = 0;            // exact LPs solved
+  std::size_t bodies = 0;       // after gluing (groups, and bodies locked to each other)
+  std::size_t locked = 0;       // bodies glued to others because no relative motion is possible
+  std::size_t pairs = 0;        // ordered pairs in contact (the paper's K)
+  std::size_t constraints = 0;  // distinct contact rows over all pairs (the paper's N)
+  std::size_t charts = 0;       // charts of the direction sphere searched
+  std::size_t candidates = 0;   // candidate sets visited (mcc) or subsets tried
+  std::size_t lps = 0;          // exact LPs solved
   std::size_t pivots = 0;
   std::size_t covering_sets = 0;  // distinct covering sets examined (DBGs tested)
   std::size_t pruned = 0;         // subtrees skipped: no blocking graph below could be separating
   std::size_t strongly_connected = 0;
-  std::size_t lock_hits = 0;      // sides: subtrees pruned by a remembered set of cut pairs that allows no twist
+  std::size_t lock_hits = 0;           // sides: subtrees pruned by a remembered set of cut pairs that allows no twist
   std::size_t containment_checks = 0;  // mcc: point-in-polytope tests (CoveredCellsStats)
   std::size_t abandoned_attempts = 0;  // auto: runs that hit their budget before this one decided
   std::size_t abandoned_work = 0;      // the work those runs did (see work(); not included above)
@@ -67,14 +67,14 @@ struct SidesTree {
 struct PartitionOptions {
   MotionKind motion = MotionKind::translation;
   PartitionMethod method = PartitionMethod::mcc;
-  bool all = false;  // report every distinct movable subset found, not only the first
+  bool all = false;                              // report every distinct movable subset found, not only the first
   std::vector<std::vector<std::size_t>> groups;  // parts glued into one body
   // Parts that stay (the ground): a separation is reported from the side
   // without them. Otherwise from the side without the base (the one part
   // with the most contacts), else the smaller side, else the side whose
   // twist rises (its last nonzero translation component is positive).
   std::vector<std::size_t> stationary;
-  bool check_certificates = false;               // re-verify every LP answer
+  bool check_certificates = false;  // re-verify every LP answer
   // auto: with 2 threads, each round runs sides and mcc side by side and
   // keeps what one-after-the-other would (sides if it decided, else mcc), so
   // the answer, the separation and the counts do not depend on it. 0: 2 if
@@ -113,9 +113,7 @@ PartitionResult partition(const ContactSet& assembly, const PartitionOptions& op
 
 // Work in LP equivalents, what PartitionTuning::lp_budget limits: LPs plus one per
 // kChecksPerLp point-in-polytope tests (covered_cells.h).
-inline std::size_t work(const PartitionStats& stats) {
-  return stats.lps + stats.containment_checks / kChecksPerLp;
-}
+inline std::size_t work(const PartitionStats& stats) { return stats.lps + stats.containment_checks / kChecksPerLp; }
 
 inline constexpr std::size_t kMaxSubsetBodies = 20;
 

@@ -5,17 +5,17 @@
 #include <cstddef>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/kernel/motion.h"
+#include "interlock/model/contact_set.h"
 
 namespace interlock {
 
 struct VerifyResult {
-  bool valid = false;                       // no violated contact and a nonzero twist
+  bool valid = false;  // no violated contact and a nonzero twist
   bool zero_twist = false;
-  std::vector<std::size_t> violated;        // indices into contacts, increasing
-  std::vector<std::size_t> violated_unions; // indices into union_contacts: no alternative holds
-  std::size_t contacts_checked = 0;         // contacts (regular and union) between subset and rest
+  std::vector<std::size_t> violated;         // indices into contacts, increasing
+  std::vector<std::size_t> violated_unions;  // indices into union_contacts: no alternative holds
+  std::size_t contacts_checked = 0;          // contacts (regular and union) between subset and rest
 };
 
 // `subset` holds part indices; `twist` has space.dimension() components.

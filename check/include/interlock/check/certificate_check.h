@@ -14,9 +14,9 @@ namespace interlock {
 
 struct CertificateVerdict {
   bool valid = false;
-  std::string claim;   // as the certificate states it
-  std::string path;    // invalid: JSON pointer of the first failing node, e.g. /tree/moves/stays
-  std::string reason;  // invalid: why
+  std::string claim;      // as the certificate states it
+  std::string path;       // invalid: JSON pointer of the first failing node, e.g. /tree/moves/stays
+  std::string reason;     // invalid: why
   std::size_t nodes = 0;  // tree nodes checked
 };
 

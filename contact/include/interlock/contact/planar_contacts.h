@@ -12,9 +12,9 @@
 
 #include <vector>
 
+#include "interlock/contact/polyhedral_contacts.h"
 #include "interlock/model/contact_analysis.h"
 #include "interlock/model/mesh.h"
-#include "interlock/contact/polyhedral_contacts.h"
 
 namespace interlock {
 

@@ -84,8 +84,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/model/contact_set.h"
 #include "interlock/model/contact_analysis.h"
+#include "interlock/model/contact_set.h"
 #include "interlock/model/voxel_grid.h"
 
 namespace interlock {
@@ -129,7 +129,7 @@ struct VoxelContactStats {
 };
 
 struct VoxelContacts {
-  ContactSet assembly;                         // ambient 3, parts = grid.ids
+  ContactSet assembly;                       // ambient 3, parts = grid.ids
   std::vector<UnionContactInfo> union_info;  // parallel to assembly.union_contacts
   VoxelContactStats stats;
 };

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/io/input_error.h"
 #include "interlock/arrangement/covered_cells.h"
+#include "interlock/io/input_error.h"
 #include "interlock/model/contact_analysis.h"
 #include "interlock/model/contact_set.h"
 

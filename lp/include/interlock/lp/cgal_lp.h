@@ -24,8 +24,7 @@ struct LinearProgramResult {
 // min objective . x subject to rows (a . x <= b), x free, dimension = x's size.
 // Returned points and certificates are verified before returning (throws
 // std::logic_error if CGAL's answer fails its own exact check).
-LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_t dimension,
-                                  const Vector& objective);
+LinearProgramResult cgal_minimize(const std::vector<Halfspace>& rows, std::size_t dimension, const Vector& objective);
 
 // Lexicographic minimum by d successive CGAL LPs (each fixes one coordinate).
 // Slow, simple, independent of LexSimplex: the tests' reference. The

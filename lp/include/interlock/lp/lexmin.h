@@ -22,9 +22,9 @@ enum class LpStatus { optimal, infeasible };
 
 struct LexminResult {
   LpStatus status = LpStatus::infeasible;
-  Vector point;                     // optimal: the lexicographic minimum
-  std::vector<std::size_t> basis;   // optimal: d row indices, tight, lex-dual feasible
-  RowCombination farkas;            // infeasible: sum l_i a_i = 0, sum l_i b_i < 0, l >= 0
+  Vector point;                    // optimal: the lexicographic minimum
+  std::vector<std::size_t> basis;  // optimal: d row indices, tight, lex-dual feasible
+  RowCombination farkas;           // infeasible: sum l_i a_i = 0, sum l_i b_i < 0, l >= 0
 };
 
 // The solver's state at a lexicographically dual-feasible basis. Copy it to

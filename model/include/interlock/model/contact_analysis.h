@@ -51,12 +51,12 @@ struct ContactKinds {
 struct PairSummary {
   std::size_t moving = 0;
   std::size_t fixed = 0;
-  std::size_t contacts = 0;        // regular point-plane rows
+  std::size_t contacts = 0;  // regular point-plane rows
   std::size_t union_contacts = 0;
   std::size_t planes = 0;          // distinct contact planes (normal and offset) of the regular rows
   std::size_t regular_points = 0;  // analysed points of the contact set with one separating plane
   std::size_t regular_segments = 0;
-  std::size_t degenerate_points = 0;    // several separating planes: a union
+  std::size_t degenerate_points = 0;  // several separating planes: a union
   std::size_t degenerate_segments = 0;
   bool kinds_recorded = false;  // the polyhedral analysis tells kinds apart; others leave them zero
   ContactKinds kinds;
@@ -68,7 +68,7 @@ struct ContactExplanation {
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
   std::vector<std::string> notes;                           // repairs and assumptions, one line each
-  std::optional<ToleranceReport> tolerance;  // tolerance mode only: what snapping did
+  std::optional<ToleranceReport> tolerance;                 // tolerance mode only: what snapping did
 };
 
 struct ContactAnalysis : ContactExplanation {

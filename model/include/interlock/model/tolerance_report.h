@@ -30,23 +30,23 @@ struct ToleranceRelation {
 };
 
 struct NormalCluster {
-  Vector normal;             // exact direction shared by the cluster's faces, world frame, primitive integer
-  std::size_t faces = 0;     // input faces in the cluster
-  std::size_t planes = 0;    // distinct planes of the cluster
-  bool given = false;        // its faces had exactly this direction already
+  Vector normal;                    // exact direction shared by the cluster's faces, world frame, primitive integer
+  std::size_t faces = 0;            // input faces in the cluster
+  std::size_t planes = 0;           // distinct planes of the cluster
+  bool given = false;               // its faces had exactly this direction already
   double largest_angle_change = 0;  // radians, over its faces
 };
 
 struct TolerancePlane {
-  std::size_t cluster = 0;          // index into normal_clusters
-  Vector normal;                    // normal . x = offset, world frame (a multiple of the cluster's normal)
+  std::size_t cluster = 0;  // index into normal_clusters
+  Vector normal;            // normal . x = offset, world frame (a multiple of the cluster's normal)
   Rational offset;
-  std::vector<std::size_t> parts;   // parts with faces on it, sorted
-  std::size_t faces = 0;            // input faces on it
-  bool touching = false;            // faces of different parts touch on it
-  bool given = false;               // all its vertices lay exactly on it already
+  std::vector<std::size_t> parts;    // parts with faces on it, sorted
+  std::size_t faces = 0;             // input faces on it
+  bool touching = false;             // faces of different parts touch on it
+  bool given = false;                // all its vertices lay exactly on it already
   double largest_offset_change = 0;  // largest distance of a face's mean plane from it
-  std::size_t moved_vertices = 0;   // vertices moved onto it
+  std::size_t moved_vertices = 0;    // vertices moved onto it
 };
 
 struct PartRepairs {
@@ -59,7 +59,7 @@ struct PartRepairs {
 struct ToleranceReport {
   Rational distance;
   double max_angle = 0;
-  bool rotated_frame = false;           // directions were snapped in a rotated frame (step 3)
+  bool rotated_frame = false;  // directions were snapped in a rotated frame (step 3)
   std::vector<NormalCluster> normal_clusters;
   std::vector<TolerancePlane> planes;
   std::vector<ToleranceRelation> changes;
