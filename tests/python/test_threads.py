@@ -32,14 +32,14 @@ def test_the_measure_sees_a_call_that_holds_the_gil():
 def test_python_runs_while_the_library_works():
     assembly = interlock.read_assembly(ROOT / "examples/engine/assembly.json")
     start = time.perf_counter()
-    interlock.solve(assembly, motion="translation")
+    interlock.solve(assembly, motion="rigid")
     alone = time.perf_counter() - start
     assert alone > 0.05
     # Holding the GIL would stop this thread for about the whole call (see the test above); a busy machine
     # may pause it too, so it is given three tries.
     pauses = []
     for _ in range(3):
-        pauses.append(longest_pause_during(interlock.solve, assembly, "translation"))
+        pauses.append(longest_pause_during(interlock.solve, assembly, "rigid"))
         if pauses[-1] < alone / 2:
             return
     raise AssertionError(f"paused {pauses} s during calls of {alone} s")
