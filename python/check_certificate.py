@@ -382,7 +382,7 @@ def check_file(path):
                              parse_float=Literal, parse_constant=lambda c: (_ for _ in ()).throw(Malformed(c)))
         checker = Checker(doc)
         checker.check()
-        return 0, "%s: valid certificate: %s (%d tree nodes)" % (path, checker.claim, checker.nodes)
+        return 0, "%s: valid certificate: %s (%d tree node%s)" % (path, checker.claim, checker.nodes, "s"[:checker.nodes != 1])
     except Invalid as e:
         return 1, "%s: INVALID certificate: at %s: %s" % (path, e.path, e.reason)
     except (OSError, UnicodeDecodeError, ValueError, Malformed, KeyError, TypeError, RecursionError) as e:

@@ -166,7 +166,8 @@ int run_check(const CheckArguments& args) {
     if (!verdict.valid) out["path"] = verdict.path, out["reason"] = verdict.reason;
     std::cout << out.dump() << "\n";
   } else if (verdict.valid) {
-    std::cout << args.file << ": valid certificate: " << verdict.claim << " (" << verdict.nodes << " tree nodes)\n";
+    std::cout << args.file << ": valid certificate: " << verdict.claim << " (" << counted(verdict.nodes, "tree node")
+              << ")\n";
   } else {
     std::cout << args.file << ": INVALID certificate (" << verdict.claim << "): at " << verdict.path << ": "
               << verdict.reason << "\n";
