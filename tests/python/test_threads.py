@@ -11,13 +11,16 @@ from conftest import ROOT
 
 
 def longest_pause_during(call, *arguments) -> float:
-    """The longest time this thread could not run while `call` ran in another."""
+    """The longest time this thread could not run while `call` ran in another (from its start: a call that
+    takes the GIL at once and keeps it may block thread.start() itself until it ends)."""
     thread = threading.Thread(target=call, args=arguments)
     longest, last = 0.0, time.perf_counter()
-    thread.start()  # a call holding the GIL from its start would block this thread already here
-    while thread.is_alive():
+    thread.start()
+    while True:
         now = time.perf_counter()
         longest, last = max(longest, now - last), now
+        if not thread.is_alive():
+            break
     thread.join()
     return longest
 
