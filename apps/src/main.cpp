@@ -551,14 +551,8 @@ struct Commands {
 
 const std::vector<std::string> kMotions = {"translation", "rigid"};
 
-CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
-  CLI::App* command = app.add_subcommand("partition", "Find a subset that can move, or report INTERLOCKED");
-  command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
-  command->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(kMotions));
-  add_method_option(command, args);
-  command->add_option("--group", args.groups,
-                      "Glue parts A,B,... into one body (repeatable; adds to the file's groups)");
-  command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground (adds to the file's)");
+// What partition and solve share: the answer's form, its checks and pictures.
+void add_decision_options(CLI::App* command, Arguments& args) {
   command->add_flag("--all", args.all, "Report every distinct movable subset found");
   command->add_flag("--json", args.json, "JSON output");
   add_progress_options(command, args);
@@ -567,6 +561,17 @@ CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
   add_hands_option(command, args.hands);
   add_dot_options(command, args);
   add_svg_options(command, args);
+}
+
+CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
+  CLI::App* command = app.add_subcommand("partition", "Find a subset that can move, or report INTERLOCKED");
+  command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
+  command->add_option("--motion", args.motion, "translation (default) or rigid")->check(CLI::IsMember(kMotions));
+  add_method_option(command, args);
+  command->add_option("--group", args.groups,
+                      "Glue parts A,B,... into one body (repeatable; adds to the file's groups)");
+  command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground (adds to the file's)");
+  add_decision_options(command, args);
   return command;
 }
 
@@ -608,14 +613,7 @@ CLI::App* add_solve_command(CLI::App& app, Arguments& args) {
   add_method_option(command, args);
   command->add_option("--group", args.groups, "Glue parts A,B,... into one body (repeatable)");
   command->add_option("--fixed", args.fixed, "Glue parts A,B,... into the ground");
-  command->add_flag("--all", args.all, "Report every distinct movable subset found");
-  command->add_flag("--json", args.json, "JSON output");
-  add_progress_options(command, args);
-  command->add_flag("--check", args.check, "Re-verify every LP certificate");
-  add_certificate_option(command, args.certificate);
-  add_hands_option(command, args.hands);
-  add_dot_options(command, args);
-  add_svg_options(command, args);
+  add_decision_options(command, args);
   add_tolerance_options(command, args);
   return command;
 }

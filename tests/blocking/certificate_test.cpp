@@ -12,22 +12,8 @@ namespace {
 
 using testing::add_contact;
 using testing::certify;
+using testing::channel_with_union;
 using testing::ints;
-
-// Square A in a channel of B: walls left and right, a floor, and a union
-// contact on top (vy <= 0, or vx - vy >= 0). Each alternative locks A, the
-// regular contacts alone do not (A rises): the proof must choose.
-ContactSet channel_with_union() {
-  ContactSet a;
-  a.ambient = 2;
-  a.parts = {"A", "B"};
-  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
-  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
-  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
-  a.union_contacts.push_back(
-      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
-  return a;
-}
 
 std::size_t count(const CertificateNode& node, CertificateNode::Kind kind) {
   std::size_t n = node.kind == kind ? 1 : 0;

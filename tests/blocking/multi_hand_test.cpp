@@ -66,16 +66,9 @@ TEST(MultiHand, LockedWithAZeroCombination) {
   testing::expect_valid_certificate("multi_hand_rigid_mobile", certificate_text(rigid, a));
 }
 
-// The channel of certificate_test.cpp: each alternative of the union locks.
+// The channel (support/assemblies.h): each alternative of the union locks.
 TEST(MultiHand, UnionContactsAreBranchedOn) {
-  ContactSet a;
-  a.ambient = 2;
-  a.parts = {"A", "B"};
-  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
-  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
-  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
-  a.union_contacts.push_back(
-      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
+  const ContactSet a = testing::channel_with_union();
   const MultiHandResult result = multi_hand(a, {});
   ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
   ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::choose);

@@ -29,18 +29,8 @@ json certificate_of(const ContactSet& assembly, const PartitionOptions& options 
 // several pairs, and some contacts lie within one side.
 json interlocked_frame() { return certificate_of(testing::rotation_only_planar()); }
 
-// The channel of tests/blocking/certificate_test.cpp: a proof with a choice.
-json channel() {
-  ContactSet a;
-  a.ambient = 2;
-  a.parts = {"A", "B"};
-  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
-  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
-  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
-  a.union_contacts.push_back(
-      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
-  return certificate_of(a);
-}
+// The channel (support/assemblies.h): a proof with a choice.
+json channel() { return certificate_of(testing::channel_with_union()); }
 
 // A hand-written proof with a spans leaf (interlock writes zero leaves): A
 // held by rows (1, 0), (-1, 1), (0, -1), which positively span the plane.

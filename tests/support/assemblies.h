@@ -22,6 +22,21 @@ inline void add_contact(ContactSet& a, std::size_t moving, std::size_t fixed, Ve
   a.contacts.push_back(Contact{moving, fixed, std::move(point), std::move(normal)});
 }
 
+// Square A in a channel of B: walls left and right, a floor, and a union
+// contact on top (vy <= 0, or vx - vy >= 0). Each alternative locks A, the
+// regular contacts alone do not (A rises): a proof must choose.
+inline ContactSet channel_with_union() {
+  ContactSet a;
+  a.ambient = 2;
+  a.parts = {"A", "B"};
+  add_contact(a, 0, 1, ints({0, 0}), ints({1, 0}));
+  add_contact(a, 0, 1, ints({2, 0}), ints({-1, 0}));
+  add_contact(a, 0, 1, ints({1, 0}), ints({0, 1}));
+  a.union_contacts.push_back(
+      UnionContact{0, 1, {{PointPlane{ints({1, 1}), ints({0, -1})}}, {PointPlane{ints({1, 1}), ints({1, -1})}}}});
+  return a;
+}
+
 // Unit cube A (part 0) resting on table B (part 1).
 inline ContactSet block_on_table() {
   ContactSet a;
