@@ -61,3 +61,14 @@ add_test(NAME Package.ConsumerProject
          COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${CMAKE_BINARY_DIR} -D SOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties(Package.ConsumerProject PROPERTIES LABELS package TIMEOUT 600)
+
+# The doc test: the command transcripts of README.md, docs/*.md and
+# examples/**/README.md print what they show (tests/docs/check_transcripts.py);
+# and, on a page made stale on purpose, it says where and what differs.
+set(doc_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_transcripts.py --interlock $<TARGET_FILE:interlock>
+             --root ${CMAKE_SOURCE_DIR})
+add_test(NAME Docs.TranscriptsPrintWhatTheyShow COMMAND ${doc_test})
+add_test(NAME Docs.StaleTranscriptIsReported COMMAND ${doc_test} ${CMAKE_CURRENT_SOURCE_DIR}/docs/data/stale.md)
+set_tests_properties(Docs.TranscriptsPrintWhatTheyShow Docs.StaleTranscriptIsReported PROPERTIES LABELS docs TIMEOUT 600)
+set_tests_properties(Docs.StaleTranscriptIsReported PROPERTIES PASS_REGULAR_EXPRESSION
+  "stale.md:20: expected 'SEPARABLE: {A} moves with twist \\(1, 0\\) while the rest stays', printed 'INTERLOCKED[^\n]*\n.*stale.md:27: the output goes on after the last line shown, with 'b'.*stale.md:32: skipped because it shows what a skip looks like\ndoc test: 4 commands run, 2 printed other than shown, 1 blocks skipped")

@@ -102,16 +102,18 @@ def normalised(text: str) -> str:
 
 def first_mismatch(expected: list, got: list):
     """None if `got` matches `expected` (`...` lines matching any run of
-    lines), else the index into `expected` of the line matched no further."""
+    lines), else (k, p): expected[k] matched nowhere, got[p] the first line
+    it could have matched."""
     positions = {0}  # where in `got` expected[k:] may begin
     for k, line in enumerate(expected):
+        before = min(positions)
         if line.strip() == ELLIPSIS:
-            positions = set(range(min(positions), len(got) + 1))
+            positions = set(range(before, len(got) + 1))
         else:
             positions = {p + 1 for p in positions if p < len(got) and normalised(got[p]) == normalised(line)}
         if not positions:
-            return k
-    return None if len(got) in positions else len(expected)
+            return k, before
+    return None if len(got) in positions else (len(expected), max(positions))
 
 
 def sandbox(root: pathlib.Path, interlock: pathlib.Path, python: str, where: pathlib.Path) -> dict:
@@ -140,15 +142,16 @@ def run(command: Command, where: pathlib.Path, environment: dict) -> list:
     return lines
 
 
-def report(command: Command, root: pathlib.Path, got: list, mismatch: int) -> str:
-    expected = [text for _, text in command.expected]
+def report(command: Command, root: pathlib.Path, got: list, mismatch: tuple) -> str:
+    k, p = mismatch
     page = command.page.relative_to(root)
-    if mismatch < len(command.expected):
-        number, line = command.expected[mismatch]
-        place = f"{page}:{number}: expected  {line!r}"
+    printed = repr(got[p]) if p < len(got) else "the end of the output"
+    if k < len(command.expected):
+        number, line = command.expected[k]
+        place = f"{page}:{number}: expected {line!r}, printed {printed}"
     else:
-        place = f"{page}:{command.line}: the output goes on after the last line shown"
-    diff = difflib.unified_diff([normalised(x) for x in expected], [normalised(x) for x in got],
+        place = f"{page}:{command.line}: the output goes on after the last line shown, with {printed}"
+    diff = difflib.unified_diff([normalised(text) for _, text in command.expected], [normalised(x) for x in got],
                                 "shown in the page", "printed", lineterm="", n=2)
     return "\n".join([f"{page}:{command.line}: $ {command.text}", place, *diff, ""])
 
@@ -188,7 +191,7 @@ def main() -> int:
 
     print(*failures, sep="\n")
     print(*skipped, sep="\n")
-    print(f"{ran} commands run, {len(failures)} printed something else than shown, {len(skipped)} blocks skipped")
+    print(f"doc test: {ran} commands run, {len(failures)} printed other than shown, {len(skipped)} blocks skipped")
     return 1 if failures or ran == 0 else 0
 
 
