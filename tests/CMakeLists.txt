@@ -69,6 +69,13 @@ set(doc_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_transc
              --root ${CMAKE_SOURCE_DIR})
 add_test(NAME Docs.TranscriptsPrintWhatTheyShow COMMAND ${doc_test})
 add_test(NAME Docs.StaleTranscriptIsReported COMMAND ${doc_test} ${CMAKE_CURRENT_SOURCE_DIR}/docs/data/stale.md)
-set_tests_properties(Docs.TranscriptsPrintWhatTheyShow Docs.StaleTranscriptIsReported PROPERTIES LABELS docs TIMEOUT 600)
+# docs/cli.md's synopsis names each subcommand's options, no more, no less.
+set(synopsis_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_synopsis.py --interlock $<TARGET_FILE:interlock>)
+add_test(NAME Docs.SynopsisNamesEveryOption COMMAND ${synopsis_test} --page ${CMAKE_SOURCE_DIR}/docs/cli.md)
+add_test(NAME Docs.StaleSynopsisIsReported COMMAND ${synopsis_test} --page ${CMAKE_CURRENT_SOURCE_DIR}/docs/data/stale_synopsis.md)
+set_tests_properties(Docs.StaleSynopsisIsReported PROPERTIES PASS_REGULAR_EXPRESSION
+  "synopsis of `verify` lacks --twist \\(in --help\\)\n[^\n]*synopsis of `verify` shows --colour, not in --help\nsynopsis: 2 differences")
+set_tests_properties(Docs.TranscriptsPrintWhatTheyShow Docs.StaleTranscriptIsReported Docs.SynopsisNamesEveryOption
+                     Docs.StaleSynopsisIsReported PROPERTIES LABELS docs TIMEOUT 600)
 set_tests_properties(Docs.StaleTranscriptIsReported PROPERTIES PASS_REGULAR_EXPRESSION
   "stale.md:20: expected 'SEPARABLE: {A} moves with twist \\(1, 0\\) while the rest stays', printed 'INTERLOCKED[^\n]*\n.*stale.md:27: the output goes on after the last line shown, with 'b'.*stale.md:32: skipped because it shows what a skip looks like\ndoc test: 4 commands run, 2 printed other than shown, 1 blocks skipped")
