@@ -9,7 +9,8 @@ expected stdout and stderr together. Fenced blocks without `$ ` lines (setup
 recipes, file formats, code) are not run. Rules for the expected text:
 
 - a line that is only `...` (indented or not) stands for any number of lines;
-- times (`0.031 s`, `12 ms`) compare equal whatever their value;
+- times (`0.031 s`, `12 ms`, JSON's `"seconds": 0.031`) compare equal
+  whatever their value;
 - exit codes are not compared; show one with `; echo "exit $?"` if it matters.
 
 The commands of one page run in order, with bash, in one fresh directory that
@@ -38,6 +39,7 @@ import time
 FENCE = re.compile(r"^\s*(`{3,}|~{3,})")
 SKIP = re.compile(r"^\s*<!--\s*doctest:\s*skip because\s+(.+?)\s*-->\s*$")
 TIME = re.compile(r"\b\d+(?:\.\d+)?(?:e[-+]?\d+)? (s|ms)\b")
+JSON_TIME = re.compile(r'("\w*seconds": ?)-?\d+(?:\.\d+)?(?:e[-+]?\d+)?')
 ELLIPSIS = "..."
 COMMAND_TIMEOUT = 120  # seconds; a doc's command should take a few at most
 
@@ -97,7 +99,7 @@ def commands_of(page: pathlib.Path, body: list) -> list:
 
 
 def normalised(text: str) -> str:
-    return TIME.sub(r"<time> \1", text.rstrip())
+    return JSON_TIME.sub(r"\1<time>", TIME.sub(r"<time> \1", text.rstrip()))
 
 
 def first_mismatch(expected: list, got: list):
