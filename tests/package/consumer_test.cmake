@@ -21,4 +21,19 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/embedding -B ${WORK_DIR}/build -D
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
 run(${CMAKE_CTEST_COMMAND} --test-dir ${WORK_DIR}/build --output-on-failure)
+# docs/library.md shows check.cpp (without its first line, a comment) and
+# its output as fenced blocks, verbatim.
+file(READ ${SOURCE_DIR}/docs/library.md guide)
+file(READ ${SOURCE_DIR}/examples/embedding/check.cpp code)
+string(REGEX REPLACE "^//[^\n]*\n" "" code "${code}")
+string(FIND "${guide}" "```cpp\n${code}```" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "docs/library.md: the worked example is not examples/embedding/check.cpp")
+endif()
+execute_process(COMMAND ${WORK_DIR}/build/check WORKING_DIRECTORY ${SOURCE_DIR}/examples/embedding
+                OUTPUT_VARIABLE printed RESULT_VARIABLE status)
+string(FIND "${guide}" "```\n${printed}```" at)
+if(NOT status EQUAL 0 OR at EQUAL -1)
+  message(FATAL_ERROR "docs/library.md: the worked example's output is not what check prints (exit ${status}):\n${printed}")
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
