@@ -78,4 +78,4 @@ set_tests_properties(Docs.StaleSynopsisIsReported PROPERTIES PASS_REGULAR_EXPRES
 set_tests_properties(Docs.TranscriptsPrintWhatTheyShow Docs.StaleTranscriptIsReported Docs.SynopsisNamesEveryOption
                      Docs.StaleSynopsisIsReported PROPERTIES LABELS docs TIMEOUT 600)
 set_tests_properties(Docs.StaleTranscriptIsReported PROPERTIES PASS_REGULAR_EXPRESSION
-  "stale.md:20: expected 'SEPARABLE: {A} moves with twist \\(1, 0\\) while the rest stays', printed 'INTERLOCKED[^\n]*\n.*stale.md:27: the output goes on after the last line shown, with 'b'.*stale.md:32: skipped because it shows what a skip looks like\ndoc test: 4 commands run, 2 printed other than shown, 1 blocks skipped")
+  "stale.md:27: expected 'SEPARABLE: {A} moves with twist \\(1, 0\\) while the rest stays', printed 'INTERLOCKED[^\n]*\n.*stale.md:34: the output goes on after the last line shown, with 'b'.*stale.md:39: skipped because it shows what a skip looks like\ndoc test: 5 commands run, 2 printed other than shown, 1 blocks skipped")

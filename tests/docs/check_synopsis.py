@@ -39,8 +39,9 @@ def main() -> int:
     problems = []
     for subcommand, shown in synopsis(arguments.page).items():
         listed = listed_by_help(arguments.interlock, subcommand)
-        problems += [f"{arguments.page}: synopsis of `{subcommand}` lacks {o} (in --help)" for o in sorted(listed - shown)]
-        problems += [f"{arguments.page}: synopsis of `{subcommand}` shows {o}, not in --help" for o in sorted(shown - listed)]
+        where = f"{arguments.page}: synopsis of `{subcommand}`"
+        problems += [f"{where} lacks {option} (in --help)" for option in sorted(listed - shown)]
+        problems += [f"{where} shows {option}, not in --help" for option in sorted(shown - listed)]
     print(*problems, sep="\n")
     print(f"synopsis: {len(problems)} differences from --help")
     return 1 if problems else 0

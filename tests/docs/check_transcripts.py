@@ -36,7 +36,7 @@ import sys
 import tempfile
 import time
 
-FENCE = re.compile(r"^\s*(`{3,}|~{3,})")
+FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})")
 SKIP = re.compile(r"^\s*<!--\s*doctest:\s*skip because\s+(.+?)\s*-->\s*$")
 TIME = re.compile(r"\b\d+(?:\.\d+)?(?:e[-+]?\d+)? (s|ms)\b")
 JSON_TIME = re.compile(r'("\w*seconds": ?)-?\d+(?:\.\d+)?(?:e[-+]?\d+)?')
@@ -54,7 +54,6 @@ class Command:
 
 @dataclasses.dataclass
 class Block:
-    page: pathlib.Path
     line: int  # of the opening fence
     commands: list
     skip_reason: str = ""
@@ -69,12 +68,13 @@ def blocks_of(page: pathlib.Path) -> list:
         if not opening:
             i += 1
             continue
-        end = next((j for j in range(i + 1, len(lines)) if lines[j].strip().startswith(opening.group(1))), len(lines))
-        body = [(n + 1, lines[n]) for n in range(i + 1, end)]
+        end = next((j for j in range(i + 1, len(lines)) if lines[j].strip().startswith(opening.group(2))), len(lines))
+        indent = len(opening.group(1))  # a block in a list item: its lines indented as its fence
+        body = [(n + 1, lines[n][indent:] if not lines[n][:indent].strip() else lines[n]) for n in range(i + 1, end)]
         if any(text.startswith("$ ") for _, text in body):
             previous = next((lines[n] for n in range(i - 1, -1, -1) if lines[n].strip()), "")
             skip = SKIP.match(previous)
-            found.append(Block(page, i + 1, commands_of(page, body), skip.group(1) if skip else ""))
+            found.append(Block(i + 1, commands_of(page, body), skip.group(1) if skip else ""))
         i = end + 1
     return found
 
@@ -140,8 +140,7 @@ def run(command: Command, where: pathlib.Path, environment: dict) -> list:
     except subprocess.TimeoutExpired as e:
         output = (e.stdout or b"").decode(errors="replace") + f"<doctest: no answer within {COMMAND_TIMEOUT} s>\n"
     output = output.replace(f"{where}/", "")
-    lines = [line.rstrip() for line in output.rstrip("\n").split("\n")] if output.strip() else []
-    return lines
+    return [line.rstrip() for line in output.rstrip("\n").split("\n")] if output.strip() else []
 
 
 def report(command: Command, root: pathlib.Path, got: list, mismatch: tuple) -> str:
@@ -158,6 +157,32 @@ def report(command: Command, root: pathlib.Path, got: list, mismatch: tuple) -> 
     return "\n".join([f"{page}:{command.line}: $ {command.text}", place, *diff, ""])
 
 
+def check_page(page: pathlib.Path, root: pathlib.Path, interlock: pathlib.Path):
+    """The page's failure reports, how many commands ran, the skip notes."""
+    failures, ran, skipped = [], 0, []
+    name = page.relative_to(root)
+    blocks = blocks_of(page)
+    if not blocks:
+        return failures, ran, skipped
+    with tempfile.TemporaryDirectory(prefix="interlock-doctest-") as directory:
+        where = pathlib.Path(directory)
+        environment = sandbox(root, interlock, sys.executable, where)
+        for block in blocks:
+            if block.skip_reason:
+                skipped.append(f"{name}:{block.line}: skipped because {block.skip_reason}")
+                continue
+            for command in block.commands:
+                start = time.monotonic()
+                got = run(command, where, environment)
+                ran += 1
+                if time.monotonic() - start > 10:
+                    print(f"{name}:{command.line}: slow ({time.monotonic() - start:.0f} s) for a doc")
+                mismatch = first_mismatch([text for _, text in command.expected], got)
+                if mismatch is not None:
+                    failures.append(report(command, root, got, mismatch))
+    return failures, ran, skipped
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--interlock", required=True, type=pathlib.Path, help="the binary under test")
@@ -170,26 +195,10 @@ def main() -> int:
 
     failures, ran, skipped = [], 0, []
     for page in pages:
-        blocks = blocks_of(page)
-        if not blocks:
-            continue
-        with tempfile.TemporaryDirectory(prefix="interlock-doctest-") as directory:
-            where = pathlib.Path(directory)
-            environment = sandbox(root, arguments.interlock.resolve(), sys.executable, where)
-            for block in blocks:
-                if block.skip_reason:
-                    skipped.append(f"{page.relative_to(root)}:{block.line}: skipped because {block.skip_reason}")
-                    continue
-                for command in block.commands:
-                    start = time.monotonic()
-                    got = run(command, where, environment)
-                    ran += 1
-                    seconds = time.monotonic() - start
-                    mismatch = first_mismatch([text for _, text in command.expected], got)
-                    if mismatch is not None:
-                        failures.append(report(command, root, got, mismatch))
-                    if seconds > 10:
-                        print(f"{page.relative_to(root)}:{command.line}: slow ({seconds:.0f} s) for a doc")
+        page_failures, page_ran, page_skipped = check_page(page, root, arguments.interlock.resolve())
+        failures += page_failures
+        ran += page_ran
+        skipped += page_skipped
 
     print(*failures, sep="\n")
     print(*skipped, sep="\n")
