@@ -127,7 +127,8 @@ def sandbox(root: pathlib.Path, interlock: pathlib.Path, python: str, where: pat
     (where / "build" / "apps" / "interlock").symlink_to(interlock)
     tools = where / ".doctest-bin"
     tools.mkdir()
-    (tools / "python3").symlink_to(python)
+    (tools / "python3").write_text(f'#!/bin/sh\nexec "{python}" "$@"\n')  # a script: a venv's python stays one
+    (tools / "python3").chmod(0o755)
     return dict(os.environ, PATH=f"{tools}{os.pathsep}{os.environ.get('PATH', '')}", LC_ALL="C",
                 PYTHONDONTWRITEBYTECODE="1")
 
