@@ -1,4 +1,6 @@
-# solve: contacts, then partitioning with the outer and inner bounds.
+# solve: contacts, then partitioning with the outer and inner bounds;
+# certificates as interlock-certificate/1 documents.
 interlock_module(pipeline
-  SOURCES src/contacts.cpp src/solve.cpp
-  PUBLIC interlock::io interlock::contact interlock::blocking)
+  SOURCES src/contacts.cpp src/solve.cpp src/certificate_json.cpp
+  PUBLIC interlock::io interlock::contact interlock::blocking
+  PRIVATE nlohmann_json::nlohmann_json)

@@ -16,8 +16,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # The certificate tests (any module may make some) write every certificate
 # into certificates/, mutated ones into certificates/mutated/; after all
 # module tests (the fixture "certificates") the Python checker checks them.
-interlock_module_test(blocking interlock::blocking interlock::check interlock::app)
-interlock_module_test(check interlock::check interlock::app nlohmann_json::nlohmann_json)
+interlock_module_test(blocking interlock::blocking interlock::check interlock::pipeline)
+interlock_module_test(check interlock::check interlock::pipeline nlohmann_json::nlohmann_json)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/certificates/mutated)
 add_test(NAME PythonChecker.AcceptsEveryCertificateTheTestsMake
          COMMAND sh -c "'${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/python/check_certificate.py' '${CMAKE_CURRENT_BINARY_DIR}'/certificates/*.json")

@@ -19,8 +19,9 @@ std::vector<std::string> names_of(const ContactSet& contacts, const std::vector<
 }
 
 // The engine's answer; the first separation gives subset and twist.
-Partition from_engine(const ContactSet& contacts, PartitionResult&& engine) {
+Partition from_engine(const ContactSet& contacts, const PartitionOptions& options, PartitionResult&& engine) {
   Partition out;
+  if (options.record_sides_tree) out.certificate = make_certificate(contacts, options, engine);
   out.result = engine.separable ? Result::separable : Result::interlocked;
   out.method = engine.method;
   out.stats = engine.stats;
@@ -32,8 +33,10 @@ Partition from_engine(const ContactSet& contacts, PartitionResult&& engine) {
   return out;
 }
 
-Partition from_solve(SolveResult&& solved) {
-  Partition out = from_engine(solved.contacts.assembly, std::move(solved.partition));
+Partition from_solve(const PartitionOptions& options, SolveResult&& solved) {
+  PartitionOptions certifying = options;
+  certifying.record_sides_tree = options.record_sides_tree && solved.result != Result::undecided;
+  Partition out = from_engine(solved.contacts.assembly, certifying, std::move(solved.partition));
   out.result = solved.result;
   out.bound = solved.bound;
   out.contact_seconds = solved.contact_seconds;
@@ -53,6 +56,18 @@ Partition from_solve(SolveResult&& solved) {
   return out;
 }
 
+// solve's engine options: the motion, and the assembly's groups and ground.
+PartitionOptions solve_settings(const Assembly& assembly, Motion motion, const SolveOptions& options) {
+  PartitionOptions settings = options.partition;
+  settings.motion = motion;
+  add_assembly_bodies(assembly, part_names(assembly), settings);
+  return settings;
+}
+
+std::function<ContactAnalysis(ContactBound)> analysis_of(const Assembly& assembly, const SolveOptions& options) {
+  return [&](ContactBound bound) { return analyse_contacts(assembly, bound, options.contact_progress); };
+}
+
 }  // namespace
 
 ContactSet read_contacts(const std::filesystem::path& path) { return read_contacts_file(path.string()); }
@@ -70,15 +85,22 @@ ContactSet find_contacts(const Assembly& assembly, const ContactOptions& options
 Partition partition(const ContactSet& contacts, Motion motion, const PartitionOptions& options) {
   PartitionOptions settings = options;
   settings.motion = motion;
-  return from_engine(contacts, partition(contacts, settings));
+  return from_engine(contacts, settings, partition(contacts, settings));
 }
 
 Partition solve(const Assembly& assembly, Motion motion, const SolveOptions& options) {
-  PartitionOptions settings = options.partition;
+  const PartitionOptions settings = solve_settings(assembly, motion, options);
+  return from_solve(settings, solve(analysis_of(assembly, options), settings));
+}
+
+MultiHandSolve partition_any_hands(const ContactSet& contacts, Motion motion, const PartitionOptions& options) {
+  PartitionOptions settings = options;
   settings.motion = motion;
-  add_assembly_bodies(assembly, part_names(assembly), settings);
-  const auto analyse = [&](ContactBound bound) { return analyse_contacts(assembly, bound, options.contact_progress); };
-  return from_solve(solve(analyse, settings));
+  return solve_multi_hand(contacts, settings);
+}
+
+MultiHandSolve solve_any_hands(const Assembly& assembly, Motion motion, const SolveOptions& options) {
+  return solve_multi_hand(analysis_of(assembly, options), solve_settings(assembly, motion, options));
 }
 
 Verification verify(const ContactSet& contacts, Motion motion, const std::vector<std::string>& subset,

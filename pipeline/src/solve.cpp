@@ -10,9 +10,12 @@
 namespace interlock {
 namespace {
 
-// Segment union contacts between different bodies: where the bounds differ.
+// Segment union contacts between different bodies (the ground is one):
+// where the bounds differ.
 std::vector<std::size_t> segment_contacts(const ContactAnalysis& contacts, const PartitionOptions& options) {
-  const Bodies bodies = glue(contacts.assembly.parts.size(), options.groups);
+  std::vector<std::vector<std::size_t>> groups = options.groups;
+  groups.push_back(options.stationary);
+  const Bodies bodies = glue(contacts.assembly.parts.size(), groups);
   std::vector<std::size_t> out;
   for (std::size_t u = 0; u < contacts.union_notes.size(); ++u) {
     const UnionContact& c = contacts.assembly.union_contacts[u];
@@ -124,6 +127,42 @@ SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, c
   result.segment_contacts = std::move(segments);
   find_responsible(result, options.motion);
   return result;
+}
+
+const char* to_string(MultiHandAnswer answer) {
+  switch (answer) {
+    case MultiHandAnswer::locked:
+      return "locked";
+    case MultiHandAnswer::mobile:
+      return "mobile";
+    default:
+      return "undecided";
+  }
+}
+
+MultiHandSolve solve_multi_hand(const ContactSet& contacts, const PartitionOptions& options) {
+  MultiHandSolve out;
+  const auto start = std::chrono::steady_clock::now();
+  out.result = multi_hand(contacts, options);
+  out.seconds = seconds_since(start);
+  out.answer =
+      out.result.certificate.claim == CertificateClaim::locked ? MultiHandAnswer::locked : MultiHandAnswer::mobile;
+  out.contacts = contacts;
+  return out;
+}
+
+MultiHandSolve solve_multi_hand(const std::function<ContactAnalysis(ContactBound)>& analyse,
+                                const PartitionOptions& options) {
+  const ContactAnalysis outer = analyse(ContactBound::outer);
+  MultiHandSolve run = solve_multi_hand(outer.assembly, options);
+  if (options.motion == MotionKind::translation || segment_contacts(outer, options).empty()) return run;
+  run.bound = SolveBound::outer;
+  if (run.answer == MultiHandAnswer::locked) return run;
+  MultiHandSolve inner = solve_multi_hand(analyse(ContactBound::inner).assembly, options);
+  inner.bound = SolveBound::inner;
+  inner.seconds += run.seconds;
+  if (inner.answer == MultiHandAnswer::locked) inner.answer = MultiHandAnswer::undecided;
+  return inner;
 }
 
 }  // namespace interlock

@@ -12,10 +12,13 @@
 #include <vector>
 
 #include "convert.h"
+#include "interlock/arrangement/covered_cells.h"
+#include "interlock/check/certificate_check.h"
 #include "interlock/interlock.h"
 #include "interlock/io/assembly_loader.h"
 #include "interlock/io/input_files.h"
 #include "interlock/io/writers.h"
+#include "interlock/pipeline/certificate_json.h"
 
 namespace py = pybind11;
 
@@ -45,26 +48,32 @@ ContactBound bound_named(const std::string& name) {
 
 // The pure-Python layer checks its arguments; these checks keep the
 // extension itself from indexing out of range whoever calls it.
-void check_parts(const std::vector<Indices>& groups, const Indices& stationary, std::size_t parts) {
-  for (const Indices& group : groups)
-    for (std::size_t part : group)
-      if (part >= parts) throw py::index_error("part index " + std::to_string(part) + " out of range");
-  for (std::size_t part : stationary)
-    if (part >= parts) throw py::index_error("part index " + std::to_string(part) + " out of range");
+void check_parts(const Indices& parts, std::size_t count) {
+  for (std::size_t part : parts)
+    if (part >= count) throw py::index_error("part index " + std::to_string(part) + " out of range");
 }
 
-// The options partition and solve share.
-PartitionOptions partition_options(std::size_t parts, const std::string& method, bool all, std::vector<Indices> groups,
-                                   Indices stationary, bool check_certificates, std::size_t threads) {
-  check_parts(groups, stationary, parts);
+// What partition and solve take, one dict from the pure-Python layer:
+// motion, method, all, groups (part indices, the ground among them),
+// stationary, check_certificates, threads, certificate.
+struct Request {
+  Motion motion;
   PartitionOptions options;
-  options.method = method_named(method);
-  options.all = all;
-  options.groups = std::move(groups);
-  options.stationary = std::move(stationary);
-  options.check_certificates = check_certificates;
-  options.threads = threads;
-  return options;
+};
+
+Request request_from(const py::dict& settings, std::size_t parts) {
+  Request out{motion_named(settings["motion"].cast<std::string>()), default_partition_options()};
+  PartitionOptions& options = out.options;
+  options.method = method_named(settings["method"].cast<std::string>());
+  options.all = settings["all"].cast<bool>();
+  options.groups = settings["groups"].cast<std::vector<Indices>>();
+  options.stationary = settings["stationary"].cast<Indices>();
+  options.check_certificates = settings["check_certificates"].cast<bool>();
+  options.threads = settings["threads"].cast<std::size_t>();
+  options.record_sides_tree = settings["certificate"].cast<bool>();
+  for (const Indices& group : options.groups) check_parts(group, parts);
+  check_parts(options.stationary, parts);
+  return out;
 }
 
 py::dict stats_dict(const PartitionStats& stats) {
@@ -95,6 +104,18 @@ Names names_of(const ContactSet& contacts, const Indices& parts) {
   return out;
 }
 
+// Points, twists, rows: a list of tuples of Fractions.
+py::list fraction_rows(const std::vector<Vector>& rows) {
+  py::list out;
+  for (const Vector& row : rows) out.append(to_fractions(row));
+  return out;
+}
+
+py::object certificate_text(const std::optional<Certificate>& certificate, const ContactSet& contacts) {
+  if (!certificate) return py::none();
+  return py::str(certificate_json(*certificate, contacts));
+}
+
 // Everything but the contact sets, which the caller adds (they are moved out).
 py::dict partition_dict(const Partition& answer, const ContactSet& contacts) {
   py::dict out;
@@ -115,11 +136,29 @@ py::dict partition_dict(const Partition& answer, const ContactSet& contacts) {
   out["segment_contacts"] = answer.segment_contacts;
   out["contact_seconds"] = answer.contact_seconds;
   out["partition_seconds"] = answer.partition_seconds;
+  out["certificate"] = certificate_text(answer.certificate, contacts);
   return out;
 }
 
-py::tuple point_plane_tuple(const Vector& point, const Vector& normal) {
-  return py::make_tuple(to_fractions(point), to_fractions(normal));
+// The multi-handed answer: the motion field by part name (parts that move).
+py::dict multi_hand_dict(const MultiHandSolve& run) {
+  const Certificate& certificate = run.result.certificate;
+  py::dict field;
+  for (std::size_t part = 0; part < certificate.motion_field.size(); ++part)
+    if (!is_zero(certificate.motion_field[part]))
+      field[py::str(run.contacts.parts[part])] = to_fractions(certificate.motion_field[part]);
+  py::dict out;
+  out["result"] = to_string(run.answer);
+  out["bound"] = to_string(run.bound);
+  out["motion_field"] = field;
+  out["bodies"] = certificate.bodies.size();
+  out["lps"] = run.result.lps;
+  out["seconds"] = run.seconds;
+  out["contacts"] = py::cast(run.contacts);
+  out["certificate"] = run.answer == MultiHandAnswer::undecided
+                           ? py::none()
+                           : py::object(py::str(certificate_json(certificate, run.contacts)));
+  return out;
 }
 
 py::list contact_tuples(const ContactSet& contacts) {
@@ -136,7 +175,8 @@ py::list union_tuples(const ContactSet& contacts) {
     py::list alternatives;
     for (const std::vector<PointPlane>& alternative : contact.alternatives) {
       py::list planes;
-      for (const PointPlane& plane : alternative) planes.append(point_plane_tuple(plane.point, plane.normal));
+      for (const PointPlane& plane : alternative)
+        planes.append(py::make_tuple(to_fractions(plane.point), to_fractions(plane.normal)));
       alternatives.append(planes);
     }
     out.append(py::make_tuple(contact.moving, contact.fixed, alternatives));
@@ -146,21 +186,15 @@ py::list union_tuples(const ContactSet& contacts) {
 
 py::list mesh_tuples(const Assembly& assembly) {
   py::list out;
-  for (const PartMesh& mesh : assembly.parts) {
-    py::list vertices;
-    for (const Vector& vertex : mesh.vertices) vertices.append(to_fractions(vertex));
-    out.append(py::make_tuple(mesh.name, vertices, mesh.faces));
-  }
+  for (const PartMesh& mesh : assembly.parts)
+    out.append(py::make_tuple(mesh.name, fraction_rows(mesh.vertices), mesh.faces));
   return out;
 }
 
 py::list polygon_tuples(const Assembly& assembly) {
   py::list out;
-  for (const PolygonPart& polygon : assembly.polygons) {
-    py::list points;
-    for (const Vector& point : polygon.boundary) points.append(to_fractions(point));
-    out.append(py::make_tuple(polygon.name, points));
-  }
+  for (const PolygonPart& polygon : assembly.polygons)
+    out.append(py::make_tuple(polygon.name, fraction_rows(polygon.boundary)));
   return out;
 }
 
@@ -183,18 +217,39 @@ void check_mesh(const MeshInput& mesh) {
       if (index >= vertices.size()) throw py::index_error(name + ": vertex index out of range");
 }
 
-Assembly mesh_assembly(std::vector<MeshInput> meshes, std::vector<Names> groups, Names fixed, std::string source) {
+Assembly assembly_with(std::vector<Names> groups, Names fixed, std::string source) {
   Assembly out;
-  out.ambient = 3;
+  out.groups = std::move(groups);
+  out.fixed = std::move(fixed);
+  out.source = std::move(source);
+  return out;
+}
+
+Assembly mesh_assembly(std::vector<MeshInput> meshes, std::vector<Names> groups, Names fixed, std::string source) {
+  Assembly out = assembly_with(std::move(groups), std::move(fixed), source);
   for (auto& mesh : meshes) {
     check_mesh(mesh);
     auto& [name, vertices, faces] = mesh;
     out.parts.push_back({name, std::move(vertices), std::move(faces), source});
   }
-  out.groups = std::move(groups);
-  out.fixed = std::move(fixed);
-  out.source = std::move(source);
   return out;
+}
+
+// A voxel puzzle checked by the pure-Python layer (names, labels); here the
+// grid's own invariants (voxel_grid.h).
+Assembly voxel_assembly(VoxelGrid grid, std::vector<Names> groups, Names fixed, std::string source) {
+  if (grid.cells.size() != grid.nx * grid.ny * grid.nz) throw py::value_error("cells do not fill nx * ny * nz");
+  for (std::size_t cell : grid.cells)
+    if (cell > grid.ids.size()) throw py::index_error("cell label " + std::to_string(cell) + " out of range");
+  Assembly out = assembly_with(std::move(groups), std::move(fixed), std::move(source));
+  out.voxels = std::move(grid);
+  return out;
+}
+
+py::object voxel_tuple(const Assembly& assembly) {
+  if (!assembly.voxels) return py::none();
+  const VoxelGrid& grid = *assembly.voxels;
+  return py::make_tuple(grid.nx, grid.ny, grid.nz, grid.ids, grid.cells);
 }
 
 // The Python class interlock.InputError (interlock/_errors.py), with the
@@ -242,7 +297,53 @@ void bind_assembly(py::module_& m) {
       .def_property_readonly("parts", [](const Assembly& assembly) { return part_names(assembly); })
       .def_property_readonly("kind", &kind_of)
       .def("meshes", &mesh_tuples, "(name, vertices, faces) per mesh part")
-      .def("polygons", &polygon_tuples, "(name, points) per planar part");
+      .def("polygons", &polygon_tuples, "(name, points) per planar part")
+      .def("voxels", &voxel_tuple, "(nx, ny, nz, ids, cells) of a voxel puzzle (cells x fastest), else None");
+}
+
+py::list halfspace_tuples(const std::vector<Halfspace>& halfspaces) {
+  py::list out;
+  for (const Halfspace& h : halfspaces) out.append(py::make_tuple(to_fractions(h.a), to_fraction(h.b)));
+  return out;
+}
+
+void bind_polytopes(py::module_& m) {
+  py::class_<PolytopesFile>(m, "Polytopes", "Polytopes in a domain (interlock.Polytopes wraps it).")
+      .def_readonly("names", &PolytopesFile::names)
+      .def_property_readonly("dimension", [](const PolytopesFile& input) { return input.problem.dimension; })
+      .def("domain", [](const PolytopesFile& input) { return halfspace_tuples(input.problem.domain); })
+      .def("polytopes", [](const PolytopesFile& input) {
+        py::list out;
+        for (const std::vector<Halfspace>& polytope : input.problem.polytopes) out.append(halfspace_tuples(polytope));
+        return out;
+      });
+}
+
+py::dict cells_dict(const CoveredCellsResult& result) {
+  py::list cells;
+  for (const CoveringSet& cell : result.maximal) cells.append(py::make_tuple(cell.cover, to_fractions(cell.point)));
+  const CoveredCellsStats& stats = result.stats;
+  py::dict counts;
+  counts["candidates"] = stats.candidates;
+  counts["lps"] = stats.lps;
+  counts["pivots"] = stats.pivots;
+  counts["empty"] = stats.empty;
+  counts["pair_lps"] = stats.pair_lps;
+  counts["covering_sets"] = stats.covering_sets;
+  py::dict out;
+  out["cells"] = cells;
+  out["stats"] = counts;
+  return out;
+}
+
+py::dict verdict_dict(const CertificateVerdict& verdict) {
+  py::dict out;
+  out["valid"] = verdict.valid;
+  out["claim"] = verdict.claim;
+  out["path"] = verdict.path;
+  out["reason"] = verdict.reason;
+  out["nodes"] = verdict.nodes;
+  return out;
 }
 
 template <class Function>
@@ -278,6 +379,15 @@ void bind_functions(py::module_& m) {
       py::arg("text"), py::arg("source"));
   m.def("mesh_assembly", &mesh_assembly, py::arg("meshes"), py::arg("groups"), py::arg("fixed"), py::arg("source"));
   m.def(
+      "voxel_assembly",
+      [](std::size_t nx, std::size_t ny, std::size_t nz, Names ids, Indices cells, std::vector<Names> groups,
+         Names fixed, std::string source) {
+        VoxelGrid grid{nx, ny, nz, std::move(ids), std::move(cells)};
+        return voxel_assembly(std::move(grid), std::move(groups), std::move(fixed), std::move(source));
+      },
+      py::arg("nx"), py::arg("ny"), py::arg("nz"), py::arg("ids"), py::arg("cells"), py::arg("groups"),
+      py::arg("fixed"), py::arg("source"));
+  m.def(
       "find_contacts",
       [](const Assembly& assembly, const std::string& bound) {
         ContactOptions options;
@@ -287,32 +397,42 @@ void bind_functions(py::module_& m) {
       py::arg("assembly"), py::arg("bound"));
   m.def(
       "partition",
-      [](const ContactSet& contacts, const std::string& motion, const std::string& method, bool all,
-         std::vector<Indices> groups, Indices stationary, bool check_certificates, std::size_t threads) {
-        const PartitionOptions options = partition_options(contacts.parts.size(), method, all, std::move(groups),
-                                                           std::move(stationary), check_certificates, threads);
-        const Motion kind = motion_named(motion);
-        const Partition answer = without_gil([&] { return partition(contacts, kind, options); });
+      [](const ContactSet& contacts, const py::dict& settings) {
+        const Request request = request_from(settings, contacts.parts.size());
+        const Partition answer = without_gil([&] { return partition(contacts, request.motion, request.options); });
         return partition_dict(answer, contacts);
       },
-      py::arg("contacts"), py::arg("motion"), py::arg("method"), py::arg("all"), py::arg("groups"),
-      py::arg("stationary"), py::arg("check_certificates"), py::arg("threads"));
+      py::arg("contacts"), py::arg("settings"));
   m.def(
       "solve",
-      [](const Assembly& assembly, const std::string& motion, const std::string& method, bool all,
-         std::vector<Indices> groups, Indices stationary, bool check_certificates, std::size_t threads) {
+      [](const Assembly& assembly, const py::dict& settings) {
         SolveOptions options;
-        options.partition = partition_options(part_names(assembly).size(), method, all, std::move(groups),
-                                              std::move(stationary), check_certificates, threads);
-        const Motion kind = motion_named(motion);
-        Partition answer = without_gil([&] { return solve(assembly, kind, options); });
+        const Request request = request_from(settings, part_names(assembly).size());
+        options.partition = request.options;
+        Partition answer = without_gil([&] { return solve(assembly, request.motion, options); });
         py::dict out = partition_dict(answer, answer.contacts);
         out["contacts"] = py::cast(std::move(answer.contacts));
         out["inner"] = answer.inner.parts.empty() ? py::none() : py::cast(std::move(answer.inner));
         return out;
       },
-      py::arg("assembly"), py::arg("motion"), py::arg("method"), py::arg("all"), py::arg("groups"),
-      py::arg("stationary"), py::arg("check_certificates"), py::arg("threads"));
+      py::arg("assembly"), py::arg("settings"));
+  m.def(
+      "partition_any_hands",
+      [](const ContactSet& contacts, const py::dict& settings) {
+        const Request request = request_from(settings, contacts.parts.size());
+        return multi_hand_dict(
+            without_gil([&] { return partition_any_hands(contacts, request.motion, request.options); }));
+      },
+      py::arg("contacts"), py::arg("settings"));
+  m.def(
+      "solve_any_hands",
+      [](const Assembly& assembly, const py::dict& settings) {
+        SolveOptions options;
+        const Request request = request_from(settings, part_names(assembly).size());
+        options.partition = request.options;
+        return multi_hand_dict(without_gil([&] { return solve_any_hands(assembly, request.motion, options); }));
+      },
+      py::arg("assembly"), py::arg("settings"));
   m.def(
       "verify",
       [](const ContactSet& contacts, const std::string& motion, const Names& subset,
@@ -334,6 +454,33 @@ void bind_functions(py::module_& m) {
         without_gil([&] { write_contacts(contacts, path); });
       },
       py::arg("contacts"), py::arg("path"));
+  m.def(
+      "check_certificate",
+      [](const std::string& text, const std::string& source) {
+        return verdict_dict(without_gil([&] { return check_certificate(text, source); }));
+      },
+      py::arg("text"), py::arg("source"));
+  m.def(
+      "check_certificate_file",
+      [](const std::string& path) { return verdict_dict(without_gil([&] { return check_certificate_file(path); })); },
+      py::arg("path"));
+  m.def(
+      "read_polytopes", [](const std::string& path) { return without_gil([&] { return read_polytopes_file(path); }); },
+      py::arg("path"));
+  m.def(
+      "parse_polytopes",
+      [](const std::string& text, const std::string& source) {
+        return without_gil([&] { return parse_polytopes(text, source); });
+      },
+      py::arg("text"), py::arg("source"));
+  m.def(
+      "covered_cells",
+      [](const PolytopesFile& input, bool check_certificates) {
+        CoveredCellsOptions options;
+        options.check_certificates = check_certificates;
+        return cells_dict(without_gil([&] { return maximal_covering_sets(input.problem, options); }));
+      },
+      py::arg("polytopes"), py::arg("check_certificates"));
   m.def(
       "parse_rational", [](const std::string& text) { return parse_rational(text); }, py::arg("text"),
       "The exact value of \"1/3\", \"2e-5\", \"0.1\" (1/10), ...; ValueError for anything else");
@@ -358,5 +505,6 @@ PYBIND11_MODULE(_interlock, m) {
   });
   bind_contact_set(m);
   bind_assembly(m);
+  bind_polytopes(m);
   bind_functions(m);
 }

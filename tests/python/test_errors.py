@@ -111,11 +111,24 @@ def test_tolerance_is_refused_where_it_cannot_apply(root):
     raises(interlock.read_assembly, root / "examples/dovetail/assembly.json", tolerance="tiny", place="tolerance")
 
 
+def settings(**changed):
+    out = dict(motion="translation", method="auto", all=False, groups=[], stationary=[], check_certificates=False,
+               threads=0, certificate=False)
+    out.update(changed)
+    return out
+
+
 def test_the_extension_guards_itself_without_the_package():
     from interlock import _interlock
     contacts = ContactSet(["a", "b"], [Contact("a", "b", (0, 0, 0), (0, 0, 1))])
     with pytest.raises(IndexError):
-        _interlock.partition(contacts._native, "translation", "auto", False, [[0, 7]], [], False, 0)
+        _interlock.partition(contacts._native, settings(groups=[[0, 7]]))
+    with pytest.raises(IndexError):
+        _interlock.partition_any_hands(contacts._native, settings(stationary=[2]))
+    with pytest.raises(IndexError):
+        _interlock.voxel_assembly(1, 1, 2, ["1"], [1, 2], [], [], "<test>")
+    with pytest.raises(ValueError):
+        _interlock.voxel_assembly(1, 1, 2, ["1"], [1], [], [], "<test>")
     with pytest.raises(IndexError):
         _interlock.mesh_assembly([("a", [[0, 0, 0]], [[0, 0, 3]])], [], [], "<test>")
     with pytest.raises(ValueError):
@@ -123,7 +136,7 @@ def test_the_extension_guards_itself_without_the_package():
     with pytest.raises(TypeError):
         _interlock.verify(contacts._native, "translation", ["a"], [0, 0, 0.5])  # floats only via the package
     with pytest.raises(ValueError):
-        _interlock.partition(contacts._native, "screw", "auto", False, [], [], False, 0)
+        _interlock.partition(contacts._native, settings(motion="screw"))
 
 
 @pytest.mark.parametrize("contact,place", [

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/certificate_json.h"
+#include "interlock/pipeline/certificate_json.h"
 #include "interlock/blocking/certificate.h"
 #include "interlock/check/certificate_check.h"
 

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "interlock/blocking/certificate.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/blocking/verify.h"
 #include "interlock/contact/tolerance.h"
@@ -89,6 +90,11 @@ struct Partition {
   std::vector<std::size_t> segment_contacts;
   double contact_seconds = 0;
   double partition_seconds = 0;
+  // With options.record_sides_tree (the engine's option for certificates):
+  // the proof of the answer (certificate.h; pipeline/certificate_json.h
+  // writes it about `contacts`, solve's, or partition's argument); none
+  // when undecided.
+  std::optional<Certificate> certificate;
 };
 
 // valid (no violated contact and a nonzero twist), violated (indices into
@@ -109,6 +115,13 @@ Partition partition(const ContactSet& contacts, Motion motion,
                     const PartitionOptions& options = default_partition_options());
 // find_contacts, then partition; under rigid motion with both bounds.
 Partition solve(const Assembly& assembly, Motion motion, const SolveOptions& options = {});
+// The multi-handed test (--hands any): can parts move, each with its own
+// twist, the ground staying? Locked or mobile (result.certificate holds the
+// proof or the motion field), from an assembly under rigid motion also
+// undecided (pipeline/solve.h). std::invalid_argument as partition.
+MultiHandSolve partition_any_hands(const ContactSet& contacts, Motion motion,
+                                   const PartitionOptions& options = default_partition_options());
+MultiHandSolve solve_any_hands(const Assembly& assembly, Motion motion, const SolveOptions& options = {});
 // Does `subset` (part names), moved with `twist` while the rest stays,
 // violate no contact to first order? std::invalid_argument for an unknown
 // part or a twist without D components.

@@ -16,6 +16,7 @@
 #include <functional>
 #include <vector>
 
+#include "interlock/blocking/multi_hand.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/blocking/partition_internal.h"
 #include "interlock/model/contact_analysis.h"
@@ -55,5 +56,29 @@ struct SolveResult {
 // union contacts (called once with outer, and once with inner if needed).
 SolveResult solve(const std::function<ContactAnalysis(ContactBound)>& analyse, const PartitionOptions& options,
                   const PartitionTuning& tuning = {});
+
+// The multi-handed test (multi_hand.h) from an assembly: locked, mobile, or
+// undecided (rigid motion: mobile with the outer bound of the segment
+// contacts, locked with the inner bound).
+enum class MultiHandAnswer { locked, mobile, undecided };
+
+const char* to_string(MultiHandAnswer answer);  // "locked", "mobile", "undecided"
+
+struct MultiHandSolve {
+  MultiHandAnswer answer = MultiHandAnswer::locked;
+  SolveBound bound = SolveBound::exact;
+  MultiHandResult result;  // of the deciding contacts (the inner bound's when undecided)
+  ContactSet contacts;     // those contacts
+  double seconds = 0;      // in multi_hand (all runs)
+};
+
+// multi_hand on `contacts` (the bound exact); std::invalid_argument as multi_hand.
+MultiHandSolve solve_multi_hand(const ContactSet& contacts, const PartitionOptions& options);
+
+// Under rigid motion with segment contacts between bodies, the outer bound
+// first (locked there is locked), then the inner bound (mobile there is
+// mobile).
+MultiHandSolve solve_multi_hand(const std::function<ContactAnalysis(ContactBound)>& analyse,
+                                const PartitionOptions& options);
 
 }  // namespace interlock

@@ -1,5 +1,7 @@
 // interlock-certificate/1 documents (docs/formats.md) from the library's
-// certificates.
+// certificates: a file format, like io/writers.h, kept here because it
+// needs the engine's Certificate and io must not (the checker, check/,
+// reads with io and shares no code with the engine).
 #pragma once
 
 #include <string>
