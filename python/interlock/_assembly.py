@@ -73,8 +73,9 @@ def _mesh_input(mesh: Mesh, place: str) -> tuple:
 
 def _voxel_cells(labels: Any) -> tuple:
     """(shape, labels in .puz order: x fastest, then y, then z)."""
-    grid = [[sequence(row, f"/voxels/{x}/{y}") for y, row in enumerate(sequence(plane, f"/voxels/{x}"))]
-            for x, plane in enumerate(sequence(labels, "/voxels"))]
+    grid = [[sequence(row, f"/voxels/{x}/{y}", PYTHON_SOURCE)
+             for y, row in enumerate(sequence(plane, f"/voxels/{x}", PYTHON_SOURCE))]
+            for x, plane in enumerate(sequence(labels, "/voxels", PYTHON_SOURCE))]
     shape = (len(grid), len(grid[0]) if grid else 0, len(grid[0][0]) if grid and grid[0] else 0)
     if 0 in shape:
         raise InputError.at(PYTHON_SOURCE, "/voxels", f"an empty grid (shape {shape})")

@@ -77,6 +77,7 @@ class Polytopes(Wrapper):
             dimension = len(rows[0].get("a", [])) if rows else 0
         document = {"format": "interlock-polytopes/1", "dimension": dimension, "domain": rows, "polytopes": entries}
         self._native = _native.parse_polytopes(json.dumps(document), source)
+        self._source = source
 
     dimension = forward("dimension")
     names = forward("names", list)
@@ -99,7 +100,9 @@ class Polytopes(Wrapper):
 
 def read_polytopes(path: Any) -> Polytopes:
     """An interlock-polytopes/1 file."""
-    return Polytopes._wrap(_native.read_polytopes(str(path)))
+    out = Polytopes._wrap(_native.read_polytopes(str(path)))
+    out._source = str(path)
+    return out
 
 
 def covered_cells(polytopes: Polytopes, check_certificates: bool = False) -> Cells:
@@ -108,6 +111,6 @@ def covered_cells(polytopes: Polytopes, check_certificates: bool = False) -> Cel
     none iff the domain is empty. ``check_certificates`` re-verifies every
     LP answer. Exact; releases the GIL."""
     require(polytopes, Polytopes, "polytopes")
-    raw = _native.covered_cells(polytopes._native, check_certificates)
+    raw = _native.covered_cells(polytopes._native, check_certificates, polytopes._source)
     names = polytopes.names
     return Cells([Cell([names[r] for r in cover], point) for cover, point in raw["cells"]], raw["stats"])

@@ -39,13 +39,13 @@ def fraction(value: Number, place: str = "") -> Fraction:
     raise InputError.at("", place, f"not a number: {value!r} ({type(value).__name__})")
 
 
-def sequence(values: Any, place: str) -> list:
+def sequence(values: Any, place: str, file: str = "") -> list:
     """``values`` as a list; numpy arrays (and any other sequences) become
     lists of Python objects."""
     if hasattr(values, "tolist"):
         values = values.tolist()
     if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-        raise InputError.at("", place, f"expected a sequence, got {values!r}")
+        raise InputError.at(file, place, f"expected a sequence, got {values!r}")
     return list(values)
 
 

@@ -7,6 +7,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -475,12 +476,16 @@ void bind_functions(py::module_& m) {
       py::arg("text"), py::arg("source"));
   m.def(
       "covered_cells",
-      [](const PolytopesFile& input, bool check_certificates) {
+      [](const PolytopesFile& input, bool check_certificates, const std::string& source) {
         CoveredCellsOptions options;
         options.check_certificates = check_certificates;
-        return cells_dict(without_gil([&] { return maximal_covering_sets(input.problem, options); }));
+        try {
+          return cells_dict(without_gil([&] { return maximal_covering_sets(input.problem, options); }));
+        } catch (const std::invalid_argument& error) {  // an unbounded domain, as `interlock cells` reports it
+          throw InputError(source, "", error.what());
+        }
       },
-      py::arg("polytopes"), py::arg("check_certificates"));
+      py::arg("polytopes"), py::arg("check_certificates"), py::arg("source"));
   m.def(
       "parse_rational", [](const std::string& text) { return parse_rational(text); }, py::arg("text"),
       "The exact value of \"1/3\", \"2e-5\", \"0.1\" (1/10), ...; ValueError for anything else");

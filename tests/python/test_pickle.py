@@ -29,3 +29,27 @@ def test_contact_sets_and_assemblies_pickle(root):
                                                                    assembly.groups)
         a, b = interlock.solve(assembly), interlock.solve(copy)
         assert (a.result, a.subset, a.twist) == (b.result, b.subset, b.twist)
+
+
+def test_new_results_pickle(root):
+    contacts = interlock.read_contacts(root / "examples/contacts/square_in_frame_2d.json")
+    certified = interlock.partition(contacts, certificate=True)
+    assert round_trip(certified) == certified and round_trip(certified).certificate == certified.certificate
+    mobile = interlock.partition(contacts, motion="rigid", hands="any")
+    again = round_trip(mobile)
+    assert (again.result, again.motion_field, again.contacts, again.certificate) == (
+        mobile.result, mobile.motion_field, mobile.contacts, mobile.certificate)
+    check = interlock.check_certificate(certified)
+    assert round_trip(check) == check
+    polytopes = interlock.read_polytopes(root / "examples/polytopes/three_squares.json")
+    copy = round_trip(polytopes)
+    assert (copy.names, copy.domain, copy.polytopes) == (polytopes.names, polytopes.domain, polytopes.polytopes)
+    cells = interlock.covered_cells(polytopes)
+    assert round_trip(cells) == cells == interlock.covered_cells(copy)
+
+
+def test_voxel_puzzles_built_in_python_pickle():
+    puzzle = interlock.Assembly.from_voxels([[[1, 0]], [[1, 2]]], names={1: "floor", 2: "cube"}, fixed=["floor"])
+    copy = round_trip(puzzle)
+    assert (copy.parts, copy.fixed, copy.voxels) == (puzzle.parts, puzzle.fixed, puzzle.voxels)
+    assert interlock.solve(copy).subset == ["cube"]
