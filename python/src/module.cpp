@@ -60,6 +60,12 @@ void check_parts(const Indices& parts, std::size_t count) {
 struct Request {
   Motion motion;
   PartitionOptions options;
+
+  SolveOptions solve_options() const {
+    SolveOptions out;
+    out.partition = options;
+    return out;
+  }
 };
 
 Request request_from(const py::dict& settings, std::size_t parts) {
@@ -112,9 +118,9 @@ py::list fraction_rows(const std::vector<Vector>& rows) {
   return out;
 }
 
-py::object certificate_text(const std::optional<Certificate>& certificate, const ContactSet& contacts) {
-  if (!certificate) return py::none();
-  return py::str(certificate_json(*certificate, contacts));
+// interlock-certificate/1 text; the pure-Python layer parses it.
+py::object certificate_text(const Certificate& certificate, const ContactSet& contacts) {
+  return py::str(certificate_json(certificate, contacts));
 }
 
 // Everything but the contact sets, which the caller adds (they are moved out).
@@ -137,7 +143,7 @@ py::dict partition_dict(const Partition& answer, const ContactSet& contacts) {
   out["segment_contacts"] = answer.segment_contacts;
   out["contact_seconds"] = answer.contact_seconds;
   out["partition_seconds"] = answer.partition_seconds;
-  out["certificate"] = certificate_text(answer.certificate, contacts);
+  out["certificate"] = answer.certificate ? certificate_text(*answer.certificate, contacts) : py::none();
   return out;
 }
 
@@ -156,9 +162,8 @@ py::dict multi_hand_dict(const MultiHandSolve& run) {
   out["lps"] = run.result.lps;
   out["seconds"] = run.seconds;
   out["contacts"] = py::cast(run.contacts);
-  out["certificate"] = run.answer == MultiHandAnswer::undecided
-                           ? py::none()
-                           : py::object(py::str(certificate_json(certificate, run.contacts)));
+  out["certificate"] =
+      run.answer == MultiHandAnswer::undecided ? py::none() : certificate_text(certificate, run.contacts);
   return out;
 }
 
@@ -407,10 +412,8 @@ void bind_functions(py::module_& m) {
   m.def(
       "solve",
       [](const Assembly& assembly, const py::dict& settings) {
-        SolveOptions options;
         const Request request = request_from(settings, part_names(assembly).size());
-        options.partition = request.options;
-        Partition answer = without_gil([&] { return solve(assembly, request.motion, options); });
+        Partition answer = without_gil([&] { return solve(assembly, request.motion, request.solve_options()); });
         py::dict out = partition_dict(answer, answer.contacts);
         out["contacts"] = py::cast(std::move(answer.contacts));
         out["inner"] = answer.inner.parts.empty() ? py::none() : py::cast(std::move(answer.inner));
@@ -428,10 +431,9 @@ void bind_functions(py::module_& m) {
   m.def(
       "solve_any_hands",
       [](const Assembly& assembly, const py::dict& settings) {
-        SolveOptions options;
         const Request request = request_from(settings, part_names(assembly).size());
-        options.partition = request.options;
-        return multi_hand_dict(without_gil([&] { return solve_any_hands(assembly, request.motion, options); }));
+        return multi_hand_dict(
+            without_gil([&] { return solve_any_hands(assembly, request.motion, request.solve_options()); }));
       },
       py::arg("assembly"), py::arg("settings"));
   m.def(

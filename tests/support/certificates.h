@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "interlock/pipeline/certificate_json.h"
 #include "interlock/blocking/certificate.h"
 #include "interlock/check/certificate_check.h"
+#include "interlock/pipeline/certificate_json.h"
 
 namespace interlock::testing {
 
