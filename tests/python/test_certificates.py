@@ -119,3 +119,20 @@ def test_bad_hands_and_parts_are_input_errors():
     raises(interlock.partition, contacts, hands="three", file="", place="hands")
     raises(interlock.partition, contacts, hands="any", fixed=["C"], place="fixed/0")
     raises(interlock.solve, interlock.read_assembly(BURR), hands="both", place="hands")
+
+
+@pytest.mark.parametrize("path", ["examples/dovetail/assembly.json", "examples/voxels/burr3.puz",
+                                  "examples/polygons/pinwheel.json"])
+@pytest.mark.parametrize("motion", ["translation", "rigid"])
+def test_any_hands_solve_gives_the_clis_answers(path, motion):
+    # The dovetail under rigid motion is decided by the inner bound, burr3 by the outer one.
+    answer = interlock.solve(interlock.read_assembly(ROOT / path), motion=motion, hands="any")
+    cli = cli_json("solve", path, "--motion", motion, "--hands", "any")
+    assert (answer.result, answer.bound, answer.bodies) == (cli["result"], cli["bound"], cli["stats"]["bodies"])
+    assert answer.motion_field == {p: tuple(Fraction(x) for x in t) for p, t in cli.get("motion_field", {}).items()}
+    assert interlock.check_certificate(answer).valid
+
+
+def test_unwritable_certificate_files_raise_input_error(tmp_path):
+    answer = interlock.partition(interlock.read_contacts(SQUARE), certificate=True)
+    raises(interlock.write_certificate, answer, tmp_path, file=tmp_path, problem="cannot write")

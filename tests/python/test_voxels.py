@@ -1,7 +1,6 @@
 """Voxel puzzles built in Python (a 3-D array of part labels) are the
 puzzles of .puz files."""
 
-import numpy as np
 import pytest
 
 import interlock
@@ -28,6 +27,7 @@ def test_a_puz_file_read_and_rebuilt_is_the_same_puzzle():
 
 
 def test_numpy_labels_name_parts_by_label():
+    import numpy as np
     grid = np.zeros((3, 1, 2), dtype=np.int64)
     grid[:, 0, 0] = 5           # a floor of three cells
     grid[1, 0, 1] = 2           # a cube on it
