@@ -12,6 +12,11 @@ const std::filesystem::path kExamples = std::filesystem::path(INTERLOCK_SOURCE_D
 
 std::vector<interlock::Rational> twist(std::initializer_list<long> values) { return {values.begin(), values.end()}; }
 
+interlock::CertificateClaim interlocked_or_separable(interlock::Result result) {
+  return result == interlock::Result::separable ? interlock::CertificateClaim::separable
+                                                : interlock::CertificateClaim::interlocked;
+}
+
 TEST(Interlock, DecidesBothMotionsWithExactTwists) {
   const interlock::ContactSet contacts = interlock::read_contacts(kExamples / "contacts" / "square_in_frame_2d.json");
   EXPECT_EQ(contacts.explanation, nullptr);  // read, not found
@@ -101,3 +106,46 @@ TEST(Interlock, ReadsAndWritesExactNumbers) {
 }
 
 }  // namespace
+
+TEST(Interlock, CertificatesComeWhenAsked) {
+  const interlock::ContactSet square = interlock::read_contacts(kExamples / "contacts" / "square_in_frame_2d.json");
+  EXPECT_FALSE(interlock::partition(square, interlock::Motion::translation).certificate);
+  interlock::PartitionOptions options = interlock::default_partition_options();
+  options.record_sides_tree = true;
+  const interlock::Partition proved = interlock::partition(square, interlock::Motion::translation, options);
+  ASSERT_TRUE(proved.certificate);
+  EXPECT_EQ(proved.certificate->claim, interlock::CertificateClaim::interlocked);
+  EXPECT_EQ(proved.certificate->motion, interlock::Motion::translation);
+
+  interlock::SolveOptions solve_options;
+  solve_options.partition.record_sides_tree = true;
+  const interlock::Assembly six = interlock::read_assembly(kExamples / "six_tetrahedra" / "assembly.json");
+  const interlock::Partition turn = interlock::solve(six, interlock::Motion::rigid, solve_options);
+  ASSERT_TRUE(turn.certificate);
+  EXPECT_EQ(turn.certificate->claim, interlocked_or_separable(turn.result));
+  EXPECT_EQ(turn.certificate->separation.twist, turn.twist);
+}
+
+TEST(Interlock, AnyHandsIsLockedOrMobileWithAMotionField) {
+  const interlock::ContactSet square = interlock::read_contacts(kExamples / "contacts" / "square_in_frame_2d.json");
+  interlock::PartitionOptions frame = interlock::default_partition_options();
+  frame.stationary = {1, 2};  // B1, B2
+  frame.groups = {frame.stationary};
+  const interlock::MultiHandSolve turns = interlock::partition_any_hands(square, interlock::Motion::rigid, frame);
+  EXPECT_EQ(turns.answer, interlock::MultiHandAnswer::mobile);
+  EXPECT_EQ(turns.bound, interlock::SolveBound::exact);
+  ASSERT_EQ(turns.result.certificate.motion_field.size(), 3u);
+  EXPECT_EQ(turns.result.certificate.motion_field[0], twist({0, 0, 1}));
+  EXPECT_EQ(interlock::partition_any_hands(square, interlock::Motion::translation).answer,
+            interlock::MultiHandAnswer::locked);
+
+  const interlock::Assembly burr = interlock::read_assembly(kExamples / "voxels" / "burr3.puz");
+  const interlock::MultiHandSolve locked = interlock::solve_any_hands(burr, interlock::Motion::rigid);
+  EXPECT_EQ(locked.answer, interlock::MultiHandAnswer::locked);
+  EXPECT_EQ(locked.bound, interlock::SolveBound::outer);  // segment contacts: the outer bound proves it
+  const interlock::Assembly dovetail = interlock::read_assembly(kExamples / "dovetail" / "assembly.json");
+  const interlock::MultiHandSolve slides = interlock::solve_any_hands(dovetail, interlock::Motion::rigid);
+  EXPECT_EQ(slides.answer, interlock::MultiHandAnswer::mobile);
+  EXPECT_EQ(slides.bound, interlock::SolveBound::inner);  // mobile with the outer bound: the inner one decides
+  EXPECT_EQ(slides.contacts.parts, (std::vector<std::string>{"tail", "socket"}));
+}
