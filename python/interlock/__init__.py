@@ -4,7 +4,7 @@
 >>> c = interlock.read_contacts("examples/contacts/square_in_frame_2d.json")
 >>> r = interlock.partition(c, motion="rigid")
 >>> r.result, r.subset, r.twist
-('separable', ['A'], (Fraction(-1, 1), Fraction(1, 1), Fraction(1, 1)))
+('separable', ['A'], (Fraction(0, 1), Fraction(0, 1), Fraction(1, 1)))
 
 Exact numbers. Every number the library returns is a ``fractions.Fraction``.
 Every number it takes may be a ``Fraction``, an ``int``, a string that

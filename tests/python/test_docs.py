@@ -15,3 +15,10 @@ def test_the_guide_runs_as_written(tmp_path, monkeypatch):
     assert tried > 20 and failures == 0
     assert (tmp_path / "results.jsonl").exists()
     assert os.path.getsize(tmp_path / "results.jsonl") > 0
+
+
+def test_the_package_docstring_runs_as_written(monkeypatch):
+    import interlock
+    monkeypatch.chdir(ROOT)
+    failures, tried = doctest.testmod(interlock)
+    assert tried >= 3 and failures == 0
