@@ -18,13 +18,19 @@ void add_certificate_option(CLI::App* command, std::string& path) {
                       "Write an interlock-certificate/1 proof of the answer, checkable by `interlock check`");
 }
 
+namespace {
+
+void write_certificate_file(const std::string& path, const Certificate& certificate, const ContactSet& assembly) {
+  std::ofstream file(path);
+  file << certificate_json(certificate, assembly);
+  if (!file) throw InputError("--certificate", "", "cannot write " + path);
+}
+
+}  // namespace
+
 void write_certificate(const std::string& path, const ContactSet& assembly, const PartitionOptions& options,
                        const PartitionResult& result) {
-  if (path.empty()) return;
-  const std::string text = certificate_json(make_certificate(assembly, options, result), assembly);
-  std::ofstream file(path);
-  file << text;
-  if (!file) throw InputError("--certificate", "", "cannot write " + path);
+  if (!path.empty()) write_certificate_file(path, make_certificate(assembly, options, result), assembly);
 }
 
 void add_hands_option(CLI::App* command, std::string& hands) {
@@ -85,11 +91,8 @@ MultiHandSolve decide_multi_hand(const Decide& decide, const std::string& file) 
 }
 
 int finish(const MultiHandSolve& run, bool json, const std::string& certificate_path) {
-  if (!certificate_path.empty() && run.answer != MultiHandAnswer::undecided) {
-    std::ofstream file(certificate_path);
-    file << certificate_json(run.result.certificate, run.contacts);
-    if (!file) throw InputError("--certificate", "", "cannot write " + certificate_path);
-  }
+  if (!certificate_path.empty() && run.answer != MultiHandAnswer::undecided)
+    write_certificate_file(certificate_path, run.result.certificate, run.contacts);
   std::cout << print_multi_hand(run, json);
   return 0;
 }
