@@ -9,9 +9,16 @@ is decided and gives one record, a JSON object on one line of the output
 file (JSON Lines):
 
     {"input": KEY, "motion": ..., "method_requested": ..., "check_certificates": ...,
-     "result": "separable" | "interlocked" | "undecided" | "error",
+     "hands": "two" | "any", "certificate": false | true,
+     "result": "separable" | "interlocked" | "undecided" | "locked" | "mobile" | "error",
      "subset": [...], "twist": ["p/q", ...], "method": ..., "bound": ..., "parts": N,
      "error": null | {"file": ..., "place": ..., "problem": ...}}
+
+With hands "any" (the multi-handed test) "subset" lists the parts that
+move and "motion_field" maps each to its twist ("method" is null). With
+certificate true the worker also checks the answer's certificate with the
+C++ checker: "certified" is "valid", "invalid" or null (undecided: no
+certificate).
 
 Resumable: inputs whose record (same key and settings) is already in the
 file are not decided again; records are appended as they come, so an
@@ -33,16 +40,17 @@ from typing import Any, Callable, Iterable, Mapping, Optional, Union
 import interlock
 
 Item = Union[str, os.PathLike, "interlock.Assembly", "interlock.ContactSet"]
-SETTINGS = ("motion", "method_requested", "check_certificates")
+SETTINGS = ("motion", "method_requested", "check_certificates", "hands", "certificate")
 
 
 def decide(key: str, item: Item, motion: str = "translation", method: str = "auto",
-           check_certificates: bool = False) -> dict:
+           check_certificates: bool = False, hands: str = "two", certificate: bool = False) -> dict:
     """One input's record. Bad input is a record with result "error"."""
     record = {"input": key, "motion": motion, "method_requested": method, "check_certificates": check_certificates,
-              "result": "error", "subset": [], "twist": [], "method": None, "bound": None, "parts": None,
-              "error": None}
-    options = dict(motion=motion, method=method, check_certificates=check_certificates, threads=1)
+              "hands": hands, "certificate": certificate, "result": "error", "subset": [], "twist": [],
+              "method": None, "bound": None, "parts": None, "error": None}
+    options = dict(motion=motion, method=method, check_certificates=check_certificates, hands=hands,
+                   certificate=certificate, threads=1)
     try:
         if isinstance(item, interlock.ContactSet):
             answer, parts = interlock.partition(item, **options), item.parts
@@ -52,8 +60,15 @@ def decide(key: str, item: Item, motion: str = "translation", method: str = "aut
     except interlock.InputError as error:
         record["error"] = {"file": error.file, "place": error.place, "problem": error.problem}
         return record
-    record.update(result=answer.result, subset=answer.subset, twist=[str(x) for x in answer.twist],
-                  method=answer.method, bound=answer.bound, parts=len(parts))
+    record.update(result=answer.result, bound=answer.bound, parts=len(parts))
+    if isinstance(answer, interlock.MultiHand):
+        record.update(subset=answer.moving,
+                      motion_field={part: [str(x) for x in twist] for part, twist in answer.motion_field.items()})
+    else:
+        record.update(subset=answer.subset, twist=[str(x) for x in answer.twist], method=answer.method)
+    if certificate:
+        record["certified"] = None if answer.certificate is None else (
+            "valid" if interlock.check_certificate(answer).valid else "invalid")
     return record
 
 
@@ -126,18 +141,22 @@ def _computed(todo: list, settings: dict, client: Any, chunk: int) -> Iterable[d
 
 def run(inputs: Union[Mapping[str, Item], Iterable[Any]], output: Union[str, os.PathLike], motion: str = "translation",
         method: str = "auto", check_certificates: bool = False, client: Any = None,
-        progress: Union[bool, Callable[[int, int], None]] = True, chunk: int = 8) -> list:
+        progress: Union[bool, Callable[[int, int], None]] = True, chunk: int = 8, hands: str = "two",
+        certificate: bool = False) -> list:
     """Decides every input not yet in ``output`` (JSON Lines), on ``client``
     (a dask.distributed Client) or here; returns the records of ``inputs``
     in their order. ``inputs``: a mapping key -> item, or items (paths,
     keyed by their text) or (key, item) pairs. On a client, ``chunk``
-    inputs make one task."""
+    inputs make one task. ``hands`` and ``certificate`` as in
+    interlock.partition (see the module's docstring for the records)."""
     if chunk < 1:
         raise interlock.InputError.at("", "chunk", f"{chunk} inputs per task (at least 1)")
     pairs = _keyed(inputs)
-    settings = dict(motion=motion, method=method, check_certificates=check_certificates)
+    settings = dict(motion=motion, method=method, check_certificates=check_certificates, hands=hands,
+                    certificate=certificate)
     output = os.fspath(output)
-    wanted = {key: (key, motion, method, check_certificates) for key, _ in pairs}
+    # In the order of _settings: the key, then SETTINGS.
+    wanted = {key: (key, motion, method, check_certificates, hands, certificate) for key, _ in pairs}
     kept = {}
     for record in _read(output):
         kept.setdefault(_settings(record), record)

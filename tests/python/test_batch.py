@@ -79,3 +79,18 @@ def test_the_example_script_on_a_local_cluster(tmp_path, capsys):
     assert dask_batch.main(["--count", "6", "--workers", "2", "--output", str(output)]) == 0
     assert "6 assemblies (rigid)" in capsys.readouterr().out
     assert len(output.read_text().splitlines()) == 6
+
+
+def test_any_hands_and_certificates_in_records(tmp_path, root):
+    square = interlock.read_contacts(root / "examples/contacts/square_in_frame_2d.json")
+    inputs = {"square": square, "burr": str(root / "examples/voxels/burr3.puz")}
+    records = batch.run(inputs, tmp_path / "hands.jsonl", motion="rigid", hands="any", certificate=True,
+                        progress=False)
+    by_key = {record["input"]: record for record in records}
+    assert (by_key["square"]["result"], by_key["square"]["subset"]) == ("mobile", ["B1", "B2"])
+    assert by_key["square"]["motion_field"] == {"B1": ["0", "0", "-1"], "B2": ["0", "0", "-1"]}
+    assert (by_key["burr"]["result"], by_key["burr"]["bound"]) == ("locked", "outer")
+    assert all(record["certified"] == "valid" for record in records)
+    two = batch.run(inputs, tmp_path / "hands.jsonl", motion="rigid", certificate=True, progress=False)
+    assert [r["hands"] for r in two] == ["two", "two"] and all(r["certified"] == "valid" for r in two)
+    assert len((tmp_path / "hands.jsonl").read_text().splitlines()) == 4  # the other settings' records kept
