@@ -359,30 +359,26 @@ auto without_gil(Function&& function) {
 }
 
 void bind_functions(py::module_& m) {
+  // Calls that return C++ values run without the GIL (pybind11 converts the
+  // arguments before and the result after); those that build Python objects
+  // release it around the library call only (without_gil).
+  const py::call_guard<py::gil_scoped_release> released;
+  m.def("read_contacts", &read_contacts, py::arg("path"), released);
   m.def(
-      "read_contacts",
-      [](const std::filesystem::path& path) { return without_gil([&] { return read_contacts(path); }); },
-      py::arg("path"));
-  m.def(
-      "parse_contacts",
-      [](const std::string& text, const std::string& source) {
-        return without_gil([&] { return parse_contacts(text, source); });
-      },
-      py::arg("text"), py::arg("source"));
+      "parse_contacts", [](const std::string& text, const std::string& source) { return parse_contacts(text, source); },
+      py::arg("text"), py::arg("source"), released);
   m.def(
       "read_assembly",
       [](const std::filesystem::path& path, std::optional<Rational> tolerance) {
         ReadOptions options;
         if (tolerance) options.tolerance = ToleranceOptions{*tolerance};
-        return without_gil([&] { return read_assembly(path, options); });
+        return read_assembly(path, options);
       },
-      py::arg("path"), py::arg("tolerance") = py::none());
+      py::arg("path"), py::arg("tolerance") = py::none(), released);
   m.def(
       "parse_assembly_json",
-      [](const std::string& text, const std::string& source) {
-        return without_gil([&] { return parse_assembly_json(text, source, ""); });
-      },
-      py::arg("text"), py::arg("source"));
+      [](const std::string& text, const std::string& source) { return parse_assembly_json(text, source, ""); },
+      py::arg("text"), py::arg("source"), released);
   m.def("mesh_assembly", &mesh_assembly, py::arg("meshes"), py::arg("groups"), py::arg("fixed"), py::arg("source"));
   m.def(
       "voxel_assembly",
@@ -398,9 +394,9 @@ void bind_functions(py::module_& m) {
       [](const Assembly& assembly, const std::string& bound) {
         ContactOptions options;
         options.bound = bound_named(bound);
-        return without_gil([&] { return find_contacts(assembly, options); });
+        return find_contacts(assembly, options);
       },
-      py::arg("assembly"), py::arg("bound"));
+      py::arg("assembly"), py::arg("bound"), released);
   m.def(
       "partition",
       [](const ContactSet& contacts, const py::dict& settings) {
@@ -451,12 +447,7 @@ void bind_functions(py::module_& m) {
         return out;
       },
       py::arg("contacts"), py::arg("motion"), py::arg("subset"), py::arg("twist"));
-  m.def(
-      "write_contacts",
-      [](const ContactSet& contacts, const std::filesystem::path& path) {
-        without_gil([&] { write_contacts(contacts, path); });
-      },
-      py::arg("contacts"), py::arg("path"));
+  m.def("write_contacts", &write_contacts, py::arg("contacts"), py::arg("path"), released);
   m.def(
       "check_certificate",
       [](const std::string& text, const std::string& source) {
@@ -467,15 +458,8 @@ void bind_functions(py::module_& m) {
       "check_certificate_file",
       [](const std::string& path) { return verdict_dict(without_gil([&] { return check_certificate_file(path); })); },
       py::arg("path"));
-  m.def(
-      "read_polytopes", [](const std::string& path) { return without_gil([&] { return read_polytopes_file(path); }); },
-      py::arg("path"));
-  m.def(
-      "parse_polytopes",
-      [](const std::string& text, const std::string& source) {
-        return without_gil([&] { return parse_polytopes(text, source); });
-      },
-      py::arg("text"), py::arg("source"));
+  m.def("read_polytopes", &read_polytopes_file, py::arg("path"), released);
+  m.def("parse_polytopes", &parse_polytopes, py::arg("text"), py::arg("source"), released);
   m.def(
       "covered_cells",
       [](const PolytopesFile& input, bool check_certificates, const std::string& source) {
