@@ -172,7 +172,9 @@ def solve(assembly: Assembly, motion: str = "translation", method: str = "auto",
     may be "undecided" (then ``tried_subset``, ``tried_twist``, ``inner``,
     ``violated_contacts``, ``violated_unions`` and ``segment_contacts`` say
     why). ``contacts`` holds the contacts that decided (and the
-    certificate is about them)."""
+    certificate is about them). ``certificate`` and ``hands`` as in
+    partition; with hands="any" under rigid motion both bounds are tried
+    too (the MultiHand may be "undecided")."""
     require(assembly, Assembly, "assembly")
     return _decide(assembly._native, assembly.parts, _native.solve, _native.solve_any_hands, motion, method, hands,
                    fixed, groups, all=all, check_certificates=check_certificates, threads=threads,
