@@ -5,6 +5,7 @@ interlock_module(io
     src/exact_json.cpp
     src/json_document.cpp
     src/input_files.cpp
+    src/claims_reader.cpp
     src/puz_reader.cpp
     src/mesh_readers.cpp
     src/text_words.cpp
