@@ -12,7 +12,7 @@ target_include_directories(interlock_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(interlock_app PUBLIC interlock::pipeline
                                     PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(interlock src/main.cpp src/certificate_commands.cpp)
+add_executable(interlock src/main.cpp src/certificate_commands.cpp src/verify_commands.cpp)
 target_compile_definitions(interlock PRIVATE INTERLOCK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(interlock PRIVATE interlock::app interlock::check CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS interlock)

@@ -30,6 +30,12 @@ void write_certificate(const std::string& path, const ContactSet& assembly, cons
   if (!file) throw InputError("--certificate", "", "cannot write " + path);
 }
 
+void note_no_certificate(const std::string& path) {
+  if (path.empty()) return;
+  std::cerr << "interlock: note: no certificate written to " << path
+            << ": the answer is undecided, and no certificate can prove an undecided answer\n";
+}
+
 void add_hands_option(CLI::App* command, std::string& hands) {
   command
       ->add_option("--hands", hands,
@@ -108,7 +114,9 @@ MultiHandRun decide_multi_hand(const ContactSet& assembly, const PartitionOption
 }
 
 int finish(const MultiHandRun& run, bool json, const std::string& certificate_path) {
-  if (!certificate_path.empty() && run.answer != MultiHandAnswer::undecided) {
+  if (run.answer == MultiHandAnswer::undecided) {
+    note_no_certificate(certificate_path);
+  } else if (!certificate_path.empty()) {
     std::ofstream file(certificate_path);
     file << certificate_json(run.result.certificate, run.assembly);
     if (!file) throw InputError("--certificate", "", "cannot write " + certificate_path);

@@ -19,6 +19,10 @@ void add_certificate_option(CLI::App* command, std::string& path);
 void write_certificate(const std::string& path, const ContactSet& assembly, const PartitionOptions& options,
                        const PartitionResult& result);
 
+// An undecided answer has no certificate (none can prove it): with
+// --certificate PATH, a note on stderr that nothing was written.
+void note_no_certificate(const std::string& path);
+
 // --hands two (the default: a subset moves, the rest stays) or any.
 void add_hands_option(CLI::App* command, std::string& hands);
 

@@ -23,6 +23,7 @@
 #include "interlock/kernel/parse_number.h"
 #include "interlock/pipeline/contacts.h"
 #include "interlock/pipeline/solve.h"
+#include "verify_commands.h"
 
 namespace interlock {
 namespace {
@@ -198,6 +199,7 @@ struct Arguments {
   std::size_t threads = 0;  // 0: as the machine allows
   std::string certificate;
   std::string hands = "two";
+  std::string claims;
 };
 
 Vector parse_twist(const std::string& text, const std::string& option, const MotionSpace& space) {
@@ -375,7 +377,11 @@ int run_partition(const Arguments& args) {
     throw InputError(args.file, "", e.what());
   }
   progress.clear();
-  write_certificate(args.certificate, assembly, options, result);
+  if (answer_undecided(settings.bound, space, result)) {
+    note_no_certificate(args.certificate);
+  } else {
+    write_certificate(args.certificate, assembly, options, result);
+  }
   write_dot(args, assembly, options, result);
   write_svg(args, assembly, options, result, args.file + ", " + to_string(options.motion));
   std::cout << (args.json ? partition_json(assembly, space, result, settings.bound)
@@ -384,13 +390,17 @@ int run_partition(const Arguments& args) {
 }
 
 int run_verify(const Arguments& args) {
-  const ContactSet assembly = read_contacts_file(args.file);
+  const ClaimsInput input = verify_input(args.file);
+  if (!args.claims.empty()) return run_claims(input, args.claims, args.json);
+  if (args.subset.empty() || args.twist.empty())
+    throw InputError(args.subset.empty() ? "--subset" : "--twist", "", "required (or --claims FILE)");
+  const ContactSet& assembly = input.contacts.assembly;
   const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
   const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
   if (subset.empty()) throw InputError("--subset", "", "the subset is empty");
   if (subset.size() == assembly.parts.size()) throw InputError("--subset", "", "the subset contains every part");
   const Vector twist = parse_twist(args.twist, "--twist", space);
-  const VerifyResult result = verify_separation(assembly, space, subset, twist);
+  const VerifyResult result = verify_claimed_separation(input, space.kind, subset, twist);
   std::cout << (args.json ? verify_json(result) : verify_text(result));
   return kExitAnswer;
 }
@@ -492,6 +502,8 @@ int run_solve(const Arguments& args) {
   if (result.result != Result::undecided) {
     write_certificate(args.certificate, result.contacts.assembly, options, result.partition);
     write_dot(args, result.contacts.assembly, options, result.partition);
+  } else {
+    note_no_certificate(args.certificate);
   }
   write_svg(args, result.contacts.assembly, options, result.partition,
             args.file + ", " + to_string(options.motion) + ", " + to_string(result.bound) + " contacts");
@@ -576,11 +588,19 @@ CLI::App* add_partition_command(CLI::App& app, Arguments& args) {
 }
 
 CLI::App* add_verify_command(CLI::App& app, Arguments& args) {
-  CLI::App* command = app.add_subcommand("verify", "Check a claimed subset and twist exactly");
-  command->add_option("FILE", args.file, "interlock-contacts/1 JSON file")->required();
-  command->add_option("--motion", args.motion, "translation or rigid")->check(CLI::IsMember(kMotions))->required();
-  command->add_option("--subset", args.subset, "Parts that move, A,B,...")->required();
-  command->add_option("--twist", args.twist, "Twist components t1,...,tD (exact numbers)")->required();
+  CLI::App* command = app.add_subcommand("verify", "Check a claimed subset and twist, or a file of claims, exactly");
+  command
+      ->add_option("FILE", args.file, std::string("interlock-contacts/1 JSON file, or an assembly: ") + kAssemblyHelp)
+      ->required();
+  CLI::Option* claims = command->add_option(
+      "--claims", args.claims, "interlock-claims/1 file: a verdict per claim (exit 0 all valid, 1 some not)");
+  CLI::Option* motion =
+      command->add_option("--motion", args.motion, "translation or rigid")->check(CLI::IsMember(kMotions));
+  command->add_option("--subset", args.subset, "Parts that move, A,B,...")->excludes(claims)->needs(motion);
+  command->add_option("--twist", args.twist, "Twist components t1,...,tD (exact numbers)")
+      ->excludes(claims)
+      ->needs(motion);
+  motion->excludes(claims);
   command->add_flag("--json", args.json, "JSON output");
   return command;
 }

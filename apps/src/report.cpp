@@ -245,6 +245,10 @@ std::string partition_json(const ContactSet& assembly, const MotionSpace& space,
   return out.dump(2) + "\n";
 }
 
+bool answer_undecided(std::optional<ContactBound> bound, const MotionSpace& space, const PartitionResult& result) {
+  return undecided_bound(bound, space, result).has_value();
+}
+
 std::string verify_text(const VerifyResult& result) {
   std::ostringstream out;
   out << (result.valid ? "VALID" : "INVALID");

@@ -109,8 +109,8 @@ ClaimCertificate certificate_members(const JsonDocument& doc, const json& root, 
   out.any_hands = hands == "any";
   const std::string contacts_at = child(at, "contacts");
   try {
-    out.contacts = parse_contacts(exact_text(doc, doc.require_key(root, at, "contacts", "the contacts document")),
-                                  doc.source());
+    out.contacts =
+        parse_contacts(exact_text(doc, doc.require_key(root, at, "contacts", "the contacts document")), doc.source());
   } catch (const InputError& e) {
     throw InputError(e.file(), contacts_at + (e.place() == "/" ? "" : e.place()), e.problem());
   }
@@ -124,9 +124,7 @@ ClaimCertificate certificate_members(const JsonDocument& doc, const json& root, 
   return out;
 }
 
-std::string directory_of(const std::string& path) {
-  return std::filesystem::path(path).parent_path().string();
-}
+std::string directory_of(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
 
 ClaimCertificate read_certificate(const JsonDocument& doc, const json& value, const std::string& pointer) {
   if (value.is_object()) {
@@ -182,9 +180,9 @@ void read_kind_members(const JsonDocument& doc, const PartNames& names, const js
       return;
     case ClaimKind::mobile:
       doc.check_keys(value, pointer, {"claim", "motion", "fixed", "group", "motion_field"}, "a mobile claim");
-      claim.motion_field = read_motion_field(
-          doc, names, doc.require_key(value, pointer, "motion_field", "one twist per moving part"),
-          child(pointer, "motion_field"), space, parts);
+      claim.motion_field =
+          read_motion_field(doc, names, doc.require_key(value, pointer, "motion_field", "one twist per moving part"),
+                            child(pointer, "motion_field"), space, parts);
       return;
     default:
       doc.check_keys(value, pointer, {"claim", "motion", "fixed", "group", "certificate"},

@@ -113,9 +113,7 @@ class Evaluation {
   }
 
   // Whether the exact contact set differs from `contacts` for this motion.
-  bool bounds_matter(MotionKind motion) const {
-    return motion == MotionKind::rigid && input_.inner && has_segments();
-  }
+  bool bounds_matter(MotionKind motion) const { return motion == MotionKind::rigid && input_.inner && has_segments(); }
 
   const ContactAnalysis& inner() {
     if (!inner_) inner_ = input_.inner();
@@ -210,8 +208,7 @@ class Evaluation {
         return false;
     if (setting.ground.empty() || !c.any_hands) return true;
     const auto ground_body = std::find_if(c.bodies.begin(), c.bodies.end(), [&](const std::vector<std::size_t>& b) {
-      return c.fixed.empty() ? &b == &c.bodies.front()
-                             : std::find(b.begin(), b.end(), c.fixed.front()) != b.end();
+      return c.fixed.empty() ? &b == &c.bodies.front() : std::find(b.begin(), b.end(), c.fixed.front()) != b.end();
     });
     return ground_body != c.bodies.end() && !ground_body->empty() &&
            of[ground_body->front()] == of[setting.ground.front()];

@@ -34,6 +34,9 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
 std::string partition_json(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound = std::nullopt);
 
+// Whether partition_text reports `result` as undecided (see above).
+bool answer_undecided(std::optional<ContactBound> bound, const MotionSpace& space, const PartitionResult& result);
+
 std::string verify_text(const VerifyResult& result);
 std::string verify_json(const VerifyResult& result);
 
