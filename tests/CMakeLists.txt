@@ -36,7 +36,8 @@ interlock_module_test(io interlock::io interlock::contact nlohmann_json::nlohman
 target_compile_definitions(io_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                             INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 interlock_module_test(pipeline interlock::pipeline)
-target_compile_definitions(pipeline_tests PRIVATE INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(pipeline_tests PRIVATE INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                  INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
 
 # The CLI tests run the real binary on files in the source tree.
