@@ -107,6 +107,8 @@ std::string problem_text(const ContactSet& contacts, const ClaimVerdict& v) {
       return "the certificate is invalid at " + v.certificate_path + ": " + v.certificate_reason;
     case ClaimProblem::bounds_disagree:
       return "the outer and inner bounds of the segment contacts answer differently";
+    case ClaimProblem::one_bound:
+      return "the contacts file holds only one bound of its segment contacts (its \"bound\"), which does not decide";
     default:
       return "";
   }

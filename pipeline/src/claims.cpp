@@ -90,6 +90,14 @@ class Evaluation {
   }
 
   ClaimVerdict judge(const Claim& claim) {
+    ClaimVerdict verdict = judge_exactly(claim);
+    if (claim.motion == MotionKind::rigid && input_.file_bound)
+      return within_file_bound(claim, std::move(verdict), *input_.file_bound);
+    return verdict;
+  }
+
+ private:
+  ClaimVerdict judge_exactly(const Claim& claim) {
     const ClaimSetting setting = setting_of(input_, claim);
     try {
       switch (claim.kind) {
@@ -106,7 +114,47 @@ class Evaluation {
     }
   }
 
- private:
+  // The motion a verdict is about: the claim's, or the counterexample's.
+  static std::vector<Vector> motion_of(const Claim& claim, const ClaimVerdict& v) {
+    if (v.separation) return {v.separation->twist};
+    if (!v.motion_field.empty()) return v.motion_field;
+    if (claim.kind == ClaimKind::separable) return {claim.twist};
+    return claim.kind == ClaimKind::mobile ? claim.motion_field : std::vector<Vector>{};
+  }
+
+  bool translates_only(const std::vector<Vector>& field) const {
+    const auto ambient = static_cast<std::ptrdiff_t>(input_.contacts.assembly.ambient);
+    return !field.empty() && std::all_of(field.begin(), field.end(), [&](const Vector& x) {
+      return std::all_of(x.begin() + ambient, x.end(), [](const Rational& c) { return c.is_zero(); });
+    });
+  }
+
+  // A contacts file holding one bound of its segment contacts decides under
+  // rotation what that bound decides exactly: the outer bound (it allows
+  // more) interlocked, locked and violated; the inner bound moves and
+  // violated point contacts. Without a turn the bounds agree.
+  static bool bound_decides(const Claim& claim, const ClaimVerdict& v, bool outer) {
+    switch (v.problem) {
+      case ClaimProblem::none:
+        return outer == (claim.kind == ClaimKind::interlocked || claim.kind == ClaimKind::locked);
+      case ClaimProblem::violates_contacts:
+        return outer || !v.violated.empty();
+      case ClaimProblem::separates:
+      case ClaimProblem::moves:
+        return !outer;
+      default:
+        return true;
+    }
+  }
+
+  ClaimVerdict within_file_bound(const Claim& claim, ClaimVerdict v, ContactBound bound) const {
+    if (translates_only(motion_of(claim, v)) || bound_decides(claim, v, bound == ContactBound::outer)) return v;
+    ClaimVerdict out;
+    out.verdict = Verdict::undecided;
+    out.problem = ClaimProblem::one_bound;
+    return out;
+  }
+
   bool has_segments() const {
     const std::vector<UnionContactNote>& notes = input_.contacts.union_notes;
     return std::any_of(notes.begin(), notes.end(), [](const UnionContactNote& n) { return n.from_segment; });
@@ -251,6 +299,7 @@ ClaimsInput claims_input(const ContactSet& contacts, const ContactsFileSettings&
   out.contacts.assembly = contacts;
   out.groups = settings.groups;
   out.fixed = settings.fixed;
+  out.file_bound = settings.bound;
   return out;
 }
 

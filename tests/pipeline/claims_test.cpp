@@ -228,6 +228,40 @@ TEST(Claims, WhenTheBoundsDisagreeTheOuterSeparationIsJudgedExactly) {
   EXPECT_EQ(judge_one(segment_contact(v2(1, -1), v2(-1, -1), turn_only()), locked).verdict, Verdict::undecided);
 }
 
+// The same contacts written to a file with "bound": under rotation only
+// what that bound decides exactly is decided.
+ClaimsInput as_file_with_bound(ClaimsInput input, ContactBound bound) {
+  ClaimsInput out;
+  out.contacts.assembly = bound == ContactBound::outer ? input.contacts.assembly : input.inner().assembly;
+  out.file_bound = bound;
+  return out;
+}
+
+TEST(Claims, AContactsFileWithOneBoundDecidesOnlyWhatThatBoundDecides) {
+  const ClaimsInput knife = segment_contact(v2(1, 0), v2(-1, 0));
+  const ClaimVerdict outer = judge_one(as_file_with_bound(knife, ContactBound::outer), kTurn);
+  EXPECT_EQ(outer.verdict, Verdict::undecided);
+  EXPECT_EQ(outer.problem, ClaimProblem::one_bound);
+  EXPECT_EQ(judge_one(as_file_with_bound(knife, ContactBound::inner), kTurn).verdict, Verdict::undecided);
+  // Violating the outer bound is violating the exact contacts; translations are exact in either bound.
+  const ClaimsInput ridge = segment_contact(v2(1, -1), v2(-1, -1));
+  const char* const lift = R"({"claim": "separable", "motion": "rigid", "subset": ["in"], "twist": [0, 1, 0]})";
+  EXPECT_EQ(judge_one(as_file_with_bound(ridge, ContactBound::outer), lift).verdict, Verdict::invalid);
+  EXPECT_EQ(judge_one(as_file_with_bound(ridge, ContactBound::inner), lift).verdict, Verdict::invalid);
+  const char* const drop = R"({"claim": "separable", "motion": "rigid", "subset": ["in"], "twist": [0, -1, 0]})";
+  EXPECT_EQ(judge_one(as_file_with_bound(ridge, ContactBound::inner), drop).verdict, Verdict::valid);
+  // The outer bound's interlocked is exact, its turning separation is not.
+  const ClaimsInput turning = segment_contact(v2(1, 0), v2(-1, 0), turn_only());
+  EXPECT_EQ(
+      judge_one(as_file_with_bound(turning, ContactBound::outer), R"({"claim": "interlocked", "motion": "rigid"})")
+          .verdict,
+      Verdict::undecided);
+  EXPECT_EQ(
+      judge_one(as_file_with_bound(turning, ContactBound::inner), R"({"claim": "interlocked", "motion": "rigid"})")
+          .verdict,
+      Verdict::undecided);
+}
+
 // The dovetail's meshes: contacts as solve finds them, its own ground.
 TEST(Claims, AnAssemblyIsJudgedOnItsContactsWithItsGround) {
   const ClaimsInput input = claims_input(read_assembly_file(example("dovetail/assembly.json")));

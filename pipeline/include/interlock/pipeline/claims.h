@@ -49,6 +49,7 @@ enum class ClaimProblem {
   certificate_bodies,    // the certificate glues parts the claim does not (or has another ground)
   certificate_invalid,   // the checker rejects the certificate
   bounds_disagree,       // undecided: outer and inner bound of segment contacts answer differently
+  one_bound,             // undecided: a contacts file holds only one bound of its segment contacts
 };
 
 struct ClaimVerdict {
@@ -71,9 +72,12 @@ struct ClaimsInput {
   std::function<ContactAnalysis()> inner;
   std::vector<std::vector<std::size_t>> groups;  // the input's own bodies
   std::vector<std::size_t> fixed;                // the input's own ground
+  // A contacts file's "bound": its segment contacts are that bound's, so
+  // under rotation only what the bound decides exactly is decided.
+  std::optional<ContactBound> file_bound;
 };
 
-// A contacts file's contacts (taken as exact), groups and ground.
+// A contacts file's contacts (exact, or the bound its "bound" names), groups and ground.
 ClaimsInput claims_input(const ContactSet& contacts, const ContactsFileSettings& settings);
 // An assembly's contacts as solve finds them (the outer bound, the inner on
 // demand), groups and ground; contact problems raise InputError.
