@@ -390,10 +390,10 @@ int run_partition(const Arguments& args) {
 }
 
 int run_verify(const Arguments& args) {
+  if (args.claims.empty() && (args.subset.empty() || args.twist.empty()))
+    throw InputError(args.subset.empty() ? "--subset" : "--twist", "", "required (or --claims FILE)");
   const ClaimsInput input = verify_input(args.file);
   if (!args.claims.empty()) return run_claims(input, args.claims, args.json);
-  if (args.subset.empty() || args.twist.empty())
-    throw InputError(args.subset.empty() ? "--subset" : "--twist", "", "required (or --claims FILE)");
   const ContactSet& assembly = input.contacts.assembly;
   const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
   const std::vector<std::size_t> subset = resolve_parts(assembly, args.subset, "--subset");
