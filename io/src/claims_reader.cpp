@@ -34,18 +34,28 @@ std::string exact_text(const JsonDocument& doc, const json& value) {
   return out + (value.is_object() ? "}" : "]");
 }
 
-// Part names (strings) resolved among one list of parts.
+// Part names (strings) resolved among one list of parts; with
+// `by_index`, also 0-based indices as JSON integers (as certificates allow).
 class PartNames {
  public:
-  PartNames(const JsonDocument& doc, const std::vector<std::string>& parts) : doc_(doc) {
+  PartNames(const JsonDocument& doc, const std::vector<std::string>& parts, bool by_index = false)
+      : doc_(doc), count_(parts.size()), by_index_(by_index) {
     for (std::size_t p = 0; p < parts.size(); ++p) index_.emplace(parts[p], p);
   }
 
   std::size_t part(const json& value, const std::string& pointer) const {
+    if (by_index_ && value.is_string() && !doc_.is_text(value)) return index(value, pointer);
     const std::string& name = doc_.require_text(value, pointer, "a part name");
     const auto it = index_.find(name);
     if (it == index_.end()) doc_.fail(pointer, "unknown part " + in_quotes(name) + " (not a part of the assembly)");
     return it->second;
+  }
+
+  std::size_t index(const json& value, const std::string& pointer) const {
+    const Rational i = doc_.integer_literal(value, pointer, "a part index");
+    if (i >= Rational(static_cast<long>(count_)))
+      doc_.fail(pointer, "part index " + i.to_string() + " out of range (" + std::to_string(count_) + " parts)");
+    return static_cast<std::size_t>(std::stoull(i.to_string()));
   }
 
   // A nonempty list of parts, sorted, each at most once.
@@ -64,6 +74,8 @@ class PartNames {
 
  private:
   const JsonDocument& doc_;
+  std::size_t count_;
+  bool by_index_;
   std::map<std::string, std::size_t> index_;
 };
 
@@ -114,7 +126,7 @@ ClaimCertificate certificate_members(const JsonDocument& doc, const json& root, 
   } catch (const InputError& e) {
     throw InputError(e.file(), contacts_at + (e.place() == "/" ? "" : e.place()), e.problem());
   }
-  const PartNames names(doc, out.contacts.parts);
+  const PartNames names(doc, out.contacts.parts, true);
   const std::string bodies_at = child(at, "bodies");
   const json& bodies = doc.require_array(doc.require_key(root, at, "bodies", "the bodies"), bodies_at, "the bodies");
   for (std::size_t b = 0; b < bodies.size(); ++b)

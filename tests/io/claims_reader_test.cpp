@@ -80,6 +80,15 @@ TEST(ClaimsReader, ReadsAnEmbeddedCertificateWithItsNumberLiterals) {
   EXPECT_EQ(c.contacts.contacts.at(0).normal, (Vector{Rational(1, 10), Rational(-1)}));
   EXPECT_EQ(c.bodies, (std::vector<std::vector<std::size_t>>{{0}, {1, 2}}));
   EXPECT_NE(c.text.find("[0.1,-1]"), std::string::npos) << c.text;  // the literal as written, for the checker
+  // Certificates may name parts by index.
+  std::string by_index = certificate_document(contacts_document("[0, 1]"));
+  by_index.replace(by_index.find(R"([["A"], ["B1", "B2"]])"), 21, "[[0], [2, 1]]");
+  const ClaimsFile indexed =
+      claims(R"({"claim": "interlocked", "motion": "translation", "certificate": )" + by_index + "}");
+  EXPECT_EQ(indexed.claims[0].certificate->bodies, (std::vector<std::vector<std::size_t>>{{0}, {1, 2}}));
+  by_index.replace(by_index.find("[2, 1]"), 6, "[3, 1]");
+  expect_error(claims_error(R"({"claim": "interlocked", "motion": "translation", "certificate": )" + by_index + "}"),
+               "claims.json: /claims/0/certificate/bodies/1/0: ", "part index 3 out of range");
 }
 
 TEST(ClaimsReader, ReadsACertificateFileRelativeToTheClaims) {
