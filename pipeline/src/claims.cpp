@@ -38,12 +38,15 @@ bool same_contacts(const ContactSet& a, const ContactSet& b) {
                     same_union);
 }
 
-ClaimVerdict invalid(ClaimProblem problem) {
+ClaimVerdict verdict_of(Verdict verdict, ClaimProblem problem) {
   ClaimVerdict out;
-  out.verdict = Verdict::invalid;
+  out.verdict = verdict;
   out.problem = problem;
   return out;
 }
+
+ClaimVerdict invalid(ClaimProblem problem) { return verdict_of(Verdict::invalid, problem); }
+ClaimVerdict undecided(ClaimProblem problem) { return verdict_of(Verdict::undecided, problem); }
 
 // A claim's bodies and ground, and the engine's options for it.
 struct ClaimSetting {
@@ -83,8 +86,7 @@ class Evaluation {
   VerifyResult verify(MotionKind motion, const std::vector<std::size_t>& subset, const Vector& twist) {
     if (!bounds_matter(motion)) return verify_separation(input_.contacts.assembly, space(motion), subset, twist);
     VerifyResult out = verify_separation(inner().assembly, space(motion), subset, twist);
-    Separation separation{subset, twist};
-    out.violated_unions = field_violations(inner(), space(motion), field_of(separation), true).unions;
+    out.violated_unions = field_violations(inner(), space(motion), field_of(Separation{subset, twist}), true).unions;
     out.valid = !out.zero_twist && out.violated.empty() && out.violated_unions.empty();
     return out;
   }
@@ -149,10 +151,7 @@ class Evaluation {
 
   ClaimVerdict within_file_bound(const Claim& claim, ClaimVerdict v, ContactBound bound) const {
     if (translates_only(motion_of(claim, v)) || bound_decides(claim, v, bound == ContactBound::outer)) return v;
-    ClaimVerdict out;
-    out.verdict = Verdict::undecided;
-    out.problem = ClaimProblem::one_bound;
-    return out;
+    return undecided(ClaimProblem::one_bound);
   }
 
   bool has_segments() const {
@@ -178,9 +177,7 @@ class Evaluation {
 
   ClaimVerdict judge_separable(const Claim& claim, const ClaimSetting& setting) {
     if (is_zero(claim.twist)) return invalid(ClaimProblem::no_motion);
-    std::vector<Vector> field(setting.bodies.body_of_part.size(), Vector(claim.twist.size(), Rational(0)));
-    for (const std::size_t p : claim.subset) field[p] = claim.twist;
-    return judge_field(claim.motion, setting, field);
+    return judge_field(claim.motion, setting, field_of(Separation{claim.subset, claim.twist}));
   }
 
   ClaimVerdict judge_field(MotionKind motion, const ClaimSetting& setting, const std::vector<Vector>& field) {
@@ -214,13 +211,6 @@ class Evaluation {
     return out;
   }
 
-  static ClaimVerdict undecided() {
-    ClaimVerdict out;
-    out.verdict = Verdict::undecided;
-    out.problem = ClaimProblem::bounds_disagree;
-    return out;
-  }
-
   // solve() on the input's bounds; an undecided answer's separation is
   // then checked exactly.
   ClaimVerdict decide_interlocked(const ClaimSetting& setting) {
@@ -232,7 +222,7 @@ class Evaluation {
     const Separation& found = solved.partition.separations.front();
     if (solved.result == Result::separable || exact_violations(setting.options.motion, field_of(found)).none())
       return counterexample(found);
-    return undecided();
+    return undecided(ClaimProblem::bounds_disagree);
   }
 
   ClaimVerdict decide_locked(const ClaimSetting& setting) {
@@ -243,7 +233,7 @@ class Evaluation {
       return counterexample(std::move(outer.certificate.motion_field));
     MultiHandResult in = multi_hand(inner().assembly, setting.options);
     if (in.certificate.claim == CertificateClaim::mobile) return counterexample(std::move(in.certificate.motion_field));
-    return undecided();
+    return undecided(ClaimProblem::bounds_disagree);
   }
 
   // Every body of the certificate lies in one of the claim's; with a ground,
