@@ -1,5 +1,6 @@
 // interlock: exact infinitesimal partitioning of assemblies.
-// Exit codes: 0 any answer, 2 usage or input error, 1 internal failure.
+// Exit codes: 0 any answer, 2 usage or input error, 1 internal failure (and
+// for `check` an invalid certificate, for `verify --claims` a claim not valid).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,6 @@
 #include "verify_commands.h"
 
+#include <cctype>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
