@@ -151,6 +151,26 @@ TEST(VerifyClaims, CertificatesAreCheckedAndMustBeAboutTheClaim) {
       << bad.out;
 }
 
+// The ridge's contacts as `interlock contacts` writes them (the outer bound,
+// "bound": "outer"): the turn that the meshes prove is only the bound's here.
+TEST(VerifyClaims, AContactsFileWithOneBoundLeavesTurnsUndecided) {
+  const std::filesystem::path contacts = scratch() / "ridge_outer.json";
+  ASSERT_EQ(run_cli("contacts " + example("meshes/ridge/assembly.json") + " > " + contacts.string()).status, 0);
+  const std::string claims = example("claims/ridge.json");
+  const CliRun meshes = run_cli("verify " + example("meshes/ridge/assembly.json") + " --json --claims " + claims);
+  const CliRun file = run_cli("verify " + contacts.string() + " --json --claims " + claims);
+  const nlohmann::json exact = nlohmann::json::parse(meshes.out)["verdicts"];
+  const nlohmann::json bound = nlohmann::json::parse(file.out)["verdicts"];
+  EXPECT_EQ(exact[0]["verdict"], "valid");
+  EXPECT_EQ(bound[0]["verdict"], "undecided");
+  EXPECT_EQ(exact[1]["verdict"], "invalid");
+  EXPECT_EQ(bound[1]["verdict"], "undecided");  // the outer bound allows the lifting turn
+  EXPECT_EQ(exact[2]["verdict"], "valid");
+  EXPECT_EQ(bound[2]["verdict"], "valid");  // translations: the bounds agree
+  EXPECT_EQ(exact[3]["verdict"], "undecided");
+  EXPECT_EQ(bound[3]["verdict"], "undecided");
+}
+
 TEST(VerifyClaims, BadClaimsFilesAreExitTwoWithFilePlaceAndProblem) {
   const std::string unknown =
       claims_file("unknown.json", R"({"claim": "separable", "motion": "rigid", "subset": ["Z"], "twist": [0, 0, 1]})");
