@@ -34,10 +34,18 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   return out;
 }
 
+// At most `shown` items, then how many more (a verdict stays one readable line).
+std::string capped(std::vector<std::string> items, const std::string& separator, std::size_t shown) {
+  if (items.size() <= shown) return joined(items, separator);
+  const std::size_t more = items.size() - shown;
+  items.resize(shown);
+  return joined(items, separator) + separator + "and " + std::to_string(more) + " more (see --json)";
+}
+
 std::string indices_text(const std::vector<std::size_t>& indices) {
   std::vector<std::string> items;
   for (const std::size_t i : indices) items.push_back(std::to_string(i));
-  return joined(items, " ");
+  return capped(std::move(items), " ", 20);
 }
 
 // The moving parts' twists, by name.
@@ -79,7 +87,7 @@ std::string motion_field_text(const ContactSet& contacts, const std::vector<Vect
   std::vector<std::string> moving;
   for (std::size_t p = 0; p < field.size(); ++p)
     if (!is_zero(field[p])) moving.push_back(contacts.parts[p] + " " + join_exact(field[p]));
-  return joined(moving, ", ");
+  return capped(std::move(moving), ", ", 10);
 }
 
 // Why the claim fails, for people.
@@ -94,7 +102,7 @@ std::string problem_text(const ContactSet& contacts, const ClaimVerdict& v) {
     case ClaimProblem::splits_body:
       return "parts of one body (a group or the ground) move differently";
     case ClaimProblem::separates:
-      return "{" + joined(names_of(contacts, v.separation->subset), ", ") + "} moves with twist " +
+      return "{" + capped(names_of(contacts, v.separation->subset), ", ", 10) + "} moves with twist " +
              join_exact(v.separation->twist) + " while the rest stays";
     case ClaimProblem::moves:
       return "mobile: " + motion_field_text(contacts, v.motion_field);
