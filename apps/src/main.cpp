@@ -393,7 +393,7 @@ int run_partition(const Arguments& args) {
 int run_verify(const Arguments& args) {
   if (args.claims.empty() && (args.subset.empty() || args.twist.empty()))
     throw InputError(args.subset.empty() ? "--subset" : "--twist", "", "required (or --claims FILE)");
-  const ClaimsInput input = verify_input(args.file);
+  const ClaimsInput input = verify_input(args.file, tolerance_options(args));
   if (!args.claims.empty()) return run_claims(input, args.claims, args.json);
   const ContactSet& assembly = input.contacts.assembly;
   const MotionSpace space{assembly.ambient, parse_motion(args.motion)};
@@ -603,6 +603,7 @@ CLI::App* add_verify_command(CLI::App& app, Arguments& args) {
       ->needs(motion);
   motion->excludes(claims);
   command->add_flag("--json", args.json, "JSON output");
+  add_tolerance_options(command, args);
   return command;
 }
 

@@ -7,6 +7,7 @@
 #include "interlock/apps/report.h"
 #include "interlock/io/assembly_input.h"
 #include "interlock/io/input_files.h"
+#include "interlock/pipeline/contacts.h"
 
 namespace interlock {
 namespace {
@@ -140,13 +141,16 @@ std::string claims_text(const ContactSet& contacts, const ClaimsFile& claims,
 
 }  // namespace
 
-ClaimsInput verify_input(const std::string& path) {
+ClaimsInput verify_input(const std::string& path, const std::optional<ToleranceOptions>& tolerance) {
   if (is_contacts_file(path)) {
+    if (tolerance) throw InputError("--tolerance", "", "snaps the meshes of an assembly, not a contacts file");
     ContactsFileSettings settings;
     const ContactSet contacts = read_contacts_file(path, &settings);
     return claims_input(contacts, settings);
   }
-  return claims_input(read_assembly_file(path));
+  Assembly assembly = read_assembly_file(path);
+  if (tolerance) apply_tolerance(assembly, *tolerance);
+  return claims_input(assembly);
 }
 
 int run_claims(const ClaimsInput& input, const std::string& claims_path, bool json) {

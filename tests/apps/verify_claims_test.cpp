@@ -100,6 +100,9 @@ TEST(VerifyClaims, AnAssemblyIsVerifiedOnItsContacts) {
   const CliRun single = run_cli("verify " + example("dovetail") + " --motion rigid --subset tail --twist 0,0,1,0,0,0");
   EXPECT_EQ(single.status, 0) << single.out;
   EXPECT_EQ(single.out.rfind("VALID", 0), 0u) << single.out;
+  const CliRun snapped =
+      run_cli("verify " + example("dovetail") + " --tolerance 1/1000 --motion rigid --subset tail --twist 0,0,1,0,0,0");
+  EXPECT_EQ(snapped.out.rfind("VALID", 0), 0u) << snapped.out;
 }
 
 TEST(VerifyClaims, TheEngineSpinnerComesOffAlongItsAxis) {
@@ -185,6 +188,9 @@ TEST(VerifyClaims, BadClaimsFilesAreExitTwoWithFilePlaceAndProblem) {
   EXPECT_NE(c.out.find(count + ": /claims/0/motion_field/A: 3 components"), std::string::npos) << c.out;
   EXPECT_EQ(run_cli("verify " + kSquare + " --claims " + unknown + " --subset A").status, 2);
   EXPECT_EQ(run_cli("verify " + kSquare + " --motion rigid").status, 2);
+  const CliRun snap = run_cli("verify " + kSquare + " --tolerance 1/1000 --claims " + count);
+  EXPECT_EQ(snap.status, 2);
+  EXPECT_EQ(snap.out, "interlock: error: --tolerance: snaps the meshes of an assembly, not a contacts file\n");
 }
 
 // The ridge under its cap: UNDECIDED under rotation, so no certificate.
