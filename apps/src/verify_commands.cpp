@@ -142,15 +142,13 @@ std::string claims_text(const ContactSet& contacts, const ClaimsFile& claims,
 }  // namespace
 
 ClaimsInput verify_input(const std::string& path, const std::optional<ToleranceOptions>& tolerance) {
-  if (is_contacts_file(path)) {
+  ContactsOrAssembly input = read_contacts_or_assembly(path);
+  if (input.contacts) {
     if (tolerance) throw InputError("--tolerance", "", "snaps the meshes of an assembly, not a contacts file");
-    ContactsFileSettings settings;
-    const ContactSet contacts = read_contacts_file(path, &settings);
-    return claims_input(contacts, settings);
+    return claims_input(*input.contacts, input.settings);
   }
-  Assembly assembly = read_assembly_file(path);
-  if (tolerance) apply_tolerance(assembly, *tolerance);
-  return claims_input(assembly);
+  if (tolerance) apply_tolerance(input.assembly, *tolerance);
+  return claims_input(input.assembly);
 }
 
 int run_claims(const ClaimsInput& input, const std::string& claims_path, bool json) {

@@ -25,8 +25,7 @@ bool is_puz_file(const std::string& path) {
 // A file without an extension (DESIA's puzzles, a pipe such as /dev/stdin),
 // read once: a puzzle if it begins with a digit (its "X Y Z" line), else a
 // JSON or mesh input by its content.
-Assembly read_by_content(const std::string& path) {
-  const std::string bytes = read_text_file(path);
+Assembly assembly_from_bytes(const std::string& bytes, const std::string& path) {
   const std::size_t start = bytes.find_first_not_of(" \t\r\n");
   Assembly out;
   if (start != std::string::npos && bytes[start] >= '0' && bytes[start] <= '9') {
@@ -35,6 +34,20 @@ Assembly read_by_content(const std::string& path) {
     out = parse_assembly_bytes(bytes, path);
   }
   return out;
+}
+
+Assembly read_by_content(const std::string& path) { return assembly_from_bytes(read_text_file(path), path); }
+
+// Whether the bytes are a JSON object with "format": "interlock-contacts/1".
+bool holds_contacts(const std::string& bytes, const std::string& path) {
+  const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || bytes[start] != '{') return false;
+  try {
+    const ExactJson doc = parse_exact_json(bytes, path);
+    return doc.root.is_object() && doc.root.contains("format") && doc.root["format"] == "interlock-contacts/1";
+  } catch (const InputError&) {
+    return false;  // the assembly readers say what is wrong
+  }
 }
 
 Assembly read_any(const std::string& path) {
@@ -54,6 +67,23 @@ Assembly read_any(const std::string& path) {
 Assembly read_assembly_file(const std::string& path) {
   Assembly out = read_any(path);
   out.source = path;
+  return out;
+}
+
+ContactsOrAssembly read_contacts_or_assembly(const std::string& path) {
+  ContactsOrAssembly out;
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error) || is_puz_file(path)) {
+    out.assembly = read_assembly_file(path);
+    return out;
+  }
+  const std::string bytes = read_text_file(path);
+  if (holds_contacts(bytes, path)) {
+    out.contacts = parse_contacts(bytes, path, &out.settings);
+    return out;
+  }
+  out.assembly = has_extension(path) ? load_assembly(path) : assembly_from_bytes(bytes, path);
+  out.assembly.source = path;
   return out;
 }
 

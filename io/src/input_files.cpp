@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <tuple>
@@ -251,17 +250,6 @@ ContactSet parse_contacts(const std::string& text, const std::string& source, Co
 
 ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* settings) {
   return parse_contacts(read_text_file(path), path, settings);
-}
-
-bool is_contacts_file(const std::string& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) return false;
-  try {
-    const ExactJson doc = parse_exact_json(read_text_file(path), path);
-    return doc.root.is_object() && doc.root.contains("format") && doc.root["format"] == kContactsFormat;
-  } catch (const InputError&) {
-    return false;  // not JSON: the assembly readers say what it is
-  }
 }
 
 PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {

@@ -105,6 +105,15 @@ TEST(VerifyClaims, AnAssemblyIsVerifiedOnItsContacts) {
   EXPECT_EQ(snapped.out.rfind("VALID", 0), 0u) << snapped.out;
 }
 
+// Read once, told apart by content: a contacts file or polygons on a pipe.
+TEST(VerifyClaims, APipeHoldsContactsOrAnAssembly) {
+  const CliRun contacts = run_cli("verify /dev/stdin --motion rigid --subset A --twist 0,0,1 < " + kSquare);
+  EXPECT_EQ(contacts.out, "VALID (4 contacts between the subset and the rest checked)\n");
+  const CliRun polygons =
+      run_cli("verify /dev/stdin --motion rigid --subset A --twist 0,0,1 < " + example("polygons/pinwheel.json"));
+  EXPECT_EQ(polygons.out, "VALID (8 contacts between the subset and the rest checked)\n");
+}
+
 TEST(VerifyClaims, TheEngineSpinnerComesOffAlongItsAxis) {
   const CliRun r = run_cli("verify " + example("engine") + " --claims " +
                            claims_file("engine.json", R"({"claim": "locked", "motion": "rigid", "fixed": ["shaft"]},

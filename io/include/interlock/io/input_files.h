@@ -32,10 +32,6 @@ struct ContactsFileSettings {
 ContactSet parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings = nullptr);
 ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* settings = nullptr);
 
-// Whether `path` is a file holding a JSON object with "format":
-// "interlock-contacts/1" (else it may be an assembly, io/assembly_input.h).
-bool is_contacts_file(const std::string& path);
-
 struct PolytopesFile {
   CoveredCellsProblem problem;
   std::vector<std::string> names;  // one per polytope
