@@ -33,6 +33,12 @@ void write_certificate(const std::string& path, const ContactSet& assembly, cons
   if (!path.empty()) write_certificate_file(path, make_certificate(assembly, options, result), assembly);
 }
 
+void note_no_certificate(const std::string& path) {
+  if (path.empty()) return;
+  std::cerr << "interlock: note: no certificate written to " << path
+            << ": the answer is undecided, and no certificate can prove an undecided answer\n";
+}
+
 void add_hands_option(CLI::App* command, std::string& hands) {
   command
       ->add_option("--hands", hands,
@@ -91,7 +97,9 @@ MultiHandSolve decide_multi_hand(const Decide& decide, const std::string& file) 
 }
 
 int finish(const MultiHandSolve& run, bool json, const std::string& certificate_path) {
-  if (!certificate_path.empty() && run.answer != MultiHandAnswer::undecided)
+  if (run.answer == MultiHandAnswer::undecided)
+    note_no_certificate(certificate_path);
+  else if (!certificate_path.empty())
     write_certificate_file(certificate_path, run.result.certificate, run.contacts);
   std::cout << print_multi_hand(run, json);
   return 0;
