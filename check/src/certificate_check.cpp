@@ -114,7 +114,7 @@ class Checker {
   }
 
   std::size_t index(const json& value, const std::string& pointer, std::size_t count, const std::string& what) {
-    if (doc_.is_text(value) || !value.is_string()) doc_.fail(pointer, what + " must be a JSON integer");
+    if (!is_number_literal(value)) doc_.fail(pointer, what + " must be a JSON integer");
     const Rational x = doc_.integer_literal(value, pointer, what);
     if (!(x < Rational(static_cast<long>(count))))
       doc_.fail(pointer, what + " " + x.to_string() + " out of range (" + std::to_string(count) + " in all)");
@@ -543,7 +543,7 @@ class Checker {
 }  // namespace
 
 CertificateVerdict check_certificate(const std::string& text, const std::string& source) {
-  const JsonDocument doc(parse_exact_json(text, source), source);
+  const JsonDocument doc(text, source);
   return Checker(doc).run();
 }
 

@@ -209,7 +209,7 @@ std::string format_hint(const std::string& format) {
 }  // namespace
 
 Assembly parse_assembly_json(const std::string& text, const std::string& source, const std::string& base_directory) {
-  const JsonDocument doc(parse_exact_json(text, source), source);
+  const JsonDocument doc(text, source);
   const json& root = doc.root();
   if (!root.is_object()) doc.fail("", "expected an assembly (a JSON object), got " + doc.describe(root));
   if (const auto it = root.find("format"); it != root.end()) {

@@ -115,7 +115,8 @@ PartMesh read_block_mesh(const JsonDocument& doc, const Located& mesh) {
     std::vector<std::size_t> face;
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string vertex_pointer = json_pointer_child(pointer, k);
-      const std::optional<Rational> key = list[k].is_string() ? integer_key(list[k].get<std::string>()) : std::nullopt;
+      const std::optional<std::string> text = text_of(list[k]);
+      const std::optional<Rational> key = text ? integer_key(*text) : std::nullopt;
       if (!key) doc.fail(vertex_pointer, "expected a vertex key (an integer), got " + doc.describe(list[k]));
       const auto found = index_of.find(*key);
       if (found == index_of.end()) doc.fail(vertex_pointer, "unknown vertex " + key->to_string());

@@ -4,10 +4,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <utility>
-#include <vector>
 
 #include "interlock/io/input_error.h"
 
@@ -16,106 +16,6 @@ namespace {
 
 using json = nlohmann::json;
 constexpr std::size_t npos = std::string::npos;
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-// Length of the JSON number literal starting at text[i] (RFC 8259 grammar,
-// exactly the tokens nlohmann's lexer accepts), or 0 if there is none.
-std::size_t json_number_length(const std::string& text, std::size_t i) {
-  const std::size_t n = text.size();
-  std::size_t j = i;
-  if (j < n && text[j] == '-') ++j;
-  if (j < n && text[j] == '0') {
-    ++j;
-  } else if (j < n && text[j] >= '1' && text[j] <= '9') {
-    while (j < n && is_digit(text[j])) ++j;
-  } else {
-    return 0;
-  }
-  if (j < n && text[j] == '.') {
-    ++j;
-    if (j >= n || !is_digit(text[j])) return 0;
-    while (j < n && is_digit(text[j])) ++j;
-  }
-  if (j < n && (text[j] == 'e' || text[j] == 'E')) {
-    ++j;
-    if (j < n && (text[j] == '+' || text[j] == '-')) ++j;
-    if (j >= n || !is_digit(text[j])) return 0;
-    while (j < n && is_digit(text[j])) ++j;
-  }
-  return j - i;
-}
-
-// nlohmann's parser turns every number literal into a double or a 64-bit
-// integer, and rejects literals beyond the double range ("1e400", a 500-digit
-// integer) as overflow. So before parsing, every number literal outside
-// strings is masked: replaced by "0" plus spaces (same length, so error
-// positions stay right), its original text recorded in order. The SAX
-// handler then receives the n-th number event for the n-th literal.
-//
-// The scan recognizes strings and numbers exactly as nlohmann's lexer does
-// as long as the text is valid; after the first place where nlohmann reports
-// an error, nothing the scan did matters any more. A masked literal splits
-// from its neighbours exactly as the original did: the character after it
-// could not extend it, and the one before it is a token boundary. The scan
-// stops at a malformed number (where nlohmann stops too), since masking a
-// later literal could extend the malformed prefix into a valid one.
-struct MaskedText {
-  std::string text;
-  std::vector<std::pair<std::size_t, std::size_t>> numbers;  // offset, length in the original
-  std::size_t too_deep_at = npos;                            // first bracket beyond kMaxJsonDepth
-};
-
-MaskedText mask_numbers(const std::string& text) {
-  MaskedText out;
-  out.text = text;
-  const std::size_t n = text.size();
-  std::size_t depth = 0;
-  bool in_string = false;
-  std::size_t i = 0;
-  while (i < n) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        i += 2;
-        continue;
-      }
-      if (c == '"') in_string = false;
-      ++i;
-      continue;
-    }
-    switch (c) {
-      case '"':
-        in_string = true;
-        break;
-      case '[':
-      case '{':
-        if (++depth > kMaxJsonDepth && out.too_deep_at == npos) out.too_deep_at = i;
-        break;
-      case ']':
-      case '}':
-        if (depth > 0) --depth;
-        break;
-      default:
-        if (c == '-' || is_digit(c)) {
-          const std::size_t length = json_number_length(text, i);
-          if (length == 0) {
-            // nlohmann's lexer fails on this token, so parsing ends here;
-            // masking on could glue a later "0" onto this prefix ("--1").
-            return out;
-          }
-          out.numbers.emplace_back(i, length);
-          out.text[i] = '0';
-          for (std::size_t k = i + 1; k < i + length; ++k) out.text[k] = ' ';
-          i += length;
-          continue;
-        }
-        break;
-    }
-    ++i;
-  }
-  return out;
-}
 
 void append_pointer_token(std::string& pointer, std::string_view token) {
   pointer += '/';
@@ -130,45 +30,110 @@ void append_pointer_token(std::string& pointer, std::string_view token) {
   }
 }
 
-// Builds the DOM; see MaskedText for how numbers arrive.
+// The characters nlohmann's parser reads in one pass: `prefix`, then the
+// text from `start` on. `taken` counts them (the handler learns from it
+// where a bracket stands, which the SAX events do not say).
+class PassInput {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  PassInput(const std::string& prefix, const std::string& text, std::size_t start, std::size_t* taken)
+      : at_(prefix.empty() ? text.data() + start : prefix.data()),
+        prefix_end_(prefix.data() + prefix.size()),
+        rest_(text.data() + start),
+        taken_(taken) {}
+  static PassInput end(const std::string& text) { return PassInput(text.data() + text.size()); }
+
+  reference operator*() const { return *at_; }
+  PassInput& operator++() {
+    if (++at_ == prefix_end_) at_ = rest_;
+    ++*taken_;
+    return *this;
+  }
+  bool operator==(const PassInput& other) const { return at_ == other.at_; }
+  bool operator!=(const PassInput& other) const { return at_ != other.at_; }
+
+ private:
+  explicit PassInput(const char* at) : at_(at) {}
+  const char* at_;
+  const char* prefix_end_ = nullptr;
+  const char* rest_ = nullptr;
+  std::size_t* taken_ = nullptr;
+};
+
+// nlohmann writes the locale's decimal point into a number's text.
+std::string with_decimal_point(std::string text) {
+  for (char& c : text)
+    if (!(c >= '0' && c <= '9') && c != '-' && c != '+' && c != 'e' && c != 'E') c = '.';
+  return text;
+}
+
+json literal(const std::string& text) { return json::binary(json::binary_t::container_type(text.begin(), text.end())); }
+
+// Builds the DOM from nlohmann's SAX events, number literals as their text.
+//
+// A literal beyond the double range (1e400, -2e999) is valid JSON, but
+// nlohmann's parser reports it as a number overflow (error 406) and stops.
+// The builder keeps its text and the parse goes on in a new pass from the
+// byte after it, the parser put back into the state it had by a prefix
+// that reopens the containers around the literal and puts a stand-in in its
+// place; the builder ignores the events of that prefix. The stand-in is
+// "0e0": like the literal, no character that could follow the literal
+// extends it, and nlohmann's "last read" begins with it as it would with
+// the literal (which the message then shows instead).
 class DomBuilder : public nlohmann::json_sax<json> {
  public:
   enum class Failure { none, syntax, too_deep, duplicate_key };
 
-  DomBuilder(const std::string& original, const MaskedText& masked, json& root)
-      : original_(original), masked_(masked), root_(root) {}
+  DomBuilder(json& root, const JsonStream* stream, const std::size_t& taken)
+      : root_(root), stream_(stream), taken_(taken) {}
 
-  bool null() override { return add(nullptr) != nullptr; }
-  bool boolean(bool value) override { return add(value) != nullptr; }
-  bool number_integer(number_integer_t) override { return unmasked_number(); }
-  bool number_unsigned(number_unsigned_t value) override {
-    if (value != 0) return unmasked_number();
-    if (next_number_ >= masked_.numbers.size())
-      throw std::logic_error("exact_json: more number events than number literals");
-    const auto [offset, length] = masked_.numbers[next_number_++];
-    add(original_.substr(offset, length));
-    // Remember where the literal went, by addresses that stay valid while
-    // the DOM grows: the heap array of an array (elements move), the member
-    // node of an object (map nodes do not move).
-    if (levels_.empty()) {
-      root_is_literal_ = true;
-    } else if (json* container = levels_.back().container; container->is_array()) {
-      array_literals_.emplace_back(container->get_ptr<json::array_t*>(), container->size() - 1);
-    } else {
-      member_literals_.push_back(levels_.back().member);
+  // A pass reading `prefix` (resume_prefix() or nothing), then the text from `start`.
+  void begin_pass(std::size_t start, const std::string& prefix) {
+    pass_start_ = start;
+    prefix_size_ = prefix.size();
+    replay_ = 0;
+    if (!prefix.empty()) {
+      for (const Level& level : levels_) replay_ += level.array ? 1 : 2;  // start_*, and key
+      ++replay_;                                                          // the stand-in
     }
-    return true;
+    overflow_end_ = npos;
+    token_read_ = false;
   }
-  bool number_float(number_float_t, const string_t&) override { return unmasked_number(); }
-  bool string(string_t& value) override { return add(std::move(value)) != nullptr; }
+  std::string resume_prefix() const {
+    std::string out;
+    for (const Level& level : levels_) out += level.array ? "[" : "{\"\":";
+    return out + kStandIn;
+  }
+  // After a failed pass: where the overflowing literal ended, or npos.
+  std::size_t overflow_end() const { return overflow_end_; }
+
+  bool null() override { return replaying() || add(nullptr); }
+  bool boolean(bool value) override { return replaying() || add(value); }
+  bool number_integer(number_integer_t value) override {
+    return replaying() || add_token(literal(std::to_string(value)));
+  }
+  bool number_unsigned(number_unsigned_t value) override {
+    return replaying() || add_token(literal(std::to_string(value)));
+  }
+  bool number_float(number_float_t, const string_t& text) override {
+    return replaying() || add_token(literal(with_decimal_point(text)));
+  }
+  bool string(string_t& value) override { return replaying() || add_token(std::move(value)); }
   bool binary(binary_t&) override { throw std::logic_error("exact_json: binary value in JSON text"); }
 
-  bool start_object(std::size_t) override { return open(json::object()); }
-  bool start_array(std::size_t) override { return open(json::array()); }
+  bool start_object(std::size_t) override { return replaying() || open(json::object()); }
+  bool start_array(std::size_t) override { return replaying() || open(json::array()); }
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
 
   bool key(string_t& key) override {
+    if (replaying()) return true;
+    token_read_ = true;
     Level& level = levels_.back();
     auto [it, inserted] = level.container->emplace(key, nullptr);
     if (!inserted) {
@@ -185,65 +150,107 @@ class DomBuilder : public nlohmann::json_sax<json> {
 
   bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& ex) override {
+    if (ex.id == 406) {  // number overflow: last_token is the literal
+      overflowed_ = last_token;
+      add(literal(last_token));
+      overflow_end_ = original(position);
+      return false;
+    }
     failure_ = Failure::syntax;
-    failure_position_ = position;
-    failure_token_ = last_token;
+    failure_offset_ = position == 0 ? 0 : original(position) - 1;  // position counts the offending byte
     failure_text_ = ex.what();
+    // nlohmann's token text runs from its last string or number token on.
+    const std::string stand_in = std::string("last read: '") + kStandIn;
+    if (prefix_size_ > 0 && !token_read_ && last_token.rfind(kStandIn, 0) == 0) {
+      if (const std::size_t at = failure_text_.find(stand_in); at != npos)
+        failure_text_.replace(at, stand_in.size(), "last read: '" + overflowed_);
+    }
     return false;
   }
 
   Failure failure() const { return failure_; }
-  std::size_t failure_position() const { return failure_position_; }
+  // Byte of the text where a syntax error or too deep a nesting was seen.
+  std::size_t failure_offset() const { return failure_offset_; }
   const std::string& failure_text() const { return failure_text_; }
   const std::string& failure_pointer() const { return failure_pointer_; }
-  const std::string& failure_token() const { return failure_token_; }
-
-  // Once the DOM is complete: the addresses of the literal nodes, sorted.
-  std::vector<const json*> literal_nodes() const {
-    std::vector<const json*> out(member_literals_.begin(), member_literals_.end());
-    out.reserve(member_literals_.size() + array_literals_.size());
-    for (const auto& [array, index] : array_literals_) out.push_back(&(*array)[index]);
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-  bool root_is_literal() const { return root_is_literal_; }
 
  private:
   struct Level {
     json* container;
+    bool array;
+    bool streamed = false;   // an array of JsonStream::arrays
+    std::size_t count = 0;   // arrays: elements so far
     std::string key;         // objects: the member being read
     json* member = nullptr;  // objects: where its value goes
   };
 
-  // Stores a value at the current place; returns where it went.
-  template <typename Value>
-  json* add(Value&& value) {
+  static constexpr const char* kStandIn = "0e0";
+
+  bool add_token(json&& value) {
+    token_read_ = true;
+    return add(std::move(value));
+  }
+
+  bool replaying() {
+    if (replay_ == 0) return false;
+    --replay_;
+    return true;
+  }
+
+  // Byte of the text at `position` characters of the current pass.
+  std::size_t original(std::size_t position) const { return pass_start_ + position - prefix_size_; }
+
+  // Stores a value at the current place.
+  json& place(json&& value) {
     if (levels_.empty()) {
-      root_ = json(std::forward<Value>(value));
-      return &root_;
+      root_ = std::move(value);
+      return root_;
     }
     Level& level = levels_.back();
-    if (level.container->is_array()) {
-      level.container->emplace_back(std::forward<Value>(value));
-      return &level.container->back();
+    if (level.array) {
+      ++level.count;
+      return level.container->emplace_back(std::move(value));
     }
-    *level.member = json(std::forward<Value>(value));
-    return level.member;
+    return *level.member = std::move(value);
+  }
+
+  bool add(json&& value) {
+    place(std::move(value));
+    completed();
+    return true;
   }
 
   bool open(json&& empty) {
     if (levels_.size() >= kMaxJsonDepth) {
       failure_ = Failure::too_deep;
+      failure_offset_ = original(taken_) - 1;  // the bracket was the last byte read
       return false;
     }
-    json* where = add(std::move(empty));
-    levels_.push_back(Level{where, {}, nullptr});
+    const bool streamed =
+        stream_ != nullptr && empty.is_array() && levels_.size() == 1 && !levels_[0].array &&
+        std::find(stream_->arrays.begin(), stream_->arrays.end(), levels_[0].key) != stream_->arrays.end();
+    json& where = place(std::move(empty));
+    levels_.push_back(Level{&where, where.is_array(), streamed, 0, {}, nullptr});
     return true;
   }
 
   bool close() {
     levels_.pop_back();
+    completed();
     return true;
+  }
+
+  // A value just completed at the current place: hand it to the stream.
+  void completed() {
+    if (stream_ == nullptr || levels_.empty()) return;
+    Level& level = levels_.back();
+    if (level.streamed) {
+      json element = std::move(level.container->back());
+      level.container->get_ref<json::array_t&>().pop_back();
+      stream_->element(levels_[0].key, level.count - 1, std::move(element));
+    } else if (levels_.size() == 1 && !level.array && stream_->member) {
+      stream_->member(level.key, *level.member);
+    }
   }
 
   // Pointer of the value currently being filled in levels_[count - 1]
@@ -253,8 +260,8 @@ class DomBuilder : public nlohmann::json_sax<json> {
     std::string out;
     for (std::size_t l = 0; l < count; ++l) {
       const Level& level = levels_[l];
-      if (level.container->is_array()) {
-        append_pointer_token(out, std::to_string(level.container->size() - 1));
+      if (level.array) {
+        append_pointer_token(out, std::to_string(level.count - 1));
       } else {
         append_pointer_token(out, level.key);
       }
@@ -262,24 +269,21 @@ class DomBuilder : public nlohmann::json_sax<json> {
     return out;
   }
 
-  [[noreturn]] bool unmasked_number() {
-    throw std::logic_error("exact_json: number literal missed by the masking scan");
-  }
-
-  const std::string& original_;
-  const MaskedText& masked_;
   json& root_;
+  const JsonStream* stream_;
+  const std::size_t& taken_;
   std::vector<Level> levels_;
-  std::vector<std::pair<const json::array_t*, std::size_t>> array_literals_;
-  std::vector<const json*> member_literals_;
-  bool root_is_literal_ = false;
-  std::size_t next_number_ = 0;
+  std::size_t pass_start_ = 0;
+  std::size_t prefix_size_ = 0;
+  std::size_t replay_ = 0;
+  std::size_t overflow_end_ = npos;
+  std::string overflowed_;   // the last literal beyond the double range
+  bool token_read_ = false;  // a string or number read in this pass (after any stand-in)
 
   Failure failure_ = Failure::none;
-  std::size_t failure_position_ = 0;
+  std::size_t failure_offset_ = 0;
   std::string failure_text_;
   std::string failure_pointer_;
-  std::string failure_token_;
 };
 
 // "line L, column C" of byte `offset` (1-based; columns count bytes).
@@ -311,35 +315,6 @@ std::string nlohmann_reason(const std::string& what) {
   return reason;
 }
 
-// nlohmann's rendering of raw token bytes in messages.
-std::string escape_byte_like_nlohmann(unsigned char c) {
-  if (c > 0x1F) return std::string(1, static_cast<char>(c));
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "<U+%.4X>", c);
-  return buffer;
-}
-
-std::string nlohmann_escape(std::string_view raw) {
-  std::string out;
-  for (const char c : raw) out += escape_byte_like_nlohmann(static_cast<unsigned char>(c));
-  return out;
-}
-
-// Where the raw bytes of `token` (as nlohmann renders them) begin, given
-// that they end at `end` in `text`; npos if they do not match.
-std::size_t token_start(const std::string& text, std::size_t end, const std::string& token) {
-  std::size_t rest = token.size();
-  std::size_t begin = end;
-  while (rest > 0) {
-    if (begin == 0) return npos;
-    const std::string piece = escape_byte_like_nlohmann(static_cast<unsigned char>(text[begin - 1]));
-    if (piece.size() > rest || token.compare(rest - piece.size(), piece.size(), piece) != 0) return npos;
-    rest -= piece.size();
-    --begin;
-  }
-  return begin;
-}
-
 std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
@@ -365,11 +340,6 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
 }
 
 }  // namespace
-
-bool ExactJson::is_number_literal(const nlohmann::json& value) const {
-  if (&value == &root) return root_is_literal_;
-  return std::binary_search(literals_.begin(), literals_.end(), &value);
-}
 
 std::string printable(std::string_view text, std::size_t max_bytes) {
   std::string out;
@@ -424,7 +394,7 @@ std::string json_pointer_child(const std::string& parent, std::size_t index) {
   return parent + "/" + std::to_string(index);
 }
 
-ExactJson parse_exact_json(const std::string& text, const std::string& source) {
+json parse_exact_json(const std::string& text, const std::string& source, const JsonStream* stream) {
   const std::string where = printable(source, 1000);
   const auto invalid = [&](std::size_t offset, const std::string& reason) {
     return InputError(where, "", "invalid JSON at " + location(text, offset) + ": " + reason);
@@ -433,46 +403,45 @@ ExactJson parse_exact_json(const std::string& text, const std::string& source) {
   // nlohmann treats a NUL byte as the end of the input.
   if (const std::size_t nul = text.find('\0'); nul != npos) throw invalid(nul, "NUL byte in the text");
 
-  const MaskedText masked = mask_numbers(text);
-  ExactJson doc;
-  DomBuilder builder(text, masked, doc.root);
-  const bool ok = json::sax_parse(masked.text, &builder, json::input_format_t::json,
-                                  /*strict=*/true, /*ignore_comments=*/false);
-  if (ok) {
-    doc.literals_ = builder.literal_nodes();
-    doc.root_is_literal_ = builder.root_is_literal();
-    return doc;
+  json root;
+  std::size_t taken = 0;
+  DomBuilder builder(root, stream, taken);
+  std::string prefix;
+  std::size_t start = 0;
+  for (;;) {
+    builder.begin_pass(start, prefix);
+    taken = 0;
+    if (json::sax_parse(PassInput(prefix, text, start, &taken), PassInput::end(text), &builder,
+                        json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false))
+      return root;
+    if (builder.overflow_end() == npos) break;
+    start = builder.overflow_end();
+    prefix = builder.resume_prefix();
   }
   switch (builder.failure()) {
     case DomBuilder::Failure::too_deep:
-      throw invalid(masked.too_deep_at,
+      throw invalid(builder.failure_offset(),
                     "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     case DomBuilder::Failure::duplicate_key:
       throw InputError(where, display_pointer(builder.failure_pointer()),
                        "duplicate key " + in_quotes(builder.failure_text()));
-    case DomBuilder::Failure::syntax: {
-      // position counts the bytes read, the offending one included.
-      const std::size_t read = std::min(builder.failure_position(), text.size());
-      std::size_t offset = builder.failure_position() == 0 ? 0 : builder.failure_position() - 1;
-      const std::string& token = builder.failure_token();
-      const auto& numbers = masked.numbers;
-      const auto it = std::lower_bound(numbers.begin(), numbers.end(), std::make_pair(offset, std::size_t{0}));
-      // An unexpected number literal: nlohmann, seeing only the masking "0",
-      // points at its first byte; unmasked it would point at the last.
-      if (token == "0" && it != numbers.end() && it->first == offset) offset += it->second - 1;
-      std::string reason = nlohmann_reason(builder.failure_text());
-      // "last read: '...'" quotes the masked text; quote the original.
-      const std::string shown = "last read: '" + token + "'";
-      if (const std::size_t at = reason.find(shown); at != npos) {
-        if (const std::size_t begin = token_start(masked.text, read, token); begin != npos)
-          reason.replace(at, shown.size(), "last read: '" + nlohmann_escape(text.substr(begin, read - begin)) + "'");
-      }
-      throw invalid(offset, printable(reason, 400));
-    }
+    case DomBuilder::Failure::syntax:
+      throw invalid(builder.failure_offset(), printable(nlohmann_reason(builder.failure_text()), 400));
     case DomBuilder::Failure::none:
       break;
   }
   throw std::logic_error("exact_json: parse failed without a reason");
+}
+
+std::string literal_text(const json& literal) {
+  const json::binary_t& bytes = literal.get_binary();
+  return std::string(bytes.begin(), bytes.end());
+}
+
+std::optional<std::string> text_of(const json& value) {
+  if (is_number_literal(value)) return literal_text(value);
+  if (value.is_string()) return value.get<std::string>();
+  return std::nullopt;
 }
 
 std::string read_text_file(const std::string& path) {

@@ -1,31 +1,25 @@
 // Loading JSON text without ever passing a number through a double.
 //
-// The text is parsed with nlohmann's SAX interface into an nlohmann::json
-// DOM in which every JSON number literal is stored as a JSON *string* holding
-// its exact text ("0.1", "12345678901234567890123", "1e400"), so that readers
-// take every number from text with interlock::parse_number. Because a file
-// may legitimately write a number either way, the document also records
-// which values were number literals: readers that must tell them apart (a
-// part given by name "0" versus by index 0, a name that must be a string)
-// ask `is_number_literal`.
-//
-// nlohmann's parser itself converts number literals (to 64-bit integers or
-// doubles) and rejects those beyond the double range (1e400, 500-digit
-// integers). So each literal is first masked in a copy of the text (replaced
-// by "0" and spaces, keeping every byte offset) and its original text is put
-// back by the SAX handler; see exact_json.cpp.
+// The text is read with nlohmann's SAX parser into an nlohmann::json DOM in
+// which every JSON number literal is a *binary* value holding the literal's
+// exact text ("0.1", "12345678901234567890123", "1e400"): JSON text has no
+// binary values, so the type marks the literals, and readers take every
+// number from text with interlock::parse_number. A file may write a number
+// either way ("1/3" as a string); readers that must tell the two apart (a
+// part given by name "0" versus by index 0) ask `is_number_literal`.
 //
 // Beyond plain JSON well-formedness this loader rejects duplicate keys in an
 // object (a silent "last one wins" would hide typos), NUL bytes, and nesting
 // deeper than kMaxJsonDepth (fuzzed input must not exhaust the stack of
 // later recursive code). Every problem is an InputError; syntax errors read
 //   "SOURCE: invalid JSON at line L, column C: <what nlohmann says>"
-// with the same location and explanation nlohmann gives for the unmasked
-// text (tests/io/fuzz_readers_test.cpp checks this).
+// (tests/io/fuzz_readers_test.cpp compares them with nlohmann's own).
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,30 +28,26 @@ namespace interlock {
 
 inline constexpr std::size_t kMaxJsonDepth = 1000;
 
-// Move-only: it remembers the number literals by the address of their DOM
-// nodes, which stay put when the document is moved but not when copied.
-class ExactJson {
- public:
-  ExactJson() = default;
-  ExactJson(ExactJson&&) = default;
-  ExactJson& operator=(ExactJson&&) = default;
-  ExactJson(const ExactJson&) = delete;
-  ExactJson& operator=(const ExactJson&) = delete;
+inline bool is_number_literal(const nlohmann::json& value) { return value.is_binary(); }
+// The text of a number literal (is_number_literal(literal)).
+std::string literal_text(const nlohmann::json& literal);
+// The text of a string or of a number literal; nullopt for other values.
+std::optional<std::string> text_of(const nlohmann::json& value);
 
-  nlohmann::json root;
-
-  // Whether `value`, a node of `root`, was written as a number literal; its
-  // DOM value is then a string holding the literal's text.
-  bool is_number_literal(const nlohmann::json& value) const;
-
- private:
-  friend ExactJson parse_exact_json(const std::string& text, const std::string& source);
-  std::vector<const nlohmann::json*> literals_;  // sorted; the root is not among them
-  bool root_is_literal_ = false;
+// Reading large arrays element by element: the elements of the arrays that
+// are the root object's members `arrays` go, each once complete, to
+// `element` (with the member's key and the element's index) and are not
+// kept: the DOM holds those arrays empty. `member` is told of every member
+// of the root object once it is complete (streamed arrays included).
+struct JsonStream {
+  std::vector<std::string> arrays;
+  std::function<void(const std::string& key, std::size_t index, nlohmann::json element)> element;
+  std::function<void(const std::string& key, const nlohmann::json& value)> member;
 };
 
-// Throws InputError naming `source` for any problem.
-ExactJson parse_exact_json(const std::string& text, const std::string& source);
+// Throws InputError naming `source` for any problem (also when a stream's
+// callbacks have already seen part of the document).
+nlohmann::json parse_exact_json(const std::string& text, const std::string& source, const JsonStream* stream = nullptr);
 
 // Input files beyond this size are refused (reading /dev/zero must end).
 inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -34,10 +35,10 @@ std::size_t part_reference(const JsonDocument& reader, const json& value, const 
     if (it == by_name.end()) reader.fail(pointer, "unknown part " + in_quotes(name) + " (not listed in /parts)");
     return it->second;
   }
-  if (value.is_string()) {  // a number literal: a 0-based index
+  if (is_number_literal(value)) {  // a 0-based index
     const Rational index = reader.integer_literal(value, pointer, "a part index");
     if (index >= Rational(static_cast<long>(parts.size())))
-      reader.fail(pointer, "part index " + printable(value.get_ref<const std::string&>(), 60) + " out of range (" +
+      reader.fail(pointer, "part index " + printable(literal_text(value), 60) + " out of range (" +
                                std::to_string(parts.size()) + " parts, indices 0 to " +
                                std::to_string(parts.size() - 1) + ")");
     return to_size(index);
@@ -165,87 +166,156 @@ ContactsFileSettings read_settings(const JsonDocument& reader, const std::vector
   return out;
 }
 
+Contact read_contact(const JsonDocument& reader, ContactReader& contact_reader, const json& c,
+                     const std::string& pointer) {
+  reader.require_object(c, pointer, "a contact {\"moving\", \"fixed\", \"point\", \"normal\"}");
+  reader.check_keys(c, pointer, {"moving", "fixed", "point", "normal"}, "a contact");
+  Contact contact;
+  std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
+  PointPlane constraint = contact_reader.point_plane(c, pointer);
+  contact.point = std::move(constraint.point);
+  contact.normal = std::move(constraint.normal);
+  return contact;
+}
+
+UnionContact read_union_contact(const JsonDocument& reader, ContactReader& contact_reader, const json& c,
+                                const std::string& pointer) {
+  reader.require_object(c, pointer, "a union contact {\"moving\", \"fixed\", \"any_of\"}");
+  reader.check_keys(c, pointer, {"moving", "fixed", "any_of"}, "a union contact");
+  UnionContact contact;
+  std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
+  const std::string any_pointer = pointer + "/any_of";
+  const json& any_of = reader.require_array(
+      reader.require_key(c, pointer, "any_of", "the alternatives, at least one of which must hold"), any_pointer,
+      "an array of alternatives");
+  if (any_of.empty()) reader.fail(any_pointer, "no alternatives; a union contact needs at least one");
+  for (std::size_t k = 0; k < any_of.size(); ++k) {
+    const std::string alt_pointer = json_pointer_child(any_pointer, k);
+    const json& alternative =
+        reader.require_array(any_of[k], alt_pointer, "an array of {\"point\", \"normal\"} constraints (all must hold)");
+    if (alternative.empty()) reader.fail(alt_pointer, "empty alternative; it needs at least one constraint");
+    std::vector<PointPlane> constraints;
+    for (std::size_t m = 0; m < alternative.size(); ++m) {
+      const std::string c_pointer = json_pointer_child(alt_pointer, m);
+      reader.require_object(alternative[m], c_pointer, "a constraint {\"point\", \"normal\"}");
+      reader.check_keys(alternative[m], c_pointer, {"point", "normal"}, "a constraint");
+      constraints.push_back(contact_reader.point_plane(alternative[m], c_pointer));
+    }
+    contact.alternatives.push_back(std::move(constraints));
+  }
+  return contact;
+}
+
+// Reads an interlock-contacts/1 file, its /contacts element by element
+// while the text is parsed (a large file is never held as a whole DOM).
+// Contacts are read as they come once /parts has been (as `interlock
+// contacts` writes them, parts first); those that come before wait. A
+// problem found while parsing waits for the checks that come before it
+// (the syntax of the whole text, the format, the keys, the parts), so that
+// every file gets the message it would get if read as a whole.
+class ContactsFileReader {
+ public:
+  explicit ContactsFileReader(const std::string& source) : reader_(source) {}
+
+  ContactSet read(const std::string& text, ContactsFileSettings* settings) {
+    const JsonStream stream{
+        {"contacts"},
+        [this](const std::string&, std::size_t index, json element) { on_contact(index, std::move(element)); },
+        [this](const std::string& key, const json& value) {
+          if (key == "parts") on_parts(value);
+        }};
+    reader_.parse(text, &stream);
+    check_header();
+    for (auto& [index, element] : waiting_) read_contact_at(index, element);
+    if (deferred_) throw *deferred_;
+    read_union_contacts();
+    const ContactsFileSettings read = read_settings(reader_, out_.parts, by_name_);
+    if (settings) *settings = read;
+    return std::move(out_);
+  }
+
+ private:
+  void on_parts(const json& parts) {
+    if (!parts.is_array()) return;  // check_header says so
+    try {
+      read_parts(parts);
+    } catch (const InputError& e) {
+      deferred_ = e;
+    }
+  }
+
+  void on_contact(std::size_t index, json element) {
+    if (deferred_) return;
+    if (!contact_reader_) {
+      waiting_.emplace_back(index, std::move(element));
+      return;
+    }
+    try {
+      read_contact_at(index, element);
+    } catch (const InputError& e) {
+      deferred_ = e;
+    }
+  }
+
+  void read_parts(const json& parts) {
+    if (parts.empty()) reader_.fail("/parts", "no parts; at least one part name is needed");
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const std::string pointer = json_pointer_child("/parts", i);
+      const std::string& name = reader_.require_text(parts[i], pointer, "a part name");
+      if (name.empty()) reader_.fail(pointer, "empty part name");
+      const auto [it, inserted] = by_name_.emplace(name, i);
+      if (!inserted)
+        reader_.fail(pointer,
+                     "duplicate part name " + in_quotes(name) + " (also /parts/" + std::to_string(it->second) + ")");
+      out_.parts.push_back(name);
+    }
+    contact_reader_.emplace(reader_, out_.parts, by_name_, out_.ambient);
+  }
+
+  void read_contact_at(std::size_t index, const json& element) {
+    out_.contacts.push_back(read_contact(reader_, *contact_reader_, element, json_pointer_child("/contacts", index)));
+  }
+
+  // What comes before the contacts: the format, the keys, the parts.
+  void check_header() const {
+    const json& root = reader_.root();
+    reader_.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
+    // "analysis" is what `interlock contacts` reports about how the contacts
+    // were found: information for people, not read.
+    reader_.check_keys(
+        root, "",
+        {"format", "description", "parts", "contacts", "union_contacts", "fixed", "groups", "bound", "analysis"},
+        "an interlock-contacts/1 file");
+    reader_.check_description();
+    reader_.require_array(reader_.require_key(root, "", "parts", "the list of part names"), "/parts",
+                          "an array of part names");
+    if (deferred_ && !contact_reader_) throw *deferred_;  // a problem in /parts
+    reader_.require_array(reader_.require_key(root, "", "contacts", "the list of contacts; may be empty"), "/contacts",
+                          "an array of contacts");
+  }
+
+  void read_union_contacts() {
+    const json& root = reader_.root();
+    const auto it = root.find("union_contacts");
+    if (it == root.end()) return;
+    const json& unions = reader_.require_array(*it, "/union_contacts", "an array of union contacts");
+    for (std::size_t i = 0; i < unions.size(); ++i)
+      out_.union_contacts.push_back(
+          read_union_contact(reader_, *contact_reader_, unions[i], json_pointer_child("/union_contacts", i)));
+  }
+
+  JsonDocument reader_;
+  ContactSet out_;
+  std::unordered_map<std::string, std::size_t> by_name_;
+  std::optional<ContactReader> contact_reader_;        // once the parts are read
+  std::vector<std::pair<std::size_t, json>> waiting_;  // contacts that came before the parts
+  std::optional<InputError> deferred_;                 // the first problem found while parsing
+};
+
 }  // namespace
 
 ContactSet parse_contacts(const std::string& text, const std::string& source, ContactsFileSettings* settings) {
-  const JsonDocument reader(parse_exact_json(text, source), source);
-  const json& root = reader.root();
-  reader.check_format(kContactsFormat, kPolytopesFormat, "input to `interlock cells`");
-  // "analysis" is what `interlock contacts` reports about how the contacts
-  // were found: information for people, not read.
-  reader.check_keys(
-      root, "",
-      {"format", "description", "parts", "contacts", "union_contacts", "fixed", "groups", "bound", "analysis"},
-      "an interlock-contacts/1 file");
-  reader.check_description();
-
-  ContactSet out;
-  const json& parts = reader.require_array(reader.require_key(root, "", "parts", "the list of part names"), "/parts",
-                                           "an array of part names");
-  if (parts.empty()) reader.fail("/parts", "no parts; at least one part name is needed");
-  std::unordered_map<std::string, std::size_t> by_name;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string pointer = json_pointer_child("/parts", i);
-    const std::string& name = reader.require_text(parts[i], pointer, "a part name");
-    if (name.empty()) reader.fail(pointer, "empty part name");
-    const auto [it, inserted] = by_name.emplace(name, i);
-    if (!inserted)
-      reader.fail(pointer,
-                  "duplicate part name " + in_quotes(name) + " (also /parts/" + std::to_string(it->second) + ")");
-    out.parts.push_back(name);
-  }
-
-  ContactReader contact_reader(reader, out.parts, by_name, out.ambient);
-  const json& contacts =
-      reader.require_array(reader.require_key(root, "", "contacts", "the list of contacts; may be empty"), "/contacts",
-                           "an array of contacts");
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const std::string pointer = json_pointer_child("/contacts", i);
-    const json& c = contacts[i];
-    reader.require_object(c, pointer, "a contact {\"moving\", \"fixed\", \"point\", \"normal\"}");
-    reader.check_keys(c, pointer, {"moving", "fixed", "point", "normal"}, "a contact");
-    Contact contact;
-    std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
-    PointPlane constraint = contact_reader.point_plane(c, pointer);
-    contact.point = std::move(constraint.point);
-    contact.normal = std::move(constraint.normal);
-    out.contacts.push_back(std::move(contact));
-  }
-
-  if (const auto it = root.find("union_contacts"); it != root.end()) {
-    const json& unions = reader.require_array(*it, "/union_contacts", "an array of union contacts");
-    for (std::size_t i = 0; i < unions.size(); ++i) {
-      const std::string pointer = json_pointer_child("/union_contacts", i);
-      const json& c = unions[i];
-      reader.require_object(c, pointer, "a union contact {\"moving\", \"fixed\", \"any_of\"}");
-      reader.check_keys(c, pointer, {"moving", "fixed", "any_of"}, "a union contact");
-      UnionContact contact;
-      std::tie(contact.moving, contact.fixed) = contact_reader.parts_of(c, pointer);
-      const std::string any_pointer = pointer + "/any_of";
-      const json& any_of = reader.require_array(
-          reader.require_key(c, pointer, "any_of", "the alternatives, at least one of which must hold"), any_pointer,
-          "an array of alternatives");
-      if (any_of.empty()) reader.fail(any_pointer, "no alternatives; a union contact needs at least one");
-      for (std::size_t k = 0; k < any_of.size(); ++k) {
-        const std::string alt_pointer = json_pointer_child(any_pointer, k);
-        const json& alternative = reader.require_array(
-            any_of[k], alt_pointer, "an array of {\"point\", \"normal\"} constraints (all must hold)");
-        if (alternative.empty()) reader.fail(alt_pointer, "empty alternative; it needs at least one constraint");
-        std::vector<PointPlane> constraints;
-        for (std::size_t m = 0; m < alternative.size(); ++m) {
-          const std::string c_pointer = json_pointer_child(alt_pointer, m);
-          reader.require_object(alternative[m], c_pointer, "a constraint {\"point\", \"normal\"}");
-          reader.check_keys(alternative[m], c_pointer, {"point", "normal"}, "a constraint");
-          constraints.push_back(contact_reader.point_plane(alternative[m], c_pointer));
-        }
-        contact.alternatives.push_back(std::move(constraints));
-      }
-      out.union_contacts.push_back(std::move(contact));
-    }
-  }
-  const ContactsFileSettings read = read_settings(reader, out.parts, by_name);
-  if (settings) *settings = read;
-  return out;
+  return ContactsFileReader(source).read(text, settings);
 }
 
 ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* settings) {
@@ -253,7 +323,7 @@ ContactSet read_contacts_file(const std::string& path, ContactsFileSettings* set
 }
 
 PolytopesFile parse_polytopes(const std::string& text, const std::string& source) {
-  const JsonDocument reader(parse_exact_json(text, source), source);
+  const JsonDocument reader(text, source);
   const json& root = reader.root();
   reader.check_format(kPolytopesFormat, kContactsFormat, "input to `interlock partition` and `interlock verify`");
   reader.check_keys(root, "", {"format", "description", "dimension", "domain", "polytopes"},

@@ -9,16 +9,17 @@ namespace interlock {
 
 using json = nlohmann::json;
 
-JsonDocument::JsonDocument(ExactJson doc, const std::string& source)
-    : doc_(std::move(doc)), source_(source), where_(printable(source, 1000)) {}
+JsonDocument::JsonDocument(const std::string& source) : source_(source), where_(printable(source, 1000)) {}
+
+JsonDocument::JsonDocument(const std::string& text, const std::string& source) : JsonDocument(source) { parse(text); }
+
+void JsonDocument::parse(const std::string& text, const JsonStream* stream) {
+  root_ = parse_exact_json(text, source_, stream);
+}
 
 void JsonDocument::fail(const std::string& pointer, const std::string& problem) const {
   throw InputError(where_, display_pointer(pointer), problem);
 }
-
-// A JSON string that was written as a string (not a number literal).
-
-bool JsonDocument::is_text(const json& value) const { return value.is_string() && !doc_.is_number_literal(value); }
 
 std::string JsonDocument::describe(const json& value) const {
   switch (value.type()) {
@@ -27,8 +28,9 @@ std::string JsonDocument::describe(const json& value) const {
     case json::value_t::boolean:
       return value.get<bool>() ? "true" : "false";
     case json::value_t::string:
-      return (doc_.is_number_literal(value) ? "the number " + printable(value.get_ref<const std::string&>(), 40)
-                                            : "the string " + in_quotes(value.get_ref<const std::string&>(), 40));
+      return "the string " + in_quotes(value.get_ref<const std::string&>(), 40);
+    case json::value_t::binary:
+      return "the number " + printable(literal_text(value), 40);
     case json::value_t::array:
       return "an array";
     case json::value_t::object:
@@ -39,7 +41,7 @@ std::string JsonDocument::describe(const json& value) const {
 }
 
 void JsonDocument::check_format(const char* expected, const char* other, const char* other_use) const {
-  const json& root = doc_.root;
+  const json& root = root_;
   if (!root.is_object())
     fail("", std::string("expected a JSON object with \"format\": \"") + expected + "\", got " + describe(root));
   const auto it = root.find("format");
@@ -53,7 +55,7 @@ void JsonDocument::check_format(const char* expected, const char* other, const c
 }
 
 void JsonDocument::check_description() const {
-  const json& root = doc_.root;
+  const json& root = root_;
   if (const auto it = root.find("description"); it != root.end()) require_text(*it, "/description", "a description");
 }
 
@@ -96,9 +98,9 @@ const std::string& JsonDocument::require_text(const json& value, const std::stri
 // A number written as a JSON number literal or as a string.
 
 Rational JsonDocument::number(const json& value, const std::string& pointer) const {
-  if (!value.is_string())
-    fail(pointer, "expected a number (a JSON number or a string such as \"1/3\"), got " + describe(value));
-  const std::string& text = value.get_ref<const std::string&>();
+  const std::optional<std::string> given = text_of(value);
+  if (!given) fail(pointer, "expected a number (a JSON number or a string such as \"1/3\"), got " + describe(value));
+  const std::string& text = *given;
   try {
     return parse_number(text);
   } catch (const NumberSyntaxError& e) {
@@ -124,7 +126,7 @@ Vector JsonDocument::numbers(const json& array, const std::string& pointer) cons
 Rational JsonDocument::integer_literal(const json& value, const std::string& pointer, const std::string& what) const {
   const Rational x = number(value, pointer);
   // Written as digits: 0.0 and 1e0 have integer values but are not indices.
-  const std::string& text = value.get_ref<const std::string&>();
+  const std::string text = *text_of(value);  // number() took it
   if (!x.is_integer() || x.sign() < 0 || text.find_first_not_of("0123456789") != std::string::npos)
     fail(pointer, what + " must be a nonnegative integer written with digits only, got " + printable(text, 60));
   return x;

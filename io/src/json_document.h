@@ -13,16 +13,20 @@ namespace interlock {
 
 class JsonDocument {
  public:
-  JsonDocument(ExactJson doc, const std::string& source);
+  // A document still to be read with parse() (so that a JsonStream's
+  // callbacks can use the checks below while it is read).
+  explicit JsonDocument(const std::string& source);
+  JsonDocument(const std::string& text, const std::string& source);
+  void parse(const std::string& text, const JsonStream* stream = nullptr);
 
-  const nlohmann::json& root() const { return doc_.root; }
+  const nlohmann::json& root() const { return root_; }
   // The source as given (for PartMesh::source and messages).
   const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const;
 
-  // A JSON string written as a string, not as a number literal.
-  bool is_text(const nlohmann::json& value) const;
+  // A JSON string (not a number literal).
+  bool is_text(const nlohmann::json& value) const { return value.is_string(); }
   // "the string "x"", "the number 3", "an array", ... for messages.
   std::string describe(const nlohmann::json& value) const;
 
@@ -48,7 +52,7 @@ class JsonDocument {
   Rational integer_literal(const nlohmann::json& value, const std::string& pointer, const std::string& what) const;
 
  private:
-  ExactJson doc_;
+  nlohmann::json root_;
   std::string source_;
   std::string where_;
 };

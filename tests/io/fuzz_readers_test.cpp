@@ -372,13 +372,12 @@ TEST(FuzzReaders, Garbage) {
 // same verdict, same error position, same values (numbers aside), except
 // where the loader is deliberately stricter (duplicate keys, depth, NUL) or
 // more capable (literals beyond the double range).
-void compare_doms(const nlohmann::json& mine, const nlohmann::json& theirs, const ExactJson& doc,
-                  const std::string& pointer, const std::string& input) {
-  if (doc.is_number_literal(mine)) {
-    ASSERT_TRUE(mine.is_string()) << pointer << " in " << input;
+void compare_doms(const nlohmann::json& mine, const nlohmann::json& theirs, const std::string& pointer,
+                  const std::string& input) {
+  if (is_number_literal(mine)) {
     ASSERT_TRUE(theirs.is_number()) << pointer << " in " << input;
     if (theirs.is_number_integer()) {
-      ASSERT_EQ(parse_number(mine.get<std::string>()), Rational::from_canonical_string(theirs.dump())) << input;
+      ASSERT_EQ(parse_number(literal_text(mine)), Rational::from_canonical_string(theirs.dump())) << input;
     }
     return;
   }
@@ -386,12 +385,12 @@ void compare_doms(const nlohmann::json& mine, const nlohmann::json& theirs, cons
   if (mine.is_array()) {
     ASSERT_EQ(mine.size(), theirs.size());
     for (std::size_t i = 0; i < mine.size(); ++i)
-      compare_doms(mine[i], theirs[i], doc, json_pointer_child(pointer, i), input);
+      compare_doms(mine[i], theirs[i], json_pointer_child(pointer, i), input);
   } else if (mine.is_object()) {
     ASSERT_EQ(mine.size(), theirs.size());
     for (auto it = mine.begin(); it != mine.end(); ++it) {
       ASSERT_TRUE(theirs.contains(it.key())) << it.key() << " in " << input;
-      compare_doms(it.value(), theirs.at(it.key()), doc, json_pointer_child(pointer, it.key()), input);
+      compare_doms(it.value(), theirs.at(it.key()), json_pointer_child(pointer, it.key()), input);
     }
   } else {
     ASSERT_EQ(mine, theirs) << pointer << " in " << input;
@@ -423,9 +422,9 @@ TEST(FuzzReaders, ExactJsonAgreesWithNlohmann) {
       input = mutator.mutate(seeds[(i / 2) % seeds.size()], i);
     }
     std::string my_error;
-    ExactJson doc;
+    nlohmann::json mine;
     try {
-      doc = parse_exact_json(input, kSource);
+      mine = parse_exact_json(input, kSource);
     } catch (const InputError& e) {
       my_error = e.what();
     }
@@ -447,7 +446,7 @@ TEST(FuzzReaders, ExactJsonAgreesWithNlohmann) {
                           my_error.find("NUL byte") != std::string::npos;
     if (my_error.empty() && their_error.empty()) {
       ++both_accept;
-      compare_doms(doc.root, theirs, doc, "", input);
+      compare_doms(mine, theirs, "", input);
     } else if (!my_error.empty() && !their_error.empty()) {
       ++both_reject;
       if (!stricter && !overflow) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../../io/src/exact_json.h"
+#include "interlock/kernel/parse_number.h"
 #include "support/input_errors.h"
 
 namespace interlock {
@@ -493,41 +494,113 @@ TEST(ParsePolytopes, Errors) {
 
 // ---------------------------------------------------------------- exact_json
 
+std::string text_at(const nlohmann::json& value) {
+  EXPECT_TRUE(is_number_literal(value)) << value.dump();
+  return is_number_literal(value) ? literal_text(value) : std::string();
+}
+
 TEST(ExactJson, NumberLiteralsBecomeTheirExactText) {
-  const ExactJson doc = parse_exact_json(
+  const nlohmann::json root = parse_exact_json(
       R"({"i": -7, "u": 18446744073709551616, "f": 0.1, "e": 1E400, "s": "0.1", "a": [1, "2"]})", kSource);
-  EXPECT_EQ(doc.root.at("i"), "-7");
-  EXPECT_EQ(doc.root.at("u"), "18446744073709551616");
-  EXPECT_EQ(doc.root.at("f"), "0.1");
-  EXPECT_EQ(doc.root.at("e"), "1E400");
-  EXPECT_EQ(doc.root.at("s"), "0.1");
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("i")));
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("e")));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("s")));
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("a").at(0)));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a").at(1)));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a")));
-  EXPECT_FALSE(doc.is_number_literal(doc.root));
+  EXPECT_EQ(text_at(root.at("i")), "-7");
+  EXPECT_EQ(text_at(root.at("u")), "18446744073709551616");
+  EXPECT_EQ(text_at(root.at("f")), "0.1");
+  EXPECT_EQ(text_at(root.at("e")), "1E400");
+  EXPECT_EQ(root.at("s"), "0.1");
+  EXPECT_FALSE(is_number_literal(root.at("s")));
+  EXPECT_EQ(text_at(root.at("a").at(0)), "1");
+  EXPECT_EQ(root.at("a").at(1), "2");
+  EXPECT_FALSE(is_number_literal(root.at("a")));
+  EXPECT_FALSE(is_number_literal(root));
 
-  const ExactJson scalar = parse_exact_json(" 42 ", kSource);
-  EXPECT_EQ(scalar.root, "42");
-  EXPECT_TRUE(scalar.is_number_literal(scalar.root));
+  EXPECT_EQ(text_at(parse_exact_json(" 42 ", kSource)), "42");
+}
 
-  // Many literals in growing arrays and objects, and a moved document.
-  std::string text = "[";
-  for (int i = 0; i < 1000; ++i)
-    text += std::to_string(i) + ", \"" + std::to_string(i) + "\", {\"k\": [" + std::to_string(i) + "], \"s\": \"x\"}" +
-            (i + 1 < 1000 ? ", " : "]");
-  ExactJson moved = parse_exact_json(text, kSource);
-  const ExactJson many = std::move(moved);
-  ASSERT_EQ(many.root.size(), 3000u);
-  for (std::size_t i = 0; i < 3000; i += 3) {
-    EXPECT_TRUE(many.is_number_literal(many.root[i]));
-    EXPECT_FALSE(many.is_number_literal(many.root[i + 1]));
-    EXPECT_EQ(many.root[i], many.root[i + 1]);
-    EXPECT_TRUE(many.is_number_literal(many.root[i + 2].at("k").at(0)));
-    EXPECT_FALSE(many.is_number_literal(many.root[i + 2].at("s")));
+// nlohmann stops at a literal beyond the double range (its error 406); the
+// loader keeps the literal's text and reads on, at any depth, any number
+// of times, and a malformed text after it is still reported where it is.
+TEST(ExactJson, LiteralsBeyondTheDoubleRangeAreReadExactly) {
+  const std::string huge(400, '9');
+  const nlohmann::json root = parse_exact_json(
+      "{\"a\": [1e400, -1e-400, -2.5E+999], \"b\": {\"c\": [[" + huge + ", 7]], \"d\": 1e309}, \"e\": [1e999]}",
+      kSource);
+  EXPECT_EQ(text_at(root.at("a").at(0)), "1e400");
+  EXPECT_EQ(text_at(root.at("a").at(1)), "-1e-400");
+  EXPECT_EQ(text_at(root.at("a").at(2)), "-2.5E+999");
+  EXPECT_EQ(text_at(root.at("b").at("c").at(0).at(0)), huge);
+  EXPECT_EQ(text_at(root.at("b").at("c").at(0).at(1)), "7");
+  EXPECT_EQ(text_at(root.at("b").at("d")), "1e309");
+  EXPECT_EQ(text_at(root.at("e").at(0)), "1e999");
+  EXPECT_EQ(root.size(), 3u);
+  EXPECT_EQ(text_at(parse_exact_json("-1e400", kSource)), "-1e400");
+  EXPECT_EQ(parse_number(text_at(parse_exact_json("-1e-400", kSource))), parse_number("-1/1" + std::string(400, '0')));
+
+  // After the literal, the text goes on as it was.
+  EXPECT_EQ(error_of([] { parse_exact_json("[1e400 ]]", "f.json"); }),
+            "f.json: invalid JSON at line 1, column 9: syntax error while parsing value - unexpected ']'; expected "
+            "end of input");
+  EXPECT_EQ(error_of([] { parse_exact_json("{\"a\": 1e400,\n \"a\": 1}", "f.json"); }),
+            "f.json: /a: duplicate key \"a\"");
+  EXPECT_EQ(
+      error_of([] { parse_exact_json("[1e400.5]", "f.json"); }).rfind("f.json: invalid JSON at line 1, column 7: ", 0),
+      0u);
+  // Every message is the one for a literal in range in the same place.
+  const std::vector<std::string> texts = {"{\"a\": [1e400,\n  x]}",
+                                          "[1e400e5]",
+                                          "[1e400 1]",
+                                          "{\"a\": 1e400 \"b\"}",
+                                          "[1e400, \"\\q\"]",
+                                          "[1e400, 1e400,, ]",
+                                          "[[1e400]",
+                                          "{\"a\": {\"b\": [1e400]}, \"a\": 2}",
+                                          "1e400 x",
+                                          "[1e400 true",
+                                          "[1e400, {\"k\" 1}]"};
+  for (const std::string& text : texts) {
+    std::string in_range = text;
+    for (std::size_t at; (at = in_range.find("1e400")) != std::string::npos;) in_range.replace(at, 5, "1e300");
+    std::string expected = error_of([&] { parse_exact_json(in_range, "f.json"); });
+    for (std::size_t at; (at = expected.find("1e300")) != std::string::npos;) expected.replace(at, 5, "1e400");
+    EXPECT_EQ(error_of([&] { parse_exact_json(text, "f.json"); }), expected) << text;
   }
+}
+
+TEST(ExactJson, DeepNestingIsRefusedAtItsBracket) {
+  const std::string deep = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_TRUE(parse_exact_json(deep, kSource).is_array());
+  const std::string deeper = "\n " + std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
+  EXPECT_EQ(error_of([&] { parse_exact_json(deeper, "f.json"); }),
+            "f.json: invalid JSON at line 2, column " + std::to_string(kMaxJsonDepth + 2) +
+                ": arrays and objects nested deeper than 1000 levels");
+  // Also after a literal beyond the double range (the resumed pass).
+  const std::string late = "[1e400, " + std::string(kMaxJsonDepth, '[');
+  EXPECT_EQ(error_of([&] { parse_exact_json(late, "f.json"); }),
+            "f.json: invalid JSON at line 1, column " + std::to_string(8 + kMaxJsonDepth) +
+                ": arrays and objects nested deeper than 1000 levels");
+}
+
+TEST(ExactJson, StreamedArraysComeElementByElement) {
+  std::vector<std::string> seen;
+  const JsonStream stream{
+      {"big"},
+      [&](const std::string& key, std::size_t index, nlohmann::json element) {
+        seen.push_back(key + "/" + std::to_string(index) + "=" + element.dump());
+      },
+      [&](const std::string& key, const nlohmann::json& value) { seen.push_back(key + ":" + value.dump()); }};
+  const nlohmann::json root =
+      parse_exact_json(R"({"small": [1e400], "big": [{"x": "y"}, "s", [2e400]], "big2": [null]})", kSource, &stream);
+  const std::vector<std::string> expected = {"small:[" + nlohmann::json::binary({'1', 'e', '4', '0', '0'}).dump() + "]",
+                                             "big/0={\"x\":\"y\"}",
+                                             "big/1=\"s\"",
+                                             "big/2=[" + nlohmann::json::binary({'2', 'e', '4', '0', '0'}).dump() + "]",
+                                             "big:[]",
+                                             "big2:[null]"};
+  EXPECT_EQ(seen, expected);
+  EXPECT_EQ(root.at("big"), nlohmann::json::array());
+  // Only members of the root object are streamed.
+  seen.clear();
+  EXPECT_EQ(parse_exact_json(R"([{"big": [1]}])", kSource, &stream).at(0).at("big").size(), 1u);
+  EXPECT_TRUE(seen.empty());
 }
 
 TEST(ExactJson, SyntaxErrorsGiveLineAndColumn) {
