@@ -145,6 +145,49 @@ TEST(ParseContacts, KeyOrderAndWhitespaceDoNotMatter) {
   EXPECT_EQ(a.contacts.size(), 1u);
 }
 
+// /contacts is read while the text is parsed; the file says the same in
+// any member order, and a problem waits for those that come before it.
+TEST(ParseContacts, ReadWhileParsedInAnyOrder) {
+  const std::string contacts = R"([{"moving": "A", "fixed": "B", "point": [0, 0, 1e400], "normal": [0, 0, 1]},
+                                   {"moving": 1, "fixed": "C", "point": [1, 2, 3], "normal": [0, 1, 0]}])";
+  const ContactSet first = parse_contacts(contacts_doc(contacts), kSource);
+  const ContactSet last = parse_contacts(
+      R"({"contacts": )" + contacts + R"(, "parts": ["A", "B", "C"], "format": "interlock-contacts/1"})", kSource);
+  for (const ContactSet* set : {&first, &last}) {
+    ASSERT_EQ(set->contacts.size(), 2u);
+    EXPECT_EQ(set->contacts[0].point[2], parse_number("1e400"));
+    EXPECT_EQ(set->contacts[1].moving, 1u);
+    EXPECT_EQ(set->contacts[1].fixed, 2u);
+  }
+
+  const std::string bad_contact = R"([{"moving": "A", "fixed": "A", "point": [0, 0, 0], "normal": [0, 0, 1]}])";
+  const std::string contact_problem = "in.json: /contacts/0: contact of part \"A\" with itself";
+  EXPECT_EQ(contacts_error(contacts_doc(bad_contact)).rfind(contact_problem, 0), 0u);
+  // The syntax of the whole text comes first ...
+  EXPECT_EQ(contacts_error(contacts_doc(bad_contact) + ",").rfind("in.json: invalid JSON at line 1", 0), 0u);
+  // ... then the format, the keys and the parts, wherever they stand.
+  EXPECT_EQ(contacts_error(R"({"parts": ["A"], "contacts": )" + bad_contact + R"(, "format": "x"})")
+                .rfind("in.json: /format: unsupported format \"x\"", 0),
+            0u);
+  EXPECT_EQ(contacts_error(R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": )" + bad_contact +
+                           R"(, "extra": 1})")
+                .rfind("in.json: /extra: unknown key", 0),
+            0u);
+  EXPECT_EQ(
+      contacts_error(contacts_doc(bad_contact, R"(["A", "A"])")).rfind("in.json: /parts/1: duplicate part name", 0),
+      0u);
+  EXPECT_EQ(contacts_error(R"({"format": "interlock-contacts/1", "contacts": )" + bad_contact + "}")
+                .rfind("in.json: /: missing key \"parts\"", 0),
+            0u);
+  // The first bad contact is the one reported, streamed or waiting.
+  const std::string two_bad = R"([{"moving": "A", "fixed": "Z", "point": [0, 0, 0], "normal": [0, 0, 1]},
+                                  {"moving": "A", "fixed": "A", "point": [0, 0, 0], "normal": [0, 0, 1]}])";
+  EXPECT_EQ(contacts_error(contacts_doc(two_bad)).rfind("in.json: /contacts/0/fixed: unknown part \"Z\"", 0), 0u);
+  EXPECT_EQ(contacts_error(R"({"contacts": )" + two_bad + R"(, "parts": ["A"], "format": "interlock-contacts/1"})")
+                .rfind("in.json: /contacts/0/fixed: unknown part \"Z\"", 0),
+            0u);
+}
+
 TEST(ParseContacts, FileErrors) {
   const std::string missing = "/nonexistent/dir/contacts.json";
   std::string m = error_of([&] { read_contacts_file(missing); });
