@@ -90,7 +90,11 @@ class DomBuilder : public nlohmann::json_sax<json> {
   enum class Failure { none, syntax, too_deep, duplicate_key };
 
   DomBuilder(json& root, const JsonStream* stream, const std::size_t& taken)
-      : root_(root), stream_(stream), taken_(taken) {}
+      : root_(root), stream_(stream), taken_(taken) {
+    if (stream_ == nullptr) return;
+    for (const std::string& pointer : stream_->arrays)
+      stream_depth_ = std::max<std::size_t>(stream_depth_, std::count(pointer.begin(), pointer.end(), '/'));
+  }
 
   // A pass reading `prefix` (resume_prefix() or nothing), then the text from `start`.
   void begin_pass(std::size_t start, const std::string& prefix) {
@@ -178,10 +182,10 @@ class DomBuilder : public nlohmann::json_sax<json> {
   struct Level {
     json* container;
     bool array;
-    bool streamed = false;   // an array of JsonStream::arrays
-    std::size_t count = 0;   // arrays: elements so far
-    std::string key;         // objects: the member being read
-    json* member = nullptr;  // objects: where its value goes
+    const std::string* streamed = nullptr;  // an array of JsonStream::arrays: its pointer
+    std::size_t count = 0;                  // arrays: elements so far
+    std::string key;                        // objects: the member being read
+    json* member = nullptr;                 // objects: where its value goes
   };
 
   static constexpr const char* kStandIn = "0e0";
@@ -226,9 +230,7 @@ class DomBuilder : public nlohmann::json_sax<json> {
       failure_offset_ = original(taken_) - 1;  // the bracket was the last byte read
       return false;
     }
-    const bool streamed =
-        stream_ != nullptr && empty.is_array() && levels_.size() == 1 && !levels_[0].array &&
-        std::find(stream_->arrays.begin(), stream_->arrays.end(), levels_[0].key) != stream_->arrays.end();
+    const std::string* streamed = empty.is_array() ? streamed_array() : nullptr;
     json& where = place(std::move(empty));
     levels_.push_back(Level{&where, where.is_array(), streamed, 0, {}, nullptr});
     return true;
@@ -247,10 +249,19 @@ class DomBuilder : public nlohmann::json_sax<json> {
     if (level.streamed) {
       json element = std::move(level.container->back());
       level.container->get_ref<json::array_t&>().pop_back();
-      stream_->element(levels_[0].key, level.count - 1, std::move(element));
+      stream_->element(*level.streamed, level.count - 1, std::move(element));
     } else if (levels_.size() == 1 && !level.array && stream_->member) {
       stream_->member(level.key, *level.member);
     }
+  }
+
+  // Whether the array opened now is one of JsonStream::arrays (its
+  // pointer is only worked out where one could be).
+  const std::string* streamed_array() const {
+    if (stream_ == nullptr || levels_.size() > stream_depth_) return nullptr;
+    const std::string here = pointer(levels_.size());
+    const auto it = std::find(stream_->arrays.begin(), stream_->arrays.end(), here);
+    return it == stream_->arrays.end() ? nullptr : &*it;
   }
 
   // Pointer of the value currently being filled in levels_[count - 1]
@@ -271,6 +282,7 @@ class DomBuilder : public nlohmann::json_sax<json> {
 
   json& root_;
   const JsonStream* stream_;
+  std::size_t stream_depth_ = 0;  // the most tokens of a pointer in JsonStream::arrays
   const std::size_t& taken_;
   std::vector<Level> levels_;
   std::size_t pass_start_ = 0;

@@ -34,14 +34,14 @@ std::string literal_text(const nlohmann::json& literal);
 // The text of a string or of a number literal; nullopt for other values.
 std::optional<std::string> text_of(const nlohmann::json& value);
 
-// Reading large arrays element by element: the elements of the arrays that
-// are the root object's members `arrays` go, each once complete, to
-// `element` (with the member's key and the element's index) and are not
+// Reading large arrays element by element: the elements of the arrays at
+// the JSON pointers `arrays` ("/contacts") go, each once complete, to
+// `element` (with the array's pointer and the element's index) and are not
 // kept: the DOM holds those arrays empty. `member` is told of every member
 // of the root object once it is complete (streamed arrays included).
 struct JsonStream {
   std::vector<std::string> arrays;
-  std::function<void(const std::string& key, std::size_t index, nlohmann::json element)> element;
+  std::function<void(const std::string& array, std::size_t index, nlohmann::json element)> element;
   std::function<void(const std::string& key, const nlohmann::json& value)> member;
 };
 

@@ -206,54 +206,74 @@ UnionContact read_union_contact(const JsonDocument& reader, ContactReader& conta
   return contact;
 }
 
-// Reads an interlock-contacts/1 file, its /contacts element by element
-// while the text is parsed (a large file is never held as a whole DOM).
-// Contacts are read as they come once /parts has been (as `interlock
-// contacts` writes them, parts first); those that come before wait. A
-// problem found while parsing waits for the checks that come before it
-// (the syntax of the whole text, the format, the keys, the parts), so that
-// every file gets the message it would get if read as a whole.
+// Reads an interlock-contacts/1 file without holding its large arrays as a
+// DOM: /contacts and /union_contacts are read element by element while the
+// text is parsed, /analysis/pairs is dropped (information for people).
+// Contacts need the part names: when /parts comes after /contacts (as in
+// files written with sorted keys), a first pass reads only the parts and a
+// second reads the rest. A problem found while parsing waits for the checks
+// that come before it (the syntax of the whole text, the format, the keys,
+// the parts, the contacts before a union contact), so that every file gets
+// the message it would get if read as a whole.
 class ContactsFileReader {
  public:
   explicit ContactsFileReader(const std::string& source) : reader_(source) {}
 
   ContactSet read(const std::string& text, ContactsFileSettings* settings) {
-    const JsonStream stream{
-        {"contacts"},
-        [this](const std::string&, std::size_t index, json element) { on_contact(index, std::move(element)); },
-        [this](const std::string& key, const json& value) {
-          if (key == "parts") on_parts(value);
-        }};
+    const JsonStream stream{{"/contacts", "/union_contacts", "/analysis/pairs"},
+                            [this](const std::string& array, std::size_t index, json element) {
+                              on_element(array, index, std::move(element));
+                            },
+                            [this](const std::string& key, const json& value) { on_member(key, value); }};
     reader_.parse(text, &stream);
+    if (again_ && !deferred_parts_) {
+      again_ = false;
+      contacts_read_ = false;
+      reader_.parse(text, &stream);
+    }
     check_header();
-    for (auto& [index, element] : waiting_) read_contact_at(index, element);
     if (deferred_) throw *deferred_;
-    read_union_contacts();
+    if (const auto it = reader_.root().find("union_contacts"); it != reader_.root().end())
+      reader_.require_array(*it, "/union_contacts", "an array of union contacts");
+    for (auto& [index, element] : waiting_unions_) read_union_at(index, element);
+    if (deferred_union_) throw *deferred_union_;
     const ContactsFileSettings read = read_settings(reader_, out_.parts, by_name_);
     if (settings) *settings = read;
     return std::move(out_);
   }
 
  private:
-  void on_parts(const json& parts) {
-    if (!parts.is_array()) return;  // check_header says so
-    try {
-      read_parts(parts);
-    } catch (const InputError& e) {
-      deferred_ = e;
+  void on_member(const std::string& key, const json& value) {
+    if (key == "parts" && !parts_read_ && value.is_array()) {  // not an array: check_header says so
+      parts_read_ = true;
+      attempt(deferred_parts_, [&] { read_parts(value); });
+    } else if (key == "contacts") {
+      contacts_read_ = true;
     }
   }
 
-  void on_contact(std::size_t index, json element) {
-    if (deferred_) return;
-    if (!contact_reader_) {
-      waiting_.emplace_back(index, std::move(element));
-      return;
+  void on_element(const std::string& array, std::size_t index, json element) {
+    if (array == "/analysis/pairs" || again_ || deferred_parts_ || deferred_) return;
+    if (!parts_read_) {
+      again_ = true;  // the parts come later: read the contacts in a second pass
+    } else if (array == "/contacts") {
+      attempt(deferred_, [&] { read_contact_at(index, element); });
+    } else if (array == "/union_contacts" && !deferred_union_) {
+      // After the contacts (the first constraint read fixes the dimension).
+      if (!contacts_read_) {
+        waiting_unions_.emplace_back(index, std::move(element));
+      } else {
+        attempt(deferred_union_, [&] { read_union_at(index, element); });
+      }
     }
+  }
+
+  template <typename Read>
+  static void attempt(std::optional<InputError>& deferred, const Read& read) {
     try {
-      read_contact_at(index, element);
+      read();
     } catch (const InputError& e) {
-      deferred_ = e;
+      deferred = e;
     }
   }
 
@@ -269,11 +289,14 @@ class ContactsFileReader {
                      "duplicate part name " + in_quotes(name) + " (also /parts/" + std::to_string(it->second) + ")");
       out_.parts.push_back(name);
     }
-    contact_reader_.emplace(reader_, out_.parts, by_name_, out_.ambient);
   }
 
   void read_contact_at(std::size_t index, const json& element) {
-    out_.contacts.push_back(read_contact(reader_, *contact_reader_, element, json_pointer_child("/contacts", index)));
+    out_.contacts.push_back(read_contact(reader_, contact_reader_, element, json_pointer_child("/contacts", index)));
+  }
+  void read_union_at(std::size_t index, const json& element) {
+    out_.union_contacts.push_back(
+        read_union_contact(reader_, contact_reader_, element, json_pointer_child("/union_contacts", index)));
   }
 
   // What comes before the contacts: the format, the keys, the parts.
@@ -289,27 +312,22 @@ class ContactsFileReader {
     reader_.check_description();
     reader_.require_array(reader_.require_key(root, "", "parts", "the list of part names"), "/parts",
                           "an array of part names");
-    if (deferred_ && !contact_reader_) throw *deferred_;  // a problem in /parts
+    if (deferred_parts_) throw *deferred_parts_;
     reader_.require_array(reader_.require_key(root, "", "contacts", "the list of contacts; may be empty"), "/contacts",
                           "an array of contacts");
-  }
-
-  void read_union_contacts() {
-    const json& root = reader_.root();
-    const auto it = root.find("union_contacts");
-    if (it == root.end()) return;
-    const json& unions = reader_.require_array(*it, "/union_contacts", "an array of union contacts");
-    for (std::size_t i = 0; i < unions.size(); ++i)
-      out_.union_contacts.push_back(
-          read_union_contact(reader_, *contact_reader_, unions[i], json_pointer_child("/union_contacts", i)));
   }
 
   JsonDocument reader_;
   ContactSet out_;
   std::unordered_map<std::string, std::size_t> by_name_;
-  std::optional<ContactReader> contact_reader_;        // once the parts are read
-  std::vector<std::pair<std::size_t, json>> waiting_;  // contacts that came before the parts
-  std::optional<InputError> deferred_;                 // the first problem found while parsing
+  ContactReader contact_reader_{reader_, out_.parts, by_name_, out_.ambient};  // used once the parts are read
+  bool parts_read_ = false;
+  bool contacts_read_ = false;                                // /contacts complete
+  bool again_ = false;                                        // elements came before the parts
+  std::vector<std::pair<std::size_t, json>> waiting_unions_;  // union contacts before the end of /contacts
+  std::optional<InputError> deferred_parts_;                  // the first problem in the parts
+  std::optional<InputError> deferred_;                        // in the contacts
+  std::optional<InputError> deferred_union_;                  // the first in the union contacts
 };
 
 }  // namespace

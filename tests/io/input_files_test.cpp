@@ -625,25 +625,30 @@ TEST(ExactJson, DeepNestingIsRefusedAtItsBracket) {
 TEST(ExactJson, StreamedArraysComeElementByElement) {
   std::vector<std::string> seen;
   const JsonStream stream{
-      {"big"},
-      [&](const std::string& key, std::size_t index, nlohmann::json element) {
-        seen.push_back(key + "/" + std::to_string(index) + "=" + element.dump());
+      {"/big", "/deep/big"},
+      [&](const std::string& array, std::size_t index, nlohmann::json element) {
+        seen.push_back(array + "/" + std::to_string(index) + "=" + element.dump());
       },
       [&](const std::string& key, const nlohmann::json& value) { seen.push_back(key + ":" + value.dump()); }};
-  const nlohmann::json root =
-      parse_exact_json(R"({"small": [1e400], "big": [{"x": "y"}, "s", [2e400]], "big2": [null]})", kSource, &stream);
-  const std::vector<std::string> expected = {"small:[" + nlohmann::json::binary({'1', 'e', '4', '0', '0'}).dump() + "]",
-                                             "big/0={\"x\":\"y\"}",
-                                             "big/1=\"s\"",
-                                             "big/2=[" + nlohmann::json::binary({'2', 'e', '4', '0', '0'}).dump() + "]",
-                                             "big:[]",
-                                             "big2:[null]"};
+  const nlohmann::json root = parse_exact_json(
+      R"({"small": [1e400], "big": [{"x": "y"}, "s", [2e400]], "deep": {"big": [true]}, "big2": [null]})", kSource,
+      &stream);
+  const std::vector<std::string> expected = {
+      "small:[" + nlohmann::json::binary({'1', 'e', '4', '0', '0'}).dump() + "]",
+      "/big/0={\"x\":\"y\"}",
+      "/big/1=\"s\"",
+      "/big/2=[" + nlohmann::json::binary({'2', 'e', '4', '0', '0'}).dump() + "]",
+      "big:[]",
+      "/deep/big/0=true",
+      "deep:{\"big\":[]}",
+      "big2:[null]"};
   EXPECT_EQ(seen, expected);
   EXPECT_EQ(root.at("big"), nlohmann::json::array());
-  // Only members of the root object are streamed.
+  // Only arrays at those pointers are streamed.
   seen.clear();
   EXPECT_EQ(parse_exact_json(R"([{"big": [1]}])", kSource, &stream).at(0).at("big").size(), 1u);
-  EXPECT_TRUE(seen.empty());
+  EXPECT_EQ(parse_exact_json(R"({"big": {"0": [1]}})", kSource, &stream).at("big").at("0").size(), 1u);
+  EXPECT_EQ(seen, std::vector<std::string>{"big:{\"0\":[" + nlohmann::json::binary({'1'}).dump() + "]}"});
 }
 
 TEST(ExactJson, SyntaxErrorsGiveLineAndColumn) {
