@@ -5,8 +5,7 @@ add_library(interlock_app
   src/dot_output.cpp
   src/chart_svg.cpp
   src/report.cpp
-  src/solve_report.cpp
-  src/certificate_json.cpp)
+  src/solve_report.cpp)
 add_library(interlock::app ALIAS interlock_app)
 target_include_directories(interlock_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(interlock_app PUBLIC interlock::pipeline

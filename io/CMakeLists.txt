@@ -19,5 +19,7 @@ interlock_module(io
     src/polygon_reader.cpp
     src/mesh_writers.cpp
     src/file_writers.cpp
-  PUBLIC interlock::model interlock::arrangement
+    src/certificate_json.cpp
+  # blocking: the certificates that certificate_json.h writes.
+  PUBLIC interlock::model interlock::arrangement interlock::blocking
   PRIVATE nlohmann_json::nlohmann_json)

@@ -14,21 +14,20 @@ interlock_module_test(lp interlock::lp interlock::arrangement CGAL::CGAL)
 interlock_module_test(arrangement interlock::arrangement interlock::kernel_gmp CGAL::CGAL)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # The certificate tests (any module may make some) write every certificate
-# into certificates/, mutated ones into certificates/mutated/; after all
-# module tests (the fixture "certificates") the Python checker checks them.
-interlock_module_test(blocking interlock::blocking interlock::check interlock::app)
-interlock_module_test(check interlock::check interlock::app nlohmann_json::nlohmann_json)
+# (io writes them, check checks them) into certificates/, mutated ones into
+# certificates/mutated/; after all module tests (the fixture "certificates")
+# the Python checker checks them.
+interlock_module_test(blocking interlock::blocking interlock::io interlock::check)
+interlock_module_test(check interlock::check interlock::io interlock::blocking nlohmann_json::nlohmann_json)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/certificates/mutated)
 add_test(NAME PythonChecker.AcceptsEveryCertificateTheTestsMake
          COMMAND sh -c "'${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/python/check_certificate.py' '${CMAKE_CURRENT_BINARY_DIR}'/certificates/*.json")
 set_tests_properties(PythonChecker.AcceptsEveryCertificateTheTestsMake PROPERTIES FIXTURES_REQUIRED certificates LABELS check)
+set(certificate_definitions INTERLOCK_CERTIFICATE_DIR="${CMAKE_CURRENT_BINARY_DIR}/certificates"
+    INTERLOCK_PYTHON="${Python3_EXECUTABLE}" INTERLOCK_PYTHON_CHECKER="${CMAKE_SOURCE_DIR}/python/check_certificate.py")
 foreach(target blocking_tests check_tests)
-  target_compile_definitions(${target} PRIVATE INTERLOCK_CERTIFICATE_DIR="${CMAKE_CURRENT_BINARY_DIR}/certificates"
-                             INTERLOCK_PYTHON="${Python3_EXECUTABLE}" INTERLOCK_CLI="$<TARGET_FILE:interlock>"
-                             INTERLOCK_PYTHON_CHECKER="${CMAKE_SOURCE_DIR}/python/check_certificate.py"
-                             INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${target} PRIVATE ${certificate_definitions})
 endforeach()
-add_dependencies(check_tests interlock)
 interlock_module_test(contact interlock::contact interlock::blocking)
 # The float-export tests read the generated examples' exact meshes.
 target_compile_definitions(contact_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -37,11 +36,12 @@ target_compile_definitions(io_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE
                                             INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 interlock_module_test(pipeline interlock::pipeline)
 target_compile_definitions(pipeline_tests PRIVATE INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-interlock_module_test(apps interlock::app nlohmann_json::nlohmann_json)
+interlock_module_test(apps interlock::app interlock::check nlohmann_json::nlohmann_json)
 
-# The CLI tests run the real binary on files in the source tree.
+# The CLI tests run the real binary on files in the source tree (and write
+# certificates with it).
 add_dependencies(apps_tests interlock)
-target_compile_definitions(apps_tests PRIVATE INTERLOCK_CLI="$<TARGET_FILE:interlock>"
+target_compile_definitions(apps_tests PRIVATE ${certificate_definitions} INTERLOCK_CLI="$<TARGET_FILE:interlock>"
                                               INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                               INTERLOCK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

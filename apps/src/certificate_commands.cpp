@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include "interlock/apps/certificate_json.h"
+#include "interlock/io/certificate_json.h"
 
 #include "interlock/apps/report.h"
 #include "interlock/blocking/certificate.h"

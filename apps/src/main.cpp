@@ -320,7 +320,7 @@ PartitionOptions partition_options(const Arguments& args, const ContactSet& asse
   options.all = args.all;
   options.threads = args.threads;
   options.check_certificates = args.check;
-  options.record_sides_tree = !args.certificate.empty();
+  options.certificate = !args.certificate.empty();
   for (const std::string& group : args.groups) options.groups.push_back(resolve_parts(assembly, group, "--group"));
   if (!args.fixed.empty()) {
     options.stationary = resolve_parts(assembly, args.fixed, "--fixed");

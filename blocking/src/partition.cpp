@@ -137,7 +137,7 @@ class Engine {
     if (translation_ || !has_translation_shortcut()) return;
     PartitionSettings translation = options_;
     translation.motion = MotionKind::translation;
-    translation.record_sides_tree = false;
+    translation.certificate = false;
     if (prepared_.method == PartitionMethod::automatic) {
       translation.method = PartitionMethod::automatic;
       translation.lp_budget.reset();
@@ -283,7 +283,7 @@ class Engine {
     }
     std::shared_ptr<SidesTree> tree;
     std::optional<SidesTreeRecorder> recorder;
-    if (options_.record_sides_tree) {
+    if (options_.certificate) {
       tree = std::make_shared<SidesTree>(SidesTree{bodies_.members, root, {}});
       recorder.emplace(*tree, cones_);
     }

@@ -58,13 +58,13 @@ TEST(Certificate, GroupsAndTheGroundAreGlued) {
   EXPECT_EQ(c.fixed, (std::vector<std::size_t>{0}));
 }
 
-// With record_sides_tree the sides decision keeps its tree, which the
+// With options.certificate the sides decision keeps its tree, which the
 // certificate then uses: the same proof as a certifying run's.
 TEST(Certificate, TheSidesDecisionsOwnTreeIsUsed) {
   const ContactSet a = channel_with_union();
   PartitionOptions options;
   options.method = PartitionMethod::sides;
-  options.record_sides_tree = true;
+  options.certificate = true;
   const PartitionResult result = partition(a, options);
   ASSERT_FALSE(result.separable);
   ASSERT_TRUE(result.sides_tree);
@@ -76,7 +76,7 @@ TEST(Certificate, TheSidesDecisionsOwnTreeIsUsed) {
   PartitionResult emptied = result;  // a recorded tree without events: it is used, so this fails
   emptied.sides_tree = std::make_shared<SidesTree>(SidesTree{result.sides_tree->bodies, result.sides_tree->root, {}});
   EXPECT_THROW(make_certificate(a, options, emptied), std::logic_error);
-  options.record_sides_tree = false;
+  options.certificate = false;
   EXPECT_FALSE(partition(a, options).sides_tree);
 }
 
@@ -115,7 +115,7 @@ TEST(Certificate, RandomAssembliesAllMethods) {
     options.motion = trial % 5 < 2 ? MotionKind::rigid : MotionKind::translation;
     options.method = std::array{PartitionMethod::automatic, PartitionMethod::mcc, PartitionMethod::sides}[trial % 3];
     if (trial % 7 == 0) options.stationary = {a.parts.size() - 1};
-    options.record_sides_tree = trial % 2 == 0;
+    options.certificate = trial % 2 == 0;
     const Certificate c = certify("random_" + std::to_string(trial), a, options);
     if (c.claim == CertificateClaim::interlocked) ++interlocked;
   }

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "interlock/apps/certificate_json.h"
 #include "interlock/blocking/certificate.h"
 #include "interlock/check/certificate_check.h"
+#include "interlock/io/certificate_json.h"
 
 namespace interlock::testing {
 
@@ -49,6 +49,11 @@ inline void expect_valid_certificate(const std::string& name, const std::string&
   const std::string path = write_certificate_file(name, text);
   const CertificateVerdict verdict = check_certificate(text, path);
   EXPECT_TRUE(verdict.valid) << path << ": at " << verdict.path << ": " << verdict.reason;
+}
+
+// The certificate document of the engine's answer.
+inline std::string certificate_text(const ContactSet& assembly, const PartitionOptions& options = {}) {
+  return certificate_json(make_certificate(assembly, options, partition(assembly, options)), assembly);
 }
 
 // The certificate of the engine's answer, checked; returns it.

@@ -68,7 +68,7 @@ struct Certificate {
 // The certificate of `result`, the answer of partition(assembly, options).
 // Separable: its first separation. Interlocked: the tree of the sides
 // search, with an exact LP per leaf for the weights: the decision's own
-// (result.sides_tree, with options.record_sides_tree) when it searched the
+// (result.sides_tree, with options.certificate) when it searched the
 // bodies of options.groups (no bodies glued as locked) from the same root,
 // else a certifying run over those bodies, rooted at the ground body (else
 // the body with the most contacts, listed first). Throws std::logic_error

@@ -80,7 +80,9 @@ struct PartitionOptions {
   // the answer, the separation and the counts do not depend on it. 0: 2 if
   // the machine has two cores; 1: one after the other.
   std::size_t threads = 0;
-  bool record_sides_tree = false;  // sides: keep its tree (PartitionResult::sides_tree), for certificates
+  // Keep what make_certificate (certificate.h) needs to prove the answer:
+  // when the sides search decides, its tree (PartitionResult::sides_tree).
+  bool certificate = false;
   // Called now and then with the running statistics (for progress displays).
   std::function<void(const PartitionStats&)> progress;
 };
@@ -100,7 +102,7 @@ struct PartitionResult {
   // Set when the answer came without search, e.g. "disconnected contact graph".
   std::string shortcut;
   PartitionStats stats;
-  // With record_sides_tree, when the sides search decided: its tree.
+  // With options.certificate, when the sides search decided: its tree.
   std::shared_ptr<const SidesTree> sides_tree;
 };
 

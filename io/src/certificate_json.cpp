@@ -1,8 +1,7 @@
-#include "interlock/apps/certificate_json.h"
+#include "interlock/io/certificate_json.h"
 
 #include <nlohmann/json.hpp>
 
-#include "interlock/apps/report.h"
 #include "interlock/io/writers.h"
 
 namespace interlock {
