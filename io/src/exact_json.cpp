@@ -118,8 +118,9 @@ class DomBuilder : public nlohmann::json_sax<json> {
 
   bool null() override { return replaying() || add(nullptr); }
   bool boolean(bool value) override { return replaying() || add(value); }
+  // nlohmann calls this for literals with a minus sign only, so 0 is "-0".
   bool number_integer(number_integer_t value) override {
-    return replaying() || add_token(literal(std::to_string(value)));
+    return replaying() || add_token(literal(value == 0 ? "-0" : std::to_string(value)));
   }
   bool number_unsigned(number_unsigned_t value) override {
     return replaying() || add_token(literal(std::to_string(value)));

@@ -370,7 +370,7 @@ TEST(ParseContacts, FixedGroupsAndBound) {
 
 // "moving": 0.0 and 1e0 were taken as part 0 and part 1.
 TEST(ParseContacts, OnlyIntegerLiteralsAreIndices) {
-  for (const std::string index : {"0.0", "1e0", "0e5", "1.00"})
+  for (const std::string index : {"0.0", "1e0", "0e5", "1.00", "-0"})
     expect_error(contacts_error(one_contact(R"("moving": )" + index + R"(, "fixed": "B", )" + kPoint + ", " + kNormal)),
                  {"", "/contacts/0/moving",
                   "a part index must be a nonnegative integer written with digits only, got " + index});
@@ -557,6 +557,9 @@ TEST(ExactJson, NumberLiteralsBecomeTheirExactText) {
   EXPECT_FALSE(is_number_literal(root));
 
   EXPECT_EQ(text_at(parse_exact_json(" 42 ", kSource)), "42");
+  EXPECT_EQ(text_at(parse_exact_json("-0", kSource)), "-0");
+  EXPECT_EQ(text_at(parse_exact_json("[-9223372036854775808]", kSource).at(0)), "-9223372036854775808");
+  EXPECT_EQ(text_at(parse_exact_json("[-9223372036854775809]", kSource).at(0)), "-9223372036854775809");
 }
 
 // nlohmann stops at a literal beyond the double range (its error 406); the
