@@ -208,7 +208,8 @@ UnionContact read_union_contact(const JsonDocument& reader, ContactReader& conta
 
 // Reads an interlock-contacts/1 file without holding its large arrays as a
 // DOM: /contacts and /union_contacts are read element by element while the
-// text is parsed, /analysis/pairs is dropped (information for people).
+// text is parsed, the arrays of /analysis are dropped (information for
+// people).
 // Contacts need the part names: when /parts comes after /contacts (as in
 // files written with sorted keys), a first pass reads only the parts and a
 // second reads the rest. A problem found while parsing waits for the checks
@@ -216,11 +217,15 @@ UnionContact read_union_contact(const JsonDocument& reader, ContactReader& conta
 // the parts, the contacts before a union contact), so that every file gets
 // the message it would get if read as a whole.
 class ContactsFileReader {
+  // What `interlock contacts` writes about each pair and each union contact.
+  static constexpr const char* kAnalysisPairs = "/analysis/pairs";
+  static constexpr const char* kAnalysisUnions = "/analysis/union_contacts";
+
  public:
   explicit ContactsFileReader(const std::string& source) : reader_(source) {}
 
   ContactSet read(const std::string& text, ContactsFileSettings* settings) {
-    const JsonStream stream{{"/contacts", "/union_contacts", "/analysis/pairs"},
+    const JsonStream stream{{"/contacts", "/union_contacts", kAnalysisPairs, kAnalysisUnions},
                             [this](const std::string& array, std::size_t index, json element) {
                               on_element(array, index, std::move(element));
                             },
@@ -253,7 +258,7 @@ class ContactsFileReader {
   }
 
   void on_element(const std::string& array, std::size_t index, json element) {
-    if (array == "/analysis/pairs" || again_ || deferred_parts_ || deferred_) return;
+    if (array == kAnalysisPairs || array == kAnalysisUnions || again_ || deferred_parts_ || deferred_) return;
     if (!parts_read_) {
       again_ = true;  // the parts come later: read the contacts in a second pass
     } else if (array == "/contacts") {
