@@ -21,7 +21,7 @@ std::vector<std::string> names_of(const ContactSet& contacts, const std::vector<
 // The engine's answer; the first separation gives subset and twist.
 Partition from_engine(const ContactSet& contacts, const PartitionOptions& options, PartitionResult&& engine) {
   Partition out;
-  if (options.record_sides_tree) out.certificate = make_certificate(contacts, options, engine);
+  if (options.certificate) out.certificate = make_certificate(contacts, options, engine);
   out.result = engine.separable ? Result::separable : Result::interlocked;
   out.method = engine.method;
   out.stats = engine.stats;
@@ -35,7 +35,7 @@ Partition from_engine(const ContactSet& contacts, const PartitionOptions& option
 
 Partition from_solve(const PartitionOptions& options, SolveResult&& solved) {
   PartitionOptions certifying = options;
-  certifying.record_sides_tree = options.record_sides_tree && solved.result != Result::undecided;
+  certifying.certificate = options.certificate && solved.result != Result::undecided;
   Partition out = from_engine(solved.contacts.assembly, certifying, std::move(solved.partition));
   out.result = solved.result;
   out.bound = solved.bound;

@@ -42,9 +42,13 @@ Assembly read_by_content(const std::string& path) { return assembly_from_bytes(r
 bool holds_contacts(const std::string& bytes, const std::string& path) {
   const std::size_t start = bytes.find_first_not_of(" \t\r\n");
   if (start == std::string::npos || bytes[start] != '{') return false;
+  // The large arrays are passed over, not kept: only "format" matters here.
+  JsonStream skip_arrays{{"/contacts", "/union_contacts", "/analysis/pairs", "/analysis/union_contacts"},
+                         [](const std::string&, std::size_t, const nlohmann::json&) {},
+                         {}};
   try {
-    const ExactJson doc = parse_exact_json(bytes, path);
-    return doc.root.is_object() && doc.root.contains("format") && doc.root["format"] == "interlock-contacts/1";
+    const nlohmann::json root = parse_exact_json(bytes, path, &skip_arrays);
+    return root.is_object() && root.contains("format") && root["format"] == "interlock-contacts/1";
   } catch (const InputError&) {
     return false;  // the assembly readers say what is wrong
   }

@@ -77,7 +77,7 @@ Request request_from(const py::dict& settings, std::size_t parts) {
   options.stationary = settings["stationary"].cast<Indices>();
   options.check_certificates = settings["check_certificates"].cast<bool>();
   options.threads = settings["threads"].cast<std::size_t>();
-  options.record_sides_tree = settings["certificate"].cast<bool>();
+  options.certificate = settings["certificate"].cast<bool>();
   for (const Indices& group : options.groups) check_parts(group, parts);
   check_parts(options.stationary, parts);
   return out;

@@ -111,14 +111,14 @@ TEST(Interlock, CertificatesComeWhenAsked) {
   const interlock::ContactSet square = interlock::read_contacts(kExamples / "contacts" / "square_in_frame_2d.json");
   EXPECT_FALSE(interlock::partition(square, interlock::Motion::translation).certificate);
   interlock::PartitionOptions options = interlock::default_partition_options();
-  options.record_sides_tree = true;
+  options.certificate = true;
   const interlock::Partition proved = interlock::partition(square, interlock::Motion::translation, options);
   ASSERT_TRUE(proved.certificate);
   EXPECT_EQ(proved.certificate->claim, interlock::CertificateClaim::interlocked);
   EXPECT_EQ(proved.certificate->motion, interlock::Motion::translation);
 
   interlock::SolveOptions solve_options;
-  solve_options.partition.record_sides_tree = true;
+  solve_options.partition.certificate = true;
   const interlock::Assembly six = interlock::read_assembly(kExamples / "six_tetrahedra" / "assembly.json");
   const interlock::Partition turn = interlock::solve(six, interlock::Motion::rigid, solve_options);
   ASSERT_TRUE(turn.certificate);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../../io/src/exact_json.h"
+#include "interlock/kernel/parse_number.h"
 #include "support/input_errors.h"
 
 namespace interlock {
@@ -142,6 +143,49 @@ TEST(ParseContacts, KeyOrderAndWhitespaceDoNotMatter) {
       "\t\"parts\":[\"A\",\"B\"], \"format\":\"interlock-contacts/1\" }\n",
       kSource);
   EXPECT_EQ(a.contacts.size(), 1u);
+}
+
+// /contacts is read while the text is parsed; the file says the same in
+// any member order, and a problem waits for those that come before it.
+TEST(ParseContacts, ReadWhileParsedInAnyOrder) {
+  const std::string contacts = R"([{"moving": "A", "fixed": "B", "point": [0, 0, 1e400], "normal": [0, 0, 1]},
+                                   {"moving": 1, "fixed": "C", "point": [1, 2, 3], "normal": [0, 1, 0]}])";
+  const ContactSet first = parse_contacts(contacts_doc(contacts), kSource);
+  const ContactSet last = parse_contacts(
+      R"({"contacts": )" + contacts + R"(, "parts": ["A", "B", "C"], "format": "interlock-contacts/1"})", kSource);
+  for (const ContactSet* set : {&first, &last}) {
+    ASSERT_EQ(set->contacts.size(), 2u);
+    EXPECT_EQ(set->contacts[0].point[2], parse_number("1e400"));
+    EXPECT_EQ(set->contacts[1].moving, 1u);
+    EXPECT_EQ(set->contacts[1].fixed, 2u);
+  }
+
+  const std::string bad_contact = R"([{"moving": "A", "fixed": "A", "point": [0, 0, 0], "normal": [0, 0, 1]}])";
+  const std::string contact_problem = "in.json: /contacts/0: contact of part \"A\" with itself";
+  EXPECT_EQ(contacts_error(contacts_doc(bad_contact)).rfind(contact_problem, 0), 0u);
+  // The syntax of the whole text comes first ...
+  EXPECT_EQ(contacts_error(contacts_doc(bad_contact) + ",").rfind("in.json: invalid JSON at line 1", 0), 0u);
+  // ... then the format, the keys and the parts, wherever they stand.
+  EXPECT_EQ(contacts_error(R"({"parts": ["A"], "contacts": )" + bad_contact + R"(, "format": "x"})")
+                .rfind("in.json: /format: unsupported format \"x\"", 0),
+            0u);
+  EXPECT_EQ(contacts_error(R"({"format": "interlock-contacts/1", "parts": ["A"], "contacts": )" + bad_contact +
+                           R"(, "extra": 1})")
+                .rfind("in.json: /extra: unknown key", 0),
+            0u);
+  EXPECT_EQ(
+      contacts_error(contacts_doc(bad_contact, R"(["A", "A"])")).rfind("in.json: /parts/1: duplicate part name", 0),
+      0u);
+  EXPECT_EQ(contacts_error(R"({"format": "interlock-contacts/1", "contacts": )" + bad_contact + "}")
+                .rfind("in.json: /: missing key \"parts\"", 0),
+            0u);
+  // The first bad contact is the one reported, streamed or waiting.
+  const std::string two_bad = R"([{"moving": "A", "fixed": "Z", "point": [0, 0, 0], "normal": [0, 0, 1]},
+                                  {"moving": "A", "fixed": "A", "point": [0, 0, 0], "normal": [0, 0, 1]}])";
+  EXPECT_EQ(contacts_error(contacts_doc(two_bad)).rfind("in.json: /contacts/0/fixed: unknown part \"Z\"", 0), 0u);
+  EXPECT_EQ(contacts_error(R"({"contacts": )" + two_bad + R"(, "parts": ["A"], "format": "interlock-contacts/1"})")
+                .rfind("in.json: /contacts/0/fixed: unknown part \"Z\"", 0),
+            0u);
 }
 
 TEST(ParseContacts, FileErrors) {
@@ -326,7 +370,7 @@ TEST(ParseContacts, FixedGroupsAndBound) {
 
 // "moving": 0.0 and 1e0 were taken as part 0 and part 1.
 TEST(ParseContacts, OnlyIntegerLiteralsAreIndices) {
-  for (const std::string index : {"0.0", "1e0", "0e5", "1.00"})
+  for (const std::string index : {"0.0", "1e0", "0e5", "1.00", "-0"})
     expect_error(contacts_error(one_contact(R"("moving": )" + index + R"(, "fixed": "B", )" + kPoint + ", " + kNormal)),
                  {"", "/contacts/0/moving",
                   "a part index must be a nonnegative integer written with digits only, got " + index});
@@ -493,41 +537,121 @@ TEST(ParsePolytopes, Errors) {
 
 // ---------------------------------------------------------------- exact_json
 
+std::string text_at(const nlohmann::json& value) {
+  EXPECT_TRUE(is_number_literal(value)) << value.dump();
+  return is_number_literal(value) ? literal_text(value) : std::string();
+}
+
 TEST(ExactJson, NumberLiteralsBecomeTheirExactText) {
-  const ExactJson doc = parse_exact_json(
+  const nlohmann::json root = parse_exact_json(
       R"({"i": -7, "u": 18446744073709551616, "f": 0.1, "e": 1E400, "s": "0.1", "a": [1, "2"]})", kSource);
-  EXPECT_EQ(doc.root.at("i"), "-7");
-  EXPECT_EQ(doc.root.at("u"), "18446744073709551616");
-  EXPECT_EQ(doc.root.at("f"), "0.1");
-  EXPECT_EQ(doc.root.at("e"), "1E400");
-  EXPECT_EQ(doc.root.at("s"), "0.1");
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("i")));
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("e")));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("s")));
-  EXPECT_TRUE(doc.is_number_literal(doc.root.at("a").at(0)));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a").at(1)));
-  EXPECT_FALSE(doc.is_number_literal(doc.root.at("a")));
-  EXPECT_FALSE(doc.is_number_literal(doc.root));
+  EXPECT_EQ(text_at(root.at("i")), "-7");
+  EXPECT_EQ(text_at(root.at("u")), "18446744073709551616");
+  EXPECT_EQ(text_at(root.at("f")), "0.1");
+  EXPECT_EQ(text_at(root.at("e")), "1E400");
+  EXPECT_EQ(root.at("s"), "0.1");
+  EXPECT_FALSE(is_number_literal(root.at("s")));
+  EXPECT_EQ(text_at(root.at("a").at(0)), "1");
+  EXPECT_EQ(root.at("a").at(1), "2");
+  EXPECT_FALSE(is_number_literal(root.at("a")));
+  EXPECT_FALSE(is_number_literal(root));
 
-  const ExactJson scalar = parse_exact_json(" 42 ", kSource);
-  EXPECT_EQ(scalar.root, "42");
-  EXPECT_TRUE(scalar.is_number_literal(scalar.root));
+  EXPECT_EQ(text_at(parse_exact_json(" 42 ", kSource)), "42");
+  EXPECT_EQ(text_at(parse_exact_json("-0", kSource)), "-0");
+  EXPECT_EQ(text_at(parse_exact_json("[-9223372036854775808]", kSource).at(0)), "-9223372036854775808");
+  EXPECT_EQ(text_at(parse_exact_json("[-9223372036854775809]", kSource).at(0)), "-9223372036854775809");
+}
 
-  // Many literals in growing arrays and objects, and a moved document.
-  std::string text = "[";
-  for (int i = 0; i < 1000; ++i)
-    text += std::to_string(i) + ", \"" + std::to_string(i) + "\", {\"k\": [" + std::to_string(i) + "], \"s\": \"x\"}" +
-            (i + 1 < 1000 ? ", " : "]");
-  ExactJson moved = parse_exact_json(text, kSource);
-  const ExactJson many = std::move(moved);
-  ASSERT_EQ(many.root.size(), 3000u);
-  for (std::size_t i = 0; i < 3000; i += 3) {
-    EXPECT_TRUE(many.is_number_literal(many.root[i]));
-    EXPECT_FALSE(many.is_number_literal(many.root[i + 1]));
-    EXPECT_EQ(many.root[i], many.root[i + 1]);
-    EXPECT_TRUE(many.is_number_literal(many.root[i + 2].at("k").at(0)));
-    EXPECT_FALSE(many.is_number_literal(many.root[i + 2].at("s")));
+// nlohmann stops at a literal beyond the double range (its error 406); the
+// loader keeps the literal's text and reads on, at any depth, any number
+// of times, and a malformed text after it is still reported where it is.
+TEST(ExactJson, LiteralsBeyondTheDoubleRangeAreReadExactly) {
+  const std::string huge(400, '9');
+  const nlohmann::json root = parse_exact_json(
+      "{\"a\": [1e400, -1e-400, -2.5E+999], \"b\": {\"c\": [[" + huge + ", 7]], \"d\": 1e309}, \"e\": [1e999]}",
+      kSource);
+  EXPECT_EQ(text_at(root.at("a").at(0)), "1e400");
+  EXPECT_EQ(text_at(root.at("a").at(1)), "-1e-400");
+  EXPECT_EQ(text_at(root.at("a").at(2)), "-2.5E+999");
+  EXPECT_EQ(text_at(root.at("b").at("c").at(0).at(0)), huge);
+  EXPECT_EQ(text_at(root.at("b").at("c").at(0).at(1)), "7");
+  EXPECT_EQ(text_at(root.at("b").at("d")), "1e309");
+  EXPECT_EQ(text_at(root.at("e").at(0)), "1e999");
+  EXPECT_EQ(root.size(), 3u);
+  EXPECT_EQ(text_at(parse_exact_json("-1e400", kSource)), "-1e400");
+  EXPECT_EQ(parse_number(text_at(parse_exact_json("-1e-400", kSource))), parse_number("-1/1" + std::string(400, '0')));
+
+  // After the literal, the text goes on as it was.
+  EXPECT_EQ(error_of([] { parse_exact_json("[1e400 ]]", "f.json"); }),
+            "f.json: invalid JSON at line 1, column 9: syntax error while parsing value - unexpected ']'; expected "
+            "end of input");
+  EXPECT_EQ(error_of([] { parse_exact_json("{\"a\": 1e400,\n \"a\": 1}", "f.json"); }),
+            "f.json: /a: duplicate key \"a\"");
+  EXPECT_EQ(
+      error_of([] { parse_exact_json("[1e400.5]", "f.json"); }).rfind("f.json: invalid JSON at line 1, column 7: ", 0),
+      0u);
+  // Every message is the one for a literal in range in the same place.
+  const std::vector<std::string> texts = {"{\"a\": [1e400,\n  x]}",
+                                          "[1e400e5]",
+                                          "[1e400 1]",
+                                          "{\"a\": 1e400 \"b\"}",
+                                          "[1e400, \"\\q\"]",
+                                          "[1e400, 1e400,, ]",
+                                          "[[1e400]",
+                                          "{\"a\": {\"b\": [1e400]}, \"a\": 2}",
+                                          "1e400 x",
+                                          "[1e400 true",
+                                          "[1e400, {\"k\" 1}]"};
+  for (const std::string& text : texts) {
+    std::string in_range = text;
+    for (std::size_t at; (at = in_range.find("1e400")) != std::string::npos;) in_range.replace(at, 5, "1e300");
+    std::string expected = error_of([&] { parse_exact_json(in_range, "f.json"); });
+    for (std::size_t at; (at = expected.find("1e300")) != std::string::npos;) expected.replace(at, 5, "1e400");
+    EXPECT_EQ(error_of([&] { parse_exact_json(text, "f.json"); }), expected) << text;
   }
+}
+
+TEST(ExactJson, DeepNestingIsRefusedAtItsBracket) {
+  const std::string deep = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_TRUE(parse_exact_json(deep, kSource).is_array());
+  const std::string deeper = "\n " + std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
+  EXPECT_EQ(error_of([&] { parse_exact_json(deeper, "f.json"); }),
+            "f.json: invalid JSON at line 2, column " + std::to_string(kMaxJsonDepth + 2) +
+                ": arrays and objects nested deeper than 1000 levels");
+  // Also after a literal beyond the double range (the resumed pass).
+  const std::string late = "[1e400, " + std::string(kMaxJsonDepth, '[');
+  EXPECT_EQ(error_of([&] { parse_exact_json(late, "f.json"); }),
+            "f.json: invalid JSON at line 1, column " + std::to_string(8 + kMaxJsonDepth) +
+                ": arrays and objects nested deeper than 1000 levels");
+}
+
+TEST(ExactJson, StreamedArraysComeElementByElement) {
+  std::vector<std::string> seen;
+  const JsonStream stream{
+      {"/big", "/deep/big"},
+      [&](const std::string& array, std::size_t index, nlohmann::json element) {
+        seen.push_back(array + "/" + std::to_string(index) + "=" + element.dump());
+      },
+      [&](const std::string& key, const nlohmann::json& value) { seen.push_back(key + ":" + value.dump()); }};
+  const nlohmann::json root = parse_exact_json(
+      R"({"small": [1e400], "big": [{"x": "y"}, "s", [2e400]], "deep": {"big": [true]}, "big2": [null]})", kSource,
+      &stream);
+  const std::vector<std::string> expected = {
+      "small:[" + nlohmann::json::binary({'1', 'e', '4', '0', '0'}).dump() + "]",
+      "/big/0={\"x\":\"y\"}",
+      "/big/1=\"s\"",
+      "/big/2=[" + nlohmann::json::binary({'2', 'e', '4', '0', '0'}).dump() + "]",
+      "big:[]",
+      "/deep/big/0=true",
+      "deep:{\"big\":[]}",
+      "big2:[null]"};
+  EXPECT_EQ(seen, expected);
+  EXPECT_EQ(root.at("big"), nlohmann::json::array());
+  // Only arrays at those pointers are streamed.
+  seen.clear();
+  EXPECT_EQ(parse_exact_json(R"([{"big": [1]}])", kSource, &stream).at(0).at("big").size(), 1u);
+  EXPECT_EQ(parse_exact_json(R"({"big": {"0": [1]}})", kSource, &stream).at("big").at("0").size(), 1u);
+  EXPECT_EQ(seen, std::vector<std::string>{"big:{\"0\":[" + nlohmann::json::binary({'1'}).dump() + "]}"});
 }
 
 TEST(ExactJson, SyntaxErrorsGiveLineAndColumn) {

@@ -51,6 +51,11 @@ inline void expect_valid_certificate(const std::string& name, const std::string&
   EXPECT_TRUE(verdict.valid) << path << ": at " << verdict.path << ": " << verdict.reason;
 }
 
+// The certificate document of the engine's answer.
+inline std::string certificate_text(const ContactSet& assembly, const PartitionOptions& options = {}) {
+  return certificate_json(make_certificate(assembly, options, partition(assembly, options)), assembly);
+}
+
 // The certificate of the engine's answer, checked; returns it.
 inline Certificate certify(const std::string& name, const ContactSet& assembly, const PartitionOptions& options) {
   const PartitionResult result = partition(assembly, options);

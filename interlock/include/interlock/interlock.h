@@ -90,7 +90,7 @@ struct Partition {
   std::vector<std::size_t> segment_contacts;
   double contact_seconds = 0;
   double partition_seconds = 0;
-  // With options.record_sides_tree (the engine's option for certificates):
+  // With options.certificate (the engine's option for certificates):
   // the proof of the answer (certificate.h; pipeline/certificate_json.h
   // writes it about `contacts`, solve's, or partition's argument); none
   // when undecided.
