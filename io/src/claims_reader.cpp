@@ -22,14 +22,14 @@ std::string child(const std::string& pointer, std::size_t index) { return json_p
 
 // The JSON text of `value` with every number literal written back as it was
 // read, so that a document embedded in another can be read on its own.
-std::string exact_text(const JsonDocument& doc, const json& value) {
-  if (value.is_string() && !doc.is_text(value)) return value.get_ref<const std::string&>();
+std::string exact_text(const json& value) {
+  if (is_number_literal(value)) return literal_text(value);
   if (!value.is_object() && !value.is_array()) return value.dump();
   std::string out = value.is_object() ? "{" : "[";
   for (auto it = value.begin(); it != value.end(); ++it) {
     if (it != value.begin()) out += ",";
     if (value.is_object()) out += json(it.key()).dump() + ":";
-    out += exact_text(doc, *it);
+    out += exact_text(*it);
   }
   return out + (value.is_object() ? "}" : "]");
 }
@@ -44,7 +44,7 @@ class PartNames {
   }
 
   std::size_t part(const json& value, const std::string& pointer) const {
-    if (by_index_ && value.is_string() && !doc_.is_text(value)) return index(value, pointer);
+    if (by_index_ && is_number_literal(value)) return index(value, pointer);
     const std::string& name = doc_.require_text(value, pointer, "a part name");
     const auto it = index_.find(name);
     if (it == index_.end()) doc_.fail(pointer, "unknown part " + in_quotes(name) + " (not a part of the assembly)");
@@ -65,7 +65,7 @@ class PartNames {
     for (std::size_t i = 0; i < value.size(); ++i) {
       const std::size_t p = part(value[i], child(pointer, i));
       if (std::find(out.begin(), out.end(), p) != out.end())
-        doc_.fail(child(pointer, i), "part " + in_quotes(value[i].get_ref<const std::string&>()) + " listed twice");
+        doc_.fail(child(pointer, i), "part " + in_quotes(text_of(value[i]).value_or("")) + " listed twice");
       out.push_back(p);
     }
     std::sort(out.begin(), out.end());
@@ -122,7 +122,7 @@ ClaimCertificate certificate_members(const JsonDocument& doc, const json& root, 
   const std::string contacts_at = child(at, "contacts");
   try {
     out.contacts =
-        parse_contacts(exact_text(doc, doc.require_key(root, at, "contacts", "the contacts document")), doc.source());
+        parse_contacts(exact_text(doc.require_key(root, at, "contacts", "the contacts document")), doc.source());
   } catch (const InputError& e) {
     throw InputError(e.file(), contacts_at + (e.place() == "/" ? "" : e.place()), e.problem());
   }
@@ -141,7 +141,7 @@ std::string directory_of(const std::string& path) { return std::filesystem::path
 ClaimCertificate read_certificate(const JsonDocument& doc, const json& value, const std::string& pointer) {
   if (value.is_object()) {
     ClaimCertificate out = certificate_members(doc, value, pointer);
-    out.text = exact_text(doc, value);
+    out.text = exact_text(value);
     out.source = doc.source() + "#" + pointer;
     return out;
   }
@@ -149,7 +149,7 @@ ClaimCertificate read_certificate(const JsonDocument& doc, const json& value, co
       doc.require_text(value, pointer, "a certificate (a path relative to the claims file, or an object)");
   const std::string path = (std::filesystem::path(directory_of(doc.source())) / name).string();
   std::string text = read_text_file(path);
-  const JsonDocument file(parse_exact_json(text, path), path);
+  const JsonDocument file(text, path);
   ClaimCertificate out = certificate_members(file, file.root(), "");
   out.text = std::move(text);
   out.source = path;
@@ -237,7 +237,7 @@ const char* to_string(ClaimKind kind) {
 
 ClaimsFile parse_claims(const std::string& text, const std::string& source, const std::vector<std::string>& parts,
                         int ambient) {
-  const JsonDocument doc(parse_exact_json(text, source), source);
+  const JsonDocument doc(text, source);
   doc.check_format(kClaimsFormat, kCertificateFormat, "input to `interlock check`");
   doc.check_keys(doc.root(), "", {"format", "description", "claims"}, "an interlock-claims/1 file");
   doc.check_description();
