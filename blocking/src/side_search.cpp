@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -96,8 +97,13 @@ class SideSearch {
   static std::size_t key_of(std::size_t id, bool first_moves) { return 2 * id + (first_moves ? 1 : 0); }
 
   void build_tables() {
+    const std::size_t rows = table_size();
     tables_.resize(dimension_);
-    for (std::size_t k = 0; k < dimension_; ++k) tables_[k] = unit_box(dimension_ - 1);
+    for (std::size_t k = 0; k < dimension_; ++k) {
+      tables_[k] = unit_box(dimension_ - 1);
+      tables_[k].reserve(rows);
+    }
+    row_owner_.reserve(rows);
     row_owner_.assign(tables_[0].size(), RowOwner{kNoConstraint, true});
     const auto add = [&](const Matrix& rows) {
       ConstraintRows ranges;
@@ -114,12 +120,36 @@ class SideSearch {
       return constraint_rows_.size() - 1;
     };
     for (const PairCone& cone : cones_) {
-      shared_id_.push_back(add(shared_rows(cone)));
+      const Matrix shared = shared_rows(cone);
+      shared_id_.push_back(add(shared));
       std::vector<std::size_t> pieces;
       if (cone.pieces.size() > 1)
-        for (const Matrix& piece : cone.pieces) pieces.push_back(add(piece));
+        for (const Matrix& piece : cone.pieces) pieces.push_back(add(rows_beyond(piece, shared)));
       piece_ids_.push_back(std::move(pieces));
     }
+  }
+
+  // The rows of each chart's table: the box, every constraint forward and
+  // backward, and the artificial rows of the cold start (start_at_lexmin).
+  std::size_t table_size() const {
+    std::size_t constraint_rows = 0;
+    for (const PairCone& cone : cones_) {
+      const std::size_t shared = shared_rows(cone).size();
+      constraint_rows += shared;
+      if (cone.pieces.size() > 1)
+        for (const Matrix& piece : cone.pieces) constraint_rows += piece.size() - shared;
+    }
+    return 3 * (dimension_ - 1) + 2 * constraint_rows;
+  }
+
+  // A piece's rows not among the pair's shared rows (both sorted). A piece
+  // is only added where its pair is cut, so the shared rows are active
+  // already: repeating them would add no constraint, only table rows (and
+  // never an entering row: the first of equally violated rows enters).
+  static Matrix rows_beyond(const Matrix& piece, const Matrix& shared) {
+    Matrix beyond;
+    std::set_difference(piece.begin(), piece.end(), shared.begin(), shared.end(), std::back_inserter(beyond));
+    return beyond;
   }
 
   std::vector<RowRange> active_ranges(const Node& node, std::size_t h) const {
@@ -245,8 +275,8 @@ class SideSearch {
         const RowRange& r = first_moves != negative ? constraint_rows_[id].forward : constraint_rows_[id].backward;
         return state.filter().all_contain(r.first, r.second, state.point(), state.approximate_point());
       };
-      if (piece_ids_[p].empty()) return contains(shared_id_[p]);
-      return std::any_of(piece_ids_[p].begin(), piece_ids_[p].end(), contains);
+      if (!contains(shared_id_[p])) return false;
+      return piece_ids_[p].empty() || std::any_of(piece_ids_[p].begin(), piece_ids_[p].end(), contains);
     };
     std::vector<Arc> arcs;
     for (std::size_t p = 0; p < cones_.size(); ++p) {

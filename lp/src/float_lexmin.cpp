@@ -28,7 +28,7 @@ bool FloatLexSimplex::factor() {
   const std::size_t d = dimension_;
   std::vector<double> left(d * d), right(d * d, 0.0);
   for (std::size_t k = 0; k < d; ++k) {
-    const ApproximateRow& row = rows_->approximate_row(basis_[k]);
+    const ApproximateRow row = rows_->approximate_row(basis_[k]);
     if (!row.usable || !(row.norm > 0)) return false;
     for (std::size_t j = 0; j < d; ++j) left[k * d + j] = row.a[j] / row.norm;
     right[k * d + k] = 1;
@@ -63,7 +63,7 @@ bool FloatLexSimplex::factor() {
 FloatLexSimplex::Vertex FloatLexSimplex::vertex() const {
   Vertex v{std::vector<double>(dimension_, 0.0), std::vector<double>(dimension_, 0.0)};
   for (std::size_t k = 0; k < dimension_; ++k) {
-    const ApproximateRow& row = rows_->approximate_row(basis_[k]);
+    const ApproximateRow row = rows_->approximate_row(basis_[k]);
     const double b = row.b / row.norm;
     for (std::size_t j = 0; j < dimension_; ++j) {
       v.x[j] += inverse(j, k) * b;
@@ -78,14 +78,14 @@ FloatLexSimplex::Vertex FloatLexSimplex::vertex() const {
 // ratio k is -inverse(order[t], k) / w_k; its rounding noise is relative to
 // the largest entry of that row of the inverse, so differences within it
 // are ties that go on to the next component.
-std::size_t FloatLexSimplex::leaving_position(const std::vector<double>& a) const {
+std::size_t FloatLexSimplex::leaving_position(const double* a) const {
   const std::size_t d = dimension_;
   const std::vector<std::size_t> order = lex_priority(d);
   std::vector<double> row_size(d, 0.0);
   for (std::size_t t = 0; t < d; ++t)
     for (std::size_t k = 0; k < d; ++k) row_size[t] = std::fmax(row_size[t], std::fabs(inverse(order[t], k)));
   double a_norm = 0;
-  for (double v : a) a_norm += std::fabs(v);
+  for (std::size_t j = 0; j < d; ++j) a_norm += std::fabs(a[j]);
   std::size_t best = d;
   double best_w = 0;
   for (std::size_t k = 0; k < d; ++k) {
@@ -122,7 +122,7 @@ FloatLexClaim FloatLexSimplex::solve(const std::vector<RowRange>& active) {
     double best = 0;
     for (const RowRange& range : active) {
       for (std::size_t i = range.first; i < range.second; ++i) {
-        const ApproximateRow& row = rows_->approximate_row(i);
+        const ApproximateRow row = rows_->approximate_row(i);
         if (!row.usable) return claim;
         double excess = -row.b, magnitude = std::fabs(row.b);
         for (std::size_t j = 0; j < dimension_; ++j) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "interlock/kernel/rational_gmp.h"
 #include "machine_integers.h"
@@ -55,21 +56,6 @@ void set_integer_form(const Vector& x, ApproxPoint& p) {
 
 }  // namespace
 
-RowFilter::IntegerRow RowFilter::integer_row(const Halfspace& h) {
-  IntegerRow row;
-  bool fits = true;
-  const auto take = [&fits, &row](const Rational& r) {
-    std::int64_t v = 0;
-    fits = fits && r.to_int64(v) && bit_length(v) <= kIntegerBits;
-    row.bits = std::max(row.bits, bit_length(v));
-    return v;
-  };
-  for (const Rational& x : h.a) row.a.push_back(take(x));
-  row.b = take(h.b);
-  if (!fits) row.bits = -1;
-  return row;
-}
-
 ApproxPoint approximate(const Vector& x) {
   ApproxPoint p;
   p.usable = true;
@@ -82,53 +68,74 @@ ApproxPoint approximate(const Vector& x) {
 RowFilter::RowFilter(const std::vector<Halfspace>& table) : table_(&table) { sync(); }
 
 void RowFilter::sync() {
-  for (std::size_t i = rows_.size(); i < table_->size(); ++i) {
-    const Halfspace& h = (*table_)[i];
-    ApproximateRow row;
-    row.usable = true;
-    for (const Rational& x : h.a) {
-      row.a.push_back(convert(x, row.usable));
-      row.norm += std::fabs(row.a.back());
-    }
-    row.b = convert(h.b, row.usable);
-    rows_.push_back(std::move(row));
-    integer_rows_.push_back(integer_row(h));
+  const std::size_t rows = table_->size();
+  if (rows == scalars_.size()) return;
+  if (scalars_.empty()) width_ = table_->front().a.size();
+  // Exactly the table's size when the filter first sees it (a search table
+  // is built whole), doubling when rows come a few at a time.
+  const std::size_t capacity = std::max(rows, 2 * scalars_.size());
+  scalars_.reserve(capacity);
+  approximate_entries_.reserve(capacity * width_);
+  integer_entries_.reserve(capacity * width_);
+  for (std::size_t i = scalars_.size(); i < rows; ++i) append((*table_)[i]);
+}
+
+void RowFilter::append(const Halfspace& h) {
+  if (h.a.size() != width_) throw std::invalid_argument("RowFilter: rows of different lengths");
+  Scalars row;
+  row.usable = true;
+  bool integral = true;
+  const auto take_integer = [&](const Rational& r) {
+    std::int64_t v = 0;
+    integral = integral && r.to_int64(v) && bit_length(v) <= kIntegerBits;
+    row.integer_bits = std::max(row.integer_bits, bit_length(v));
+    return v;
+  };
+  for (const Rational& x : h.a) {
+    approximate_entries_.push_back(convert(x, row.usable));
+    row.norm += std::fabs(approximate_entries_.back());
+    integer_entries_.push_back(take_integer(x));
   }
+  row.b = convert(h.b, row.usable);
+  row.integer_b = take_integer(h.b);
+  if (!integral) row.integer_bits = -1;
+  scalars_.push_back(row);
 }
 
 int RowFilter::excess_sign(std::size_t i, const Vector& x, const ApproxPoint& approx) const {
-  const ApproximateRow& row = rows_[i];
+  const Scalars& row = scalars_[i];
+  const double* a = approximate_entries_.data() + i * width_;
   if (row.usable && approx.usable) {
     double sum = -row.b, magnitude = std::fabs(row.b);
-    for (std::size_t j = 0; j < row.a.size(); ++j) {
-      const double term = row.a[j] * approx.value[j];
+    for (std::size_t j = 0; j < width_; ++j) {
+      const double term = a[j] * approx.value[j];
       sum += term;
       magnitude += std::fabs(term);
     }
     // Each input carries relative error < 2^-52, each product and sum adds
     // 2^-53: the total is below (n + 4) 2^-52 * magnitude; doubled for margin.
-    const double bound = 2.0 * static_cast<double>(row.a.size() + 4) * 0x1p-52 * magnitude;
+    const double bound = 2.0 * static_cast<double>(width_ + 4) * 0x1p-52 * magnitude;
     if (sum > bound) return 1;
     if (sum < -bound) return -1;
   }
   // sign(a . N - b D) = sign(a . x - b), D > 0; d + 1 products of at most
   // `bits` bits each sum to less than 2^126.
-  const IntegerRow& integer = integer_rows_[i];
-  if (integer.bits >= 0 && approx.denominator > 0 &&
-      integer.bits + approx.bits + bit_length(static_cast<std::int64_t>(integer.a.size() + 1)) <= 126) {
-    Wide sum = -static_cast<Wide>(integer.b) * approx.denominator;
-    for (std::size_t j = 0; j < integer.a.size(); ++j) sum += static_cast<Wide>(integer.a[j]) * approx.numerators[j];
+  if (row.integer_bits >= 0 && approx.denominator > 0 &&
+      row.integer_bits + approx.bits + bit_length(static_cast<std::int64_t>(width_ + 1)) <= 126) {
+    const std::int64_t* integer = integer_entries_.data() + i * width_;
+    Wide sum = -static_cast<Wide>(row.integer_b) * approx.denominator;
+    for (std::size_t j = 0; j < width_; ++j) sum += static_cast<Wide>(integer[j]) * approx.numerators[j];
     return (sum > 0) - (sum < 0);
   }
   return excess((*table_)[i], x).sign();
 }
 
 double RowFilter::approximate_score(std::size_t i, const Vector& x, const ApproxPoint& approx) const {
-  const ApproximateRow& row = rows_[i];
+  const ApproximateRow row = approximate_row(i);
   double value;
   if (row.usable && approx.usable) {
     value = -row.b;
-    for (std::size_t j = 0; j < row.a.size(); ++j) value += row.a[j] * approx.value[j];
+    for (std::size_t j = 0; j < width_; ++j) value += row.a[j] * approx.value[j];
   } else {
     value = excess((*table_)[i], x).to_double();
   }

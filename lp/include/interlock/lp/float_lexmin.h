@@ -51,7 +51,7 @@ class FloatLexSimplex {
   };
   Vertex vertex() const;
   // Index into basis_ of the leaving row for entering row a, or d if none.
-  std::size_t leaving_position(const std::vector<double>& a) const;
+  std::size_t leaving_position(const double* a) const;  // a: d entries
   double inverse(std::size_t j, std::size_t k) const { return basis_inverse_[j * dimension_ + k]; }
 
   const RowFilter* rows_;

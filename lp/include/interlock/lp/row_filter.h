@@ -28,9 +28,10 @@ struct ApproxPoint {
 
 ApproxPoint approximate(const Vector& x);
 
-// A table row in doubles (each entry within 2^-52 relative of the exact one).
+// A table row in doubles (each entry within 2^-52 relative of the exact one):
+// a view into the filter's storage, valid until the next sync().
 struct ApproximateRow {
-  std::vector<double> a;
+  const double* a = nullptr;  // the row's d entries
   double b = 0;
   double norm = 0;      // |a|_1
   bool usable = false;  // false: some entry out of the filter's range
@@ -39,7 +40,8 @@ struct ApproximateRow {
 class RowFilter {
  public:
   // Keeps a reference to `table`; rows appended to it later are picked up by
-  // sync(). Rows must not change once the filter has seen them.
+  // sync(). Rows must not change once the filter has seen them, and all
+  // have the same length (else std::invalid_argument).
   explicit RowFilter(const std::vector<Halfspace>& table);
 
   void sync();
@@ -54,20 +56,30 @@ class RowFilter {
 
   const std::vector<Halfspace>& table() const { return *table_; }
   // Row i as seen so far by sync().
-  const ApproximateRow& approximate_row(std::size_t i) const { return rows_[i]; }
+  ApproximateRow approximate_row(std::size_t i) const {
+    const Scalars& row = scalars_[i];
+    return {approximate_entries_.data() + i * width_, row.b, row.norm, row.usable};
+  }
 
  private:
-  // A row with integer entries of at most 62 bits (bits < 0: none).
-  struct IntegerRow {
-    std::vector<std::int64_t> a;
-    std::int64_t b = 0;
-    int bits = -1;
+  // Per row: b and |a|_1 in doubles; the row in integers when every entry
+  // has at most 62 bits (integer_bits: the largest bit length; < 0: not).
+  struct Scalars {
+    double b = 0;
+    double norm = 0;
+    std::int64_t integer_b = 0;
+    int integer_bits = -1;
+    bool usable = false;
   };
-  static IntegerRow integer_row(const Halfspace& h);
+  void append(const Halfspace& h);
 
   const std::vector<Halfspace>* table_;
-  std::vector<ApproximateRow> rows_;
-  std::vector<IntegerRow> integer_rows_;
+  // Entries of row i at [i * width_, (i + 1) * width_): one allocation for
+  // all rows, not one per row (search tables hold hundreds of thousands).
+  std::size_t width_ = 0;
+  std::vector<double> approximate_entries_;
+  std::vector<std::int64_t> integer_entries_;
+  std::vector<Scalars> scalars_;
 };
 
 }  // namespace interlock
