@@ -19,11 +19,13 @@ namespace {
 enum class Side : signed char { undecided, staying, moving };
 
 // The rows of one constraint set (a pair's shared rows, or one of its
-// pieces) in a chart, for X of the pair's first body relative to its second
-// (forward) and for the opposite twist (backward). The layout is the same in
-// every chart.
+// pieces) in a chart. Each pair has a block of rows per direction, for X of
+// its first body relative to its second (forward) and for the opposite twist
+// (backward): its shared rows, then every other row of its pieces once.
+// A set picks ranges of its block. The layout is the same in every chart.
 struct ConstraintRows {
-  RowRange forward, backward;
+  std::size_t forward = 0, backward = 0;  // the first row of each block
+  std::vector<RowRange> picks;            // relative to the block's first row
 };
 
 class SideSearch {
@@ -97,66 +99,110 @@ class SideSearch {
   static std::size_t key_of(std::size_t id, bool first_moves) { return 2 * id + (first_moves ? 1 : 0); }
 
   void build_tables() {
-    const std::size_t rows = table_size();
+    std::vector<PairRows> pairs;
+    std::size_t rows = 3 * (dimension_ - 1);  // the box, and the cold start's artificial rows (start_at_lexmin)
+    for (const PairCone& cone : cones_) {
+      pairs.push_back(pair_rows(cone));
+      rows += 2 * pairs.back().rows.size();
+    }
     tables_.resize(dimension_);
     for (std::size_t k = 0; k < dimension_; ++k) {
       tables_[k] = unit_box(dimension_ - 1);
       tables_[k].reserve(rows);
     }
     row_owner_.reserve(rows);
-    row_owner_.assign(tables_[0].size(), RowOwner{kNoConstraint, true});
-    const auto add = [&](const Matrix& rows) {
-      ConstraintRows ranges;
-      for (bool forward : {true, false}) {
-        RowRange& range = forward ? ranges.forward : ranges.backward;
-        range.first = tables_[0].size();
-        for (std::size_t k = 0; k < dimension_; ++k)
-          for (const Vector& g : rows) tables_[k].push_back(chart_halfspace(forward ? g : -g, k));
-        range.second = tables_[0].size();
-        row_owner_.resize(range.second, RowOwner{constraint_rows_.size(), forward});
-      }
-      constraint_rows_.push_back(ranges);
-      pair_of_constraint_.push_back(piece_ids_.size());  // the pair being added
+    row_owner_.assign(tables_[0].size(), RowOwner{kNoConstraint, true, false});
+    chosen_piece_.resize(cones_.size());
+    for (std::size_t p = 0; p < cones_.size(); ++p) add_pair(p, pairs[p]);
+  }
+
+  // A pair's rows: its shared rows, then the other rows of its pieces (each
+  // part sorted, each row once); a piece as the positions of its rows beyond
+  // the shared ones. A piece is only added where its pair is cut, so the
+  // shared rows are active already: a piece repeating them would add no
+  // constraint, only table rows (and never an entering row: the first of
+  // equally violated rows enters).
+  struct PairRows {
+    Matrix rows;
+    std::size_t shared = 0;
+    std::vector<std::vector<std::size_t>> pieces;  // none for a single-piece cone
+  };
+
+  static PairRows pair_rows(const PairCone& cone) {
+    PairRows pair{shared_rows(cone), 0, {}};
+    pair.shared = pair.rows.size();
+    if (cone.pieces.size() == 1) return pair;
+    const auto shared_begin = pair.rows.begin(), shared_end = pair.rows.end();
+    Matrix beyond;
+    for (const Matrix& piece : cone.pieces)
+      std::set_difference(piece.begin(), piece.end(), shared_begin, shared_end, std::back_inserter(beyond));
+    std::sort(beyond.begin(), beyond.end());
+    beyond.erase(std::unique(beyond.begin(), beyond.end()), beyond.end());
+    for (const Matrix& piece : cone.pieces) {
+      std::vector<std::size_t> positions;
+      for (const Vector& g : piece)
+        if (!std::binary_search(shared_begin, shared_end, g))
+          positions.push_back(pair.shared + static_cast<std::size_t>(std::lower_bound(beyond.begin(), beyond.end(), g) -
+                                                                     beyond.begin()));
+      pair.pieces.push_back(std::move(positions));
+    }
+    pair.rows.insert(pair.rows.end(), beyond.begin(), beyond.end());
+    return pair;
+  }
+
+  // Positions as ranges, consecutive ones merged.
+  static std::vector<RowRange> ranges_of(const std::vector<std::size_t>& positions) {
+    std::vector<RowRange> ranges;
+    for (std::size_t i : positions) {
+      if (ranges.empty() || ranges.back().second != i) ranges.emplace_back(i, i);
+      ++ranges.back().second;
+    }
+    return ranges;
+  }
+
+  void add_pair(std::size_t p, const PairRows& pair) {
+    ConstraintRows block;
+    for (bool forward : {true, false}) {
+      (forward ? block.forward : block.backward) = tables_[0].size();
+      for (std::size_t k = 0; k < dimension_; ++k)
+        for (const Vector& g : pair.rows) tables_[k].push_back(chart_halfspace(forward ? g : -g, k));
+      row_owner_.resize(row_owner_.size() + pair.shared, RowOwner{constraint_rows_.size(), forward, false});
+      row_owner_.resize(tables_[0].size(), RowOwner{p, forward, true});
+    }
+    const auto add = [&](std::vector<RowRange> picks) {
+      ConstraintRows rows = block;
+      rows.picks = std::move(picks);
+      constraint_rows_.push_back(std::move(rows));
+      pair_of_constraint_.push_back(p);
       return constraint_rows_.size() - 1;
     };
-    for (const PairCone& cone : cones_) {
-      const Matrix shared = shared_rows(cone);
-      shared_id_.push_back(add(shared));
-      std::vector<std::size_t> pieces;
-      if (cone.pieces.size() > 1)
-        for (const Matrix& piece : cone.pieces) pieces.push_back(add(rows_beyond(piece, shared)));
-      piece_ids_.push_back(std::move(pieces));
-    }
+    shared_id_.push_back(add(pair.shared == 0 ? std::vector<RowRange>{} : std::vector<RowRange>{{0, pair.shared}}));
+    std::vector<std::size_t> pieces;
+    for (const std::vector<std::size_t>& positions : pair.pieces) pieces.push_back(add(ranges_of(positions)));
+    piece_ids_.push_back(std::move(pieces));
   }
 
-  // The rows of each chart's table: the box, every constraint forward and
-  // backward, and the artificial rows of the cold start (start_at_lexmin).
-  std::size_t table_size() const {
-    std::size_t constraint_rows = 0;
-    for (const PairCone& cone : cones_) {
-      const std::size_t shared = shared_rows(cone).size();
-      constraint_rows += shared;
-      if (cone.pieces.size() > 1)
-        for (const Matrix& piece : cone.pieces) constraint_rows += piece.size() - shared;
-    }
-    return 3 * (dimension_ - 1) + 2 * constraint_rows;
+  // Appends the table rows of constraint set `id` for the given direction.
+  void append_rows(std::size_t id, bool forward, std::vector<RowRange>& out) const {
+    const ConstraintRows& rows = constraint_rows_[id];
+    const std::size_t first = forward ? rows.forward : rows.backward;
+    for (const RowRange& pick : rows.picks) out.emplace_back(first + pick.first, first + pick.second);
   }
 
-  // A piece's rows not among the pair's shared rows (both sorted). A piece
-  // is only added where its pair is cut, so the shared rows are active
-  // already: repeating them would add no constraint, only table rows (and
-  // never an entering row: the first of equally violated rows enters).
-  static Matrix rows_beyond(const Matrix& piece, const Matrix& shared) {
-    Matrix beyond;
-    std::set_difference(piece.begin(), piece.end(), shared.begin(), shared.end(), std::back_inserter(beyond));
-    return beyond;
+  // Whether the point of `state` satisfies constraint set `id` in the given direction.
+  bool contains(const FilteredLexSimplex& state, std::size_t id, bool forward) const {
+    const ConstraintRows& rows = constraint_rows_[id];
+    const std::size_t first = forward ? rows.forward : rows.backward;
+    return std::all_of(rows.picks.begin(), rows.picks.end(), [&](const RowRange& pick) {
+      return state.filter().all_contain(first + pick.first, first + pick.second, state.point(),
+                                        state.approximate_point());
+    });
   }
 
   std::vector<RowRange> active_ranges(const Node& node, std::size_t h) const {
     const bool negative = h % 2 == 1;
     std::vector<RowRange> active = {{0, 2 * (dimension_ - 1)}};
-    for (const auto& [id, first_moves] : node.constraints)
-      active.push_back(first_moves != negative ? constraint_rows_[id].forward : constraint_rows_[id].backward);
+    for (const auto& [id, first_moves] : node.constraints) append_rows(id, first_moves != negative, active);
     return active;
   }
 
@@ -214,7 +260,8 @@ class SideSearch {
     std::vector<std::size_t> keys;
     for (const auto& [row, weight] : farkas) {
       if (row >= row_owner_.size() || row_owner_[row].id == kNoConstraint) continue;  // box or artificial row
-      keys.push_back(key_of(row_owner_[row].id, row_owner_[row].forward != negative));
+      const RowOwner& owner = row_owner_[row];
+      keys.push_back(key_of(owner.of_pieces ? chosen_piece_[owner.id] : owner.id, owner.forward != negative));
     }
     return keys;
   }
@@ -255,8 +302,7 @@ class SideSearch {
     const bool negative = h % 2 == 1;
     for (std::size_t c = node.seen[h]; c < node.constraints.size(); ++c) {
       const auto& [id, first_moves] = node.constraints[c];
-      const RowRange& r = first_moves != negative ? constraint_rows_[id].forward : constraint_rows_[id].backward;
-      if (!state.filter().all_contain(r.first, r.second, state.point(), state.approximate_point())) return false;
+      if (!contains(state, id, first_moves != negative)) return false;
     }
     return true;
   }
@@ -271,12 +317,9 @@ class SideSearch {
     const FilteredLexSimplex& state = *node.states[h];
     const bool negative = h % 2 == 1;
     const auto allows = [&](std::size_t p, bool first_moves) {
-      const auto contains = [&](std::size_t id) {
-        const RowRange& r = first_moves != negative ? constraint_rows_[id].forward : constraint_rows_[id].backward;
-        return state.filter().all_contain(r.first, r.second, state.point(), state.approximate_point());
-      };
-      if (!contains(shared_id_[p])) return false;
-      return piece_ids_[p].empty() || std::any_of(piece_ids_[p].begin(), piece_ids_[p].end(), contains);
+      const auto holds = [&](std::size_t id) { return contains(state, id, first_moves != negative); };
+      if (!holds(shared_id_[p])) return false;
+      return piece_ids_[p].empty() || std::any_of(piece_ids_[p].begin(), piece_ids_[p].end(), holds);
     };
     std::vector<Arc> arcs;
     for (std::size_t p = 0; p < cones_.size(); ++p) {
@@ -304,7 +347,7 @@ class SideSearch {
   }
 
   void add_constraint(Node& node, std::size_t id, bool first_moves) {
-    if (constraint_rows_[id].forward.first == constraint_rows_[id].forward.second) return;  // no rows
+    if (constraint_rows_[id].picks.empty()) return;  // no rows
     node.constraints.emplace_back(id, first_moves);
     node.has_key[key_of(id, first_moves)] = true;
   }
@@ -378,6 +421,7 @@ class SideSearch {
     }
     const PairCone& cone = cones_[unions[next]];
     for (std::size_t id : piece_ids_[unions[next]]) {
+      chosen_piece_[unions[next]] = id;
       Node child = node;
       add_constraint(child, id, child.side[cone.first] == Side::moving);
       visit();
@@ -403,8 +447,9 @@ class SideSearch {
   std::vector<std::vector<Halfspace>> tables_;  // per chart
   std::vector<ConstraintRows> constraint_rows_;
   struct RowOwner {
-    std::size_t id;  // constraint rows id, or kNoConstraint
+    std::size_t id;  // constraint rows id, the pair's index (of_pieces), or kNoConstraint
     bool forward;
+    bool of_pieces;  // a row of the pair's pieces beyond the shared ones
   };
   static constexpr std::size_t kNoConstraint = static_cast<std::size_t>(-1);
   std::vector<RowOwner> row_owner_;              // per table row (the same layout in every chart)
@@ -414,6 +459,9 @@ class SideSearch {
   std::vector<std::size_t> pair_of_constraint_;      // per constraint rows id
   std::vector<std::size_t> shared_id_;               // per pair
   std::vector<std::vector<std::size_t>> piece_ids_;  // per pair; empty for single-piece cones
+  // Per pair: the piece on the current path of decide_pieces (at most one
+  // per pair is active), which owns the rows of_pieces.
+  std::vector<std::size_t> chosen_piece_;
   bool stopped_ = false;
 };
 
