@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 namespace interlock {
 namespace {
@@ -55,6 +56,24 @@ TEST(RowFilter, SignsAreExactAcrossTheIntegerLimits) {
   EXPECT_GT(zero, 100u);
   EXPECT_GT(positive, 100u);
   EXPECT_GT(negative, 100u);
+}
+
+// Rows appended after the filter was made are seen after sync(), with their
+// entries in doubles; a row of another length is refused.
+TEST(RowFilter, SyncsAppendedRowsAndRefusesOtherLengths) {
+  std::vector<Halfspace> table = {{{Rational(1), Rational(0)}, Rational(1)}};
+  RowFilter filter(table);
+  for (long r = 2; r < 40; ++r) table.push_back({{Rational(r), Rational(-r)}, Rational(r, 3)});
+  filter.sync();
+  const ApproximateRow last = filter.approximate_row(table.size() - 1);
+  EXPECT_EQ(last.a[0], 39.0);
+  EXPECT_EQ(last.a[1], -39.0);
+  EXPECT_EQ(last.norm, 78.0);
+  const Vector x = {Rational(1, 3), Rational(0)};
+  EXPECT_EQ(filter.excess_sign(table.size() - 1, x, approximate(x)), 0);
+  EXPECT_EQ(filter.excess_sign(0, x, approximate(x)), -1);
+  table.push_back({{Rational(1)}, Rational(0)});
+  EXPECT_THROW(filter.sync(), std::invalid_argument);
 }
 
 }  // namespace
