@@ -62,13 +62,15 @@ class Engine {
     base_ = base_part(assembly);
   }
 
-  // Decides with `method` (not automatic) within `budget`; throws
-  // LpBudgetExhausted when that runs out or *cancelled is set.
+  // Decides with `method` (not automatic) within `budget` (for sides, and
+  // whatever extend_budget grants); throws LpBudgetExhausted when that runs
+  // out or *cancelled is set.
   PartitionResult run(PartitionMethod method, std::optional<std::size_t> budget,
-                      const std::atomic<bool>* cancelled = nullptr) {
+                      const std::atomic<bool>* cancelled = nullptr, BudgetExtension extend_budget = {}) {
     options_.method = method;
     options_.lp_budget = budget;
     options_.cancelled = cancelled;
+    options_.extend_budget = std::move(extend_budget);
     result_ = prepared_;
     result_.method = method;
     seen_.clear();
@@ -294,7 +296,8 @@ class Engine {
           make_primitive(primitive);
           return report(moving, primitive);
         },
-        result_.stats, options_.lp_budget, options_.cancelled, options_.progress, recorder ? &*recorder : nullptr);
+        result_.stats, options_.lp_budget, options_.cancelled, options_.progress, recorder ? &*recorder : nullptr,
+        options_.extend_budget);
     result_.sides_tree = std::move(tree);
   }
 
@@ -442,40 +445,44 @@ class Engine {
 // budgets are counts, so the answer and the reported separation are the same
 // on every machine. sides goes first: its work per LP is the smaller.
 //
-// On two threads a round runs both at once, on copies of the engine, and
-// keeps what the sequential order would: sides' answer if it decided (mcc is
+// sides is not restarted each round: when it has spent a round's budget, the
+// round's mcc run decides or the next round begins with sides going on where
+// it stands (its search is the same whatever the budget, which only says
+// where it stops). mcc restarts each round. On two threads mcc runs beside
+// sides, on a copy of the engine, and the rounds keep what the sequential
+// order would: sides' answer if it decided within the round's budget (mcc is
 // then cancelled), else mcc's. So the result does not depend on the threads.
 class AutomaticPartition {
  public:
   AutomaticPartition(Engine& engine, std::size_t first_budget, std::size_t threads)
-      : sides_(engine), first_budget_(first_budget) {
-    engine.decide_translation();  // once, before the copy
-    if (threads >= 2) {
-      mcc_.emplace(engine);
-      mcc_->without_progress();  // one thread reports progress
-    }
+      : sides_(with_translation_decided(engine)), mcc_(engine), budget_(first_budget), side_by_side_(threads >= 2) {
+    if (side_by_side_) mcc_.without_progress();  // one thread reports progress
   }
 
   PartitionResult run() {
-    for (std::size_t budget = first_budget_;; budget *= 4) {
-      std::optional<PartitionResult> decided = mcc_ ? round_side_by_side(budget) : round_in_turn(budget);
-      if (decided) {
-        decided->stats.abandoned_attempts += abandoned_.abandoned_attempts;
-        decided->stats.abandoned_work += abandoned_.abandoned_work;
-        return std::move(*decided);
-      }
+    if (side_by_side_) start_mcc();
+    std::optional<PartitionResult> decided;
+    try {
+      decided = sides_.run(PartitionMethod::sides, budget_, nullptr, [this] { return next_round(); });
+    } catch (const LpBudgetExhausted&) {
+      // mcc decided (or failed) in a round: sides was stopped.
+      abandon(budget_);
+    } catch (...) {
+      stop_mcc();
+      throw;
     }
+    stop_mcc();
+    if (!decided && mcc_error_) std::rethrow_exception(mcc_error_);
+    if (!decided) decided = std::move(mcc_result_);
+    decided->stats.abandoned_attempts += abandoned_.abandoned_attempts;
+    decided->stats.abandoned_work += abandoned_.abandoned_work;
+    return std::move(*decided);
   }
 
  private:
-  // The result of engine.run within the budget, or nullopt if it ran out.
-  static std::optional<PartitionResult> attempt(Engine& engine, PartitionMethod method, std::size_t budget,
-                                                const std::atomic<bool>* cancelled = nullptr) {
-    try {
-      return engine.run(method, budget, cancelled);
-    } catch (const LpBudgetExhausted&) {
-      return std::nullopt;
-    }
+  static Engine& with_translation_decided(Engine& engine) {
+    engine.decide_translation();  // once, before the copy
+    return engine;
   }
 
   void abandon(std::size_t budget) {
@@ -483,45 +490,58 @@ class AutomaticPartition {
     abandoned_.abandoned_work += budget;
   }
 
-  std::optional<PartitionResult> round_in_turn(std::size_t budget) {
-    for (PartitionMethod method : {PartitionMethod::sides, PartitionMethod::mcc}) {
-      if (std::optional<PartitionResult> result = attempt(sides_, method, budget)) return result;
-      abandon(budget);
+  // The mcc run of the round, or nullopt if it ran out (errors are kept).
+  std::optional<PartitionResult> attempt_mcc(const std::atomic<bool>* cancelled) {
+    try {
+      return mcc_.run(PartitionMethod::mcc, budget_, cancelled);
+    } catch (const LpBudgetExhausted&) {
+      return std::nullopt;
+    } catch (...) {
+      mcc_error_ = std::current_exception();
+      return std::nullopt;
     }
-    return std::nullopt;
   }
 
-  std::optional<PartitionResult> round_side_by_side(std::size_t budget) {
-    std::atomic<bool> cancel_mcc{false};
-    std::optional<PartitionResult> mcc_result;
-    std::exception_ptr mcc_error;
-    std::thread mcc_thread([&] {
-      try {
-        mcc_result = attempt(*mcc_, PartitionMethod::mcc, budget, &cancel_mcc);
-      } catch (...) {
-        mcc_error = std::current_exception();
-      }
-    });
-    std::optional<PartitionResult> sides_result;
-    std::exception_ptr sides_error;
-    try {
-      sides_result = attempt(sides_, PartitionMethod::sides, budget);
-    } catch (...) {
-      sides_error = std::current_exception();
+  void start_mcc() {
+    cancel_mcc_ = false;
+    mcc_thread_ = std::thread([this] { mcc_round_ = attempt_mcc(&cancel_mcc_); });
+  }
+
+  void stop_mcc() {
+    if (!mcc_thread_.joinable()) return;
+    cancel_mcc_ = true;  // its outcome no longer matters
+    mcc_thread_.join();
+  }
+
+  // sides has spent the round's budget: the round's mcc run decides (sides
+  // then stops: nullopt), or the next round's budget lets sides go on.
+  std::optional<std::size_t> next_round() {
+    std::optional<PartitionResult> mcc;
+    if (side_by_side_) {
+      mcc_thread_.join();
+      mcc = std::move(mcc_round_);
+    } else {
+      mcc = attempt_mcc(nullptr);
     }
-    if (sides_result || sides_error) cancel_mcc = true;  // mcc's outcome no longer matters
-    mcc_thread.join();
-    if (sides_error) std::rethrow_exception(sides_error);
-    if (sides_result) return sides_result;
-    abandon(budget);
-    if (mcc_error) std::rethrow_exception(mcc_error);
-    if (!mcc_result) abandon(budget);
-    return mcc_result;
+    if (mcc || mcc_error_) {
+      mcc_result_ = std::move(mcc);
+      return std::nullopt;
+    }
+    abandon(budget_);
+    budget_ *= 4;
+    if (side_by_side_) start_mcc();
+    return budget_;
   }
 
   Engine& sides_;
-  std::size_t first_budget_;
-  std::optional<Engine> mcc_;  // a copy for the second thread
+  Engine mcc_;  // a copy, so that it runs while sides stands paused (or beside it)
+  std::size_t budget_;
+  bool side_by_side_;
+  std::thread mcc_thread_;
+  std::atomic<bool> cancel_mcc_{false};
+  std::optional<PartitionResult> mcc_round_;  // written by the mcc thread, read after join
+  std::optional<PartitionResult> mcc_result_;
+  std::exception_ptr mcc_error_;
   PartitionStats abandoned_;
 };
 

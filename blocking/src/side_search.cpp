@@ -33,7 +33,7 @@ class SideSearch {
   SideSearch(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space,
              const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
              const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
-             SearchRecorder* recorder)
+             SearchRecorder* recorder, const BudgetExtension& extend_budget)
       : cones_(cones),
         body_count_(body_count),
         dimension_(static_cast<std::size_t>(space.dimension())),
@@ -43,6 +43,7 @@ class SideSearch {
         cancelled_(cancelled),
         progress_(progress),
         recorder_(recorder),
+        extend_budget_(extend_budget),
         pairs_of_body_(body_count) {
     for (std::size_t p = 0; p < cones.size(); ++p) {
       pairs_of_body_[cones[p].first].push_back(p);
@@ -73,10 +74,13 @@ class SideSearch {
   }
 
  private:
-  // Counts one LP, or throws if the budget is spent.
+  // Counts one LP, or throws if the budget is spent (and not extended).
   void spend_lp() {
-    if ((lp_budget_ && work(stats_) >= *lp_budget_) || (cancelled_ && cancelled_->load(std::memory_order_relaxed)))
-      throw LpBudgetExhausted();
+    if (cancelled_ && cancelled_->load(std::memory_order_relaxed)) throw LpBudgetExhausted();
+    while (lp_budget_ && work(stats_) >= *lp_budget_) {
+      lp_budget_ = extend_budget_ ? extend_budget_() : std::nullopt;
+      if (!lp_budget_) throw LpBudgetExhausted();
+    }
     ++stats_.lps;
   }
 
@@ -443,6 +447,7 @@ class SideSearch {
   const std::atomic<bool>* cancelled_;
   const std::function<void(const PartitionStats&)>& progress_;
   SearchRecorder* recorder_;
+  const BudgetExtension& extend_budget_;
   std::vector<std::vector<std::size_t>> pairs_of_body_;
   std::vector<std::vector<Halfspace>> tables_;  // per chart
   std::vector<ConstraintRows> constraint_rows_;
@@ -470,8 +475,9 @@ class SideSearch {
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space, std::size_t root,
                  const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
                  const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
-                 SearchRecorder* recorder) {
-  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress, recorder).run(root);
+                 SearchRecorder* recorder, const BudgetExtension& extend_budget) {
+  SideSearch(cones, body_count, space, on_separation, stats, lp_budget, cancelled, progress, recorder, extend_budget)
+      .run(root);
 }
 
 }  // namespace interlock

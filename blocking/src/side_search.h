@@ -67,14 +67,18 @@ class SidesTreeRecorder : public SearchRecorder {
   const std::vector<PairCone>& cones_;
 };
 
+// Called when the work budget is spent: a larger budget lets the search go
+// on where it stands, nullopt stops it.
+using BudgetExtension = std::function<std::optional<std::size_t>()>;
+
 // Adds its counts to `stats` (candidates = search nodes, pruned = subtrees
 // whose cut pairs allow no twist, covering_sets = blocking graphs tested).
-// Throws LpBudgetExhausted (covered_cells.h) rather than let stats.lps pass
-// lp_budget (which counts what `stats` held on entry), or once another
-// thread sets *cancelled.
+// Throws LpBudgetExhausted (covered_cells.h) rather than let work(stats)
+// pass lp_budget (which counts what `stats` held on entry) and whatever
+// extend_budget grants, or once another thread sets *cancelled.
 void side_search(const std::vector<PairCone>& cones, std::size_t body_count, const MotionSpace& space, std::size_t root,
                  const SeparationSink& on_separation, PartitionStats& stats, std::optional<std::size_t> lp_budget,
                  const std::atomic<bool>* cancelled, const std::function<void(const PartitionStats&)>& progress,
-                 SearchRecorder* recorder = nullptr);
+                 SearchRecorder* recorder = nullptr, const BudgetExtension& extend_budget = {});
 
 }  // namespace interlock

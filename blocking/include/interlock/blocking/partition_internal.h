@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <optional>
 
 #include "interlock/blocking/partition.h"
@@ -18,6 +19,9 @@ struct PartitionTuning {
   // mcc and sides: another thread sets it to stop the search (which then
   // throws LpBudgetExhausted).
   const std::atomic<bool>* cancelled = nullptr;
+  // sides: asked for more once lp_budget is spent; a larger budget lets the
+  // search go on where it stands, nullopt (or none) stops it. (auto's rounds.)
+  std::function<std::optional<std::size_t>()> extend_budget;
   bool corrupt_answers_for_testing = false;  // see CoveredCellsOptions
 };
 
