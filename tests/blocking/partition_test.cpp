@@ -330,6 +330,42 @@ TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
   EXPECT_GT(abandoned, 0u);
 }
 
+TEST(Partition, AutoGoesOnWithSidesAsAFreshRunWould) {
+  // sides is not restarted when a round's budget is spent: where it decides
+  // after such rounds, its result and counts are those of one unlimited run
+  // (translation: no shortcut whose method differs between the two).
+  std::mt19937 rng(2207);
+  testing::RandomAssemblyOptions gen;
+  gen.ambient = 3;
+  gen.max_parts = 6;
+  gen.max_contacts_per_pair = 5;
+  gen.degenerate = true;
+  std::size_t went_on = 0;
+  for (int i = 0; i < 40; ++i) {
+    const ContactSet a = testing::random_assembly(rng, gen);
+    PartitionSettings options;
+    options.method = PartitionMethod::automatic;
+    options.first_auto_budget = 1;
+    options.threads = 1;
+    const PartitionResult automatic = partition(a, options);
+    if (automatic.method != PartitionMethod::sides || automatic.stats.abandoned_attempts == 0) continue;
+    ++went_on;
+    options.method = PartitionMethod::sides;
+    const PartitionResult sides = partition(a, options);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    EXPECT_EQ(automatic.separable, sides.separable);
+    ASSERT_EQ(automatic.separations.size(), sides.separations.size());
+    for (std::size_t s = 0; s < sides.separations.size(); ++s) {
+      EXPECT_EQ(automatic.separations[s].subset, sides.separations[s].subset);
+      EXPECT_EQ(automatic.separations[s].twist, sides.separations[s].twist);
+    }
+    EXPECT_EQ(automatic.stats.lps, sides.stats.lps);
+    EXPECT_EQ(automatic.stats.candidates, sides.stats.candidates);
+    EXPECT_EQ(automatic.stats.pivots, sides.stats.pivots);
+  }
+  EXPECT_GT(went_on, 0u);
+}
+
 TEST(Partition, SubsetsRefusesLargeAssemblies) {
   ContactSet a;
   a.ambient = 3;
