@@ -382,6 +382,7 @@ class SideSearch {
     if (progress_ && stats_.candidates % 256 == 0) progress_(stats_);
   }
 
+  // Searches below `node`, which it uses up (the last child takes it over).
   void branch(Node& node, std::size_t first_new) {
     visit();
     if (!feasible_half_chart(node, first_new)) {
@@ -396,12 +397,13 @@ class SideSearch {
       if (node.moving > 0) decide_pieces(node, cut_unions(node), 0);
       return;
     }
-    for (Side side : {Side::moving, Side::staying}) {
-      Node child = node;
-      assign(child, *body, side);
-      branch(child, node.constraints.size());
-      if (stopped_) return;
-    }
+    const std::size_t first_of_child = node.constraints.size();
+    Node moving = node;
+    assign(moving, *body, Side::moving);
+    branch(moving, first_of_child);
+    if (stopped_) return;
+    assign(node, *body, Side::staying);  // the node itself is not needed after its last child
+    branch(node, first_of_child);
   }
 
   // Cut pairs whose cone is a union of several pieces.
