@@ -629,6 +629,7 @@ int run_command(const Commands& commands, const Arguments& args, const CheckArgu
     return run_cells(args);
   } catch (const InputError& e) {
     std::cerr << "interlock: error: " << one_line(e.what()) << "\n";
+    if (args.json) std::cout << input_error_json(e);  // the same as data, with the exact point
     return kExitInput;
   } catch (const std::exception& e) {
     std::cerr << "interlock: internal error: " << one_line(e.what()) << "\n";

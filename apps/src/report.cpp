@@ -306,4 +306,13 @@ std::string cells_json(const std::vector<std::string>& names, const CoveredCells
   return out.dump(2) + "\n";
 }
 
+std::string input_error_json(const InputError& error) {
+  nlohmann::json out = {{"file", error.file()}, {"place", error.place()}, {"problem", error.problem()}};
+  if (!error.point().empty()) {
+    out["point"] = nlohmann::json::array();
+    for (const Rational& x : error.point()) out["point"].push_back(x.to_string());
+  }
+  return nlohmann::json{{"error", out}}.dump() + "\n";
+}
+
 }  // namespace interlock

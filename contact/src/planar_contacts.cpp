@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace interlock {
 namespace {
@@ -64,7 +65,9 @@ ContactAnalysis planar_contacts(const std::vector<PolygonPart>& parts, const Pol
   try {
     spatial = polyhedral_contacts(prisms, options);
   } catch (const ContactError& e) {
-    throw ContactError(without_heights(e.what()));
+    Vector point = e.point();
+    if (!point.empty()) point.pop_back();  // the prism's height
+    throw ContactError(without_heights(e.what()), std::move(point));
   }
   ContactAnalysis out;
   out.assembly.ambient = 2;

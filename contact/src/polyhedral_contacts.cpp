@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <thread>
 
 #include "boundary_intersection.h"
@@ -255,10 +259,10 @@ class PairAnalysis {
       const LocalCone& moving = cones_.at(a_, summary_.moving, p, faces_a);
       const LocalCone& fixed = cones_.at(b_, summary_.fixed, p, faces_b);
       LocalConstraint c = local_constraint(moving, fixed);
-      if (c.overlap) throw ContactError(overlap_message(p, *c.overlap));
+      if (c.overlap) throw overlap_error(p, *c.overlap, faces_a, faces_b);
       return c;
     } catch (const MeshError& e) {
-      throw ContactError(e.what());
+      throw ContactError(e.what(), e.point());
     }
   }
 
@@ -281,17 +285,49 @@ class PairAnalysis {
     for (const std::vector<Vec3>& u : c.unions) add_segment_union(s, u);
   }
 
-  // A point inside both parts near p, along the common interior direction d.
-  std::string overlap_message(const Vec3& p, const Vec3& d) const {
+  // A point inside both parts near p, along the common interior direction
+  // d, and the overlap's depth there: how far the point where p + t d
+  // first leaves a part lies from the planes of the faces through p (the
+  // least positive distance; the exit's distance from p if none).
+  ContactError overlap_error(const Vec3& p, const Vec3& d, const std::vector<std::size_t>& faces_a,
+                             const std::vector<std::size_t>& faces_b) const {
+    const Rational exit = std::min(first_exit(a_, p, d), first_exit(b_, p, d));
+    double depth = exit.to_double() * std::sqrt(dot(d, d).to_double());
+    for (const auto& [solid, faces] : {std::pair{&a_, &faces_a}, std::pair{&b_, &faces_b}})
+      for (const std::size_t f : *faces) {
+        const Vec3& n = solid->faces[f].normal;
+        const double across = exit.to_double() * std::fabs(dot(n, d).to_double()) / std::sqrt(dot(n, n).to_double());
+        if (across > 0) depth = std::min(depth, across);
+      }
+    char deep[64];
+    std::snprintf(deep, sizeof deep, "; they overlap ~%.3g deep there", depth);
     Rational scale(1);
     for (const Rational& x : d) scale = std::max(scale, x.abs());
     Rational step = Rational(1) / scale;
     for (int halvings = 0; halvings < 200; ++halvings, step /= Rational(2)) {
       const Vec3 q = p + step * d;
       if (locate(a_, q) == Location::inside && locate(b_, q) == Location::inside)
-        return "parts " + names() + " overlap: the point " + to_decimal_text(q) + " is inside both";
+        return ContactError("parts " + names() + " overlap: the point " + to_decimal_text(q) + " is inside both" + deep,
+                            to_vector(q));
     }
-    return "parts " + names() + " overlap near " + to_decimal_text(p) + " in direction " + to_decimal_text(d);
+    return ContactError(
+        "parts " + names() + " overlap near " + to_decimal_text(p) + " in direction " + to_decimal_text(d) + deep,
+        to_vector(p));
+  }
+
+  // The smallest t > 0 where p + t d meets the boundary of s (p is on it, d
+  // points into s).
+  static Rational first_exit(const Solid& s, const Vec3& p, const Vec3& d) {
+    std::optional<Rational> best;
+    for (const SolidFace& f : s.faces) {
+      const Rational along = dot(f.normal, d);
+      if (along.is_zero()) continue;
+      const Rational t = (f.offset - dot(f.normal, p)) / along;
+      if (t.sign() <= 0 || (best && *best <= t)) continue;
+      if (face_contains(s, f, p + t * d)) best = t;
+    }
+    if (!best) throw std::logic_error("overlap: a ray into part \"" + s.name + "\" never leaves it");
+    return *best;
   }
 
   void add_segment_union(const std::array<Vec3, 2>& s, const std::vector<Vec3>& u) {
@@ -327,7 +363,7 @@ std::vector<Solid> make_solids(const std::vector<PartMesh>& parts, std::vector<s
     try {
       solids.push_back(make_solid(part));
     } catch (const MeshError& e) {
-      throw ContactError(e.what());
+      throw ContactError(e.what(), e.point());
     }
     notes.insert(notes.end(), solids.back().notes.begin(), solids.back().notes.end());
   }
@@ -351,8 +387,9 @@ PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::si
     for (const auto& [inner, outer] : {std::pair{i, j}, std::pair{j, i}})
       if (locate(solids[outer], solids[inner].vertices[0]) == Location::inside)
         throw ContactError("parts \"" + solids[inner].name + "\" and \"" + solids[outer].name + "\" overlap: \"" +
-                           solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
-                           to_decimal_text(solids[inner].vertices[0]) + " is inside)");
+                               solids[inner].name + "\" lies inside \"" + solids[outer].name + "\" (its vertex " +
+                               to_decimal_text(solids[inner].vertices[0]) + " is inside)",
+                           to_vector(solids[inner].vertices[0]));
     return out;
   }
   out.touching = true;

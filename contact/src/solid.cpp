@@ -54,8 +54,65 @@ bool polygon_contains(const Solid& solid, const SolidFace& f, const Point2& q) {
   return inside;
 }
 
-std::string face_name(const Solid& solid, std::size_t f) {
-  return "part \"" + solid.name + "\" (" + solid.source + "): face " + std::to_string(f + 1);
+std::string face_name(const std::string& part, const std::string& source, std::size_t f) {
+  return "part \"" + part + "\" (" + source + "): face " + std::to_string(f + 1);
+}
+
+std::string face_name(const Solid& solid, std::size_t f) { return face_name(solid.name, solid.source, f); }
+
+// Twice the signed area of the triangle o, a, b in a 2-D view.
+Rational area2(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.u - o.u) * (b.v - o.v) - (a.v - o.v) * (b.u - o.u);
+}
+
+// Two edges of a face loop that cross at a point inside both (a bowtie).
+struct Crossing {
+  std::size_t first, second;  // edge i runs from loop[i] to the next vertex
+  Vec3 at;
+};
+
+// The first crossing of non-adjacent edges of a planar loop, viewed along
+// drop_axis (not parallel to its plane). Edges that only touch or overlap
+// along a line are no crossing: a loop around a hole through a bridge edge
+// (traversed once each way) is a valid face.
+std::optional<Crossing> first_crossing(const std::vector<Vec3>& points, const std::vector<std::size_t>& loop,
+                                       int drop_axis) {
+  const std::size_t m = loop.size();
+  const auto at = [&](std::size_t i) { return project(points[loop[i % m]], drop_axis); };
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 2; j < m; ++j) {
+      if (i == 0 && j == m - 1) continue;  // adjacent through vertex 0
+      const Point2 a = at(i), b = at(i + 1), c = at(j), d = at(j + 1);
+      if (turn_sign(a, b, c) * turn_sign(a, b, d) >= 0 || turn_sign(c, d, a) * turn_sign(c, d, b) >= 0) continue;
+      const Rational cda = area2(c, d, a), t = cda / (cda - area2(c, d, b));  // where ab meets cd's line
+      const Vec3& from = points[loop[i]];
+      return Crossing{i, j, from + t * (points[loop[(i + 1) % m]] - from)};
+    }
+  return std::nullopt;
+}
+
+[[noreturn]] void throw_crossing(const std::string& face, const Crossing& c) {
+  throw MeshError(face + " intersects itself (its edges " + std::to_string(c.first + 1) + " and " +
+                      std::to_string(c.second + 1) + " cross at " + to_decimal_text(c.at) + ")",
+                  c.at);
+}
+
+// A loop of zero area is left out unless it is a bowtie in a plane: two
+// triangles of opposite orientation and equal area, which no export means.
+void check_zero_area_loop(const PartMesh& mesh, std::size_t f, const std::vector<Vec3>& points,
+                          const std::vector<std::size_t>& loop) {
+  for (std::size_t k = 2; k < loop.size(); ++k) {
+    const Vec3 normal = cross(points[loop[1]] - points[loop[0]], points[loop[k]] - points[loop[0]]);
+    if (is_zero(normal)) continue;
+    for (const std::size_t v : loop)
+      if (dot(normal, points[v] - points[loop[0]]) != 0) return;  // not planar: reported as such elsewhere
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+      if (normal[i].abs() > normal[axis].abs()) axis = i;
+    if (const std::optional<Crossing> c = first_crossing(points, loop, axis))
+      throw_crossing(face_name(mesh.name, mesh.source, f), *c);
+    return;
+  }
 }
 
 // Along every line the directed edges must cancel: a closed, consistently
@@ -180,6 +237,7 @@ MergedMesh merge_equal_vertices(const PartMesh& mesh) {
     }
     while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
     if (loop.size() < 3 || is_zero(newell_normal(out.points, loop))) {
+      check_zero_area_loop(mesh, f, out.points, loop);
       ++out.dropped_faces;
       continue;
     }
@@ -219,6 +277,8 @@ void add_faces(Solid& solid, MergedMesh merged) {
     face.drop_axis = 0;
     for (int k = 1; k < 3; ++k)
       if (face.normal[k].abs() > face.normal[face.drop_axis].abs()) face.drop_axis = k;
+    if (const std::optional<Crossing> c = first_crossing(solid.vertices, loop, face.drop_axis))
+      throw_crossing(face_name(solid, merged.input_face[i]), *c);
     face.loop = std::move(loop);
     solid.faces.push_back(std::move(face));
   }

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "broad_phase.h"
@@ -48,10 +49,16 @@ struct Solid {
   std::vector<std::string> notes;  // repairs made, one line each
 };
 
-// Thrown for meshes that cannot be a solid's boundary; what() names the part.
+// Thrown for meshes that cannot be a solid's boundary; what() names the
+// part, point() the exact point it names (empty if none).
 class MeshError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit MeshError(const std::string& what, Vector point = {}) : std::runtime_error(what), point_(std::move(point)) {}
+  MeshError(const std::string& what, const Vec3& point) : MeshError(what, to_vector(point)) {}
+  const Vector& point() const { return point_; }
+
+ private:
+  Vector point_;
 };
 
 // A part's mesh over its distinct points (equal vertices merged), each face

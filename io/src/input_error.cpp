@@ -7,6 +7,11 @@ namespace interlock {
 InputError::InputError(std::string file, std::string place, std::string problem)
     : InputError(file + ": " + (place.empty() ? "" : place + ": ") + problem, file, place, problem) {}
 
+InputError::InputError(std::string file, std::string place, std::string problem, Vector point)
+    : InputError(std::move(file), std::move(place), std::move(problem)) {
+  point_ = std::move(point);
+}
+
 InputError InputError::at_line(std::string file, std::size_t line, std::string problem) {
   const std::string number = std::to_string(line);
   return InputError(file + ":" + number + ": " + problem, file, "line " + number, problem);

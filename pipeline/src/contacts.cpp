@@ -63,7 +63,7 @@ ContactAnalysis analyse_contacts(const Assembly& assembly, ContactBound bound,
     out.tolerance = assembly.tolerance;
     return out;
   } catch (const ContactError& e) {
-    throw InputError(assembly.source, "", e.what() + contact_problem_hint(assembly));
+    throw InputError(assembly.source, "", e.what() + contact_problem_hint(assembly), e.point());
   }
 }
 

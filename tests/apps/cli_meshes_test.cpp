@@ -189,6 +189,30 @@ TEST(CliMeshes, OverlappingPartsAreAnInputError) {
   EXPECT_NE(r.out.find("inside both"), std::string::npos) << r.out;
 }
 
+// The sentence prints the point in decimals; --json carries it exactly.
+TEST(CliMeshes, JsonErrorCarriesTheExactPoint) {
+  const std::string dir = ::testing::TempDir() + "overlapping_thirds";
+  std::filesystem::create_directories(dir);
+  const interlock::Rational third(1, 3), four_thirds(4, 3);
+  interlock::write_mesh_file({interlock::test::box_mesh("a", {0, 0, 0}, {1, 1, 1})}, dir + "/a.off");
+  interlock::write_mesh_file(
+      {interlock::test::box_mesh("b", {third, third, third}, {four_thirds, four_thirds, four_thirds})}, dir + "/b.off");
+  EXPECT_EQ(run_cli("solve " + dir + " --json").status, 2);
+  const CliRun r = run_cli("solve " + dir + " --json 2>/dev/null | cat");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["error"]["file"], dir);
+  EXPECT_NE(j["error"]["problem"].get<std::string>().find("; they overlap ~0.667 deep there"), std::string::npos)
+      << r.out;
+  ASSERT_EQ(j["error"]["point"].size(), 3u) << r.out;
+  for (const auto& x : j["error"]["point"]) {
+    const std::string text = x.get<std::string>();
+    EXPECT_NE(text.find('/'), std::string::npos) << r.out;  // a fraction, exactly
+  }
+  // Errors without a point have none.
+  const CliRun missing = run_cli("solve " + dir + "/nothing.off --json 2>/dev/null | cat");
+  EXPECT_FALSE(nlohmann::json::parse(missing.out)["error"].contains("point")) << missing.out;
+}
+
 TEST(CliMeshes, DuplicatedVerticesAreMergedWithANote) {
   // "top" lists its bottom corners twice (8-11 repeat 0-3), as polygon
   // soups do; the output says that they were merged.

@@ -122,6 +122,40 @@ TEST(PolyhedralContacts, DuplicatedVerticesAreMergedAndSaidSo) {
   EXPECT_EQ(c.notes, std::vector<std::string>{"part \"top\": merged 4 duplicated vertex(es) (equal coordinates)"});
 }
 
+// A bowtie face used to be reported as a surface that is not closed.
+TEST(PolyhedralContacts, BowtieFaceIsReportedAsIntersectingItself) {
+  PartMesh zero_area = box_mesh("a", at(0, 0, 0), at(1, 1, 1));
+  zero_area.faces[1] = {4, 7, 5, 6};  // the top face's corners in bowtie order: two opposite triangles
+  PartMesh skewed = box_mesh("b", at(0, 0, 0), at(1, 1, 1));
+  skewed.vertices.push_back(v3(3, 2, 1));
+  skewed.faces[1] = {4, 8, 5, 6};  // crossing itself with positive area
+  for (const PartMesh& mesh : {zero_area, skewed}) {
+    try {
+      analyse({mesh});
+      FAIL() << "no error";
+    } catch (const ContactError& e) {
+      EXPECT_NE(std::string(e.what()).find("face 2 intersects itself (its edges 1 and 3 cross at ("), std::string::npos)
+          << e.what();
+      ASSERT_EQ(e.point().size(), 3u) << e.what();
+      EXPECT_EQ(e.point()[2], Rational(1));
+    }
+  }
+}
+
+TEST(PolyhedralContacts, OverlapErrorCarriesThePointAndNamesTheDepth) {
+  try {
+    analyse({box_mesh("a", at(0, 0, 0), at(2, 2, 2)), box_mesh("b", at(1, 1, 1), at(3, 3, 3))});
+    FAIL() << "no error";
+  } catch (const ContactError& e) {
+    EXPECT_NE(std::string(e.what()).find("; they overlap ~1 deep there"), std::string::npos) << e.what();
+    ASSERT_EQ(e.point().size(), 3u);
+    for (const Rational& x : e.point()) {
+      EXPECT_GT(x, Rational(1)) << e.what();
+      EXPECT_LT(x, Rational(2)) << e.what();
+    }
+  }
+}
+
 TEST(PolyhedralContacts, OpenMeshIsAnError) {
   PartMesh open = box_mesh("a", at(0, 0, 0), at(1, 1, 1));
   open.faces.pop_back();

@@ -7,6 +7,7 @@
 #include "interlock/arrangement/covered_cells.h"
 #include "interlock/blocking/partition.h"
 #include "interlock/blocking/verify.h"
+#include "interlock/io/input_error.h"
 #include "interlock/io/input_files.h"
 
 namespace interlock {
@@ -39,5 +40,9 @@ std::string verify_json(const VerifyResult& result);
 
 std::string cells_text(const std::vector<std::string>& names, const CoveredCellsResult& result);
 std::string cells_json(const std::vector<std::string>& names, const CoveredCellsResult& result, double seconds);
+
+// An input error as data, for --json: {"error": {"file", "place", "problem"}},
+// with "point" (exact rationals as strings) when the problem is at a point.
+std::string input_error_json(const InputError& error);
 
 }  // namespace interlock

@@ -27,6 +27,8 @@
 
 #include <functional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "interlock/model/contact_analysis.h"
@@ -35,10 +37,17 @@
 namespace interlock {
 
 // Input that cannot be analysed: overlapping parts, a mesh that is not a
-// closed, consistently oriented, planar-faced surface. what() is one line.
+// closed, consistently oriented, planar-faced surface. what() is one line;
+// point() is the exact point it names (a point inside both parts, where a
+// face crosses itself), empty if none.
 class ContactError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ContactError(const std::string& what, Vector point = {})
+      : std::runtime_error(what), point_(std::move(point)) {}
+  const Vector& point() const { return point_; }
+
+ private:
+  Vector point_;
 };
 
 struct PolyhedralContactOptions {
