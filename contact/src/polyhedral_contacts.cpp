@@ -401,6 +401,81 @@ PairOutput analyse_pair(const std::vector<Solid>& solids, std::size_t i, std::si
   return out;
 }
 
+// The solid's faces grouped by the connected piece of the surface they
+// lie on (faces joined where they share a vertex), each as a mesh named
+// after the part and its shell's number; an empty list for one shell.
+std::vector<PartMesh> shells_of(const Solid& solid) {
+  std::vector<std::size_t> parent(solid.vertices.size());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  const auto root = [&](std::size_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const SolidFace& f : solid.faces)
+    for (const std::size_t v : f.loop) parent[root(v)] = root(f.loop[0]);
+  std::map<std::size_t, std::size_t> shell_of_root;
+  std::vector<PartMesh> shells;
+  std::vector<std::map<std::size_t, std::size_t>> index_in_shell;
+  for (const SolidFace& f : solid.faces) {
+    const auto [it, added] = shell_of_root.emplace(root(f.loop[0]), shells.size());
+    if (added) {
+      shells.emplace_back();
+      shells.back().name = solid.name + " shell " + std::to_string(shells.size());
+      shells.back().source = solid.source;
+      index_in_shell.emplace_back();
+    }
+    PartMesh& shell = shells[it->second];
+    std::vector<std::size_t> loop;
+    for (const std::size_t v : f.loop) {
+      const auto [at, fresh] = index_in_shell[it->second].emplace(v, shell.vertices.size());
+      if (fresh) shell.vertices.push_back(to_vector(solid.vertices[v]));
+      loop.push_back(at->second);
+    }
+    shell.faces.push_back(std::move(loop));
+  }
+  if (shells.size() < 2) return {};
+  return shells;
+}
+
+// Six times the volume a shell's faces enclose as oriented (negative: a
+// cavity's wall, the faces being the part's outward ones).
+Rational enclosed_volume6(const PartMesh& shell) {
+  Rational volume6;
+  for (const std::vector<std::size_t>& f : shell.faces)
+    for (std::size_t i = 1; i + 1 < f.size(); ++i) {
+      const Vector &a = shell.vertices[f[0]], &b = shell.vertices[f[i]], &c = shell.vertices[f[i + 1]];
+      volume6 +=
+          a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+  return volume6;
+}
+
+// A part whose surface has several shells is a union of bodies only if
+// the bodies do not overlap: each pair of shells that enclose volume (not
+// cavities' walls) is analysed as two parts, and an overlap is an error.
+// (A cavity reaching out of its body is not detected here.)
+void check_shells_apart(const Solid& solid) {
+  std::vector<Solid> bodies;
+  for (const PartMesh& shell : shells_of(solid))
+    if (enclosed_volume6(shell).sign() > 0) try {
+        bodies.push_back(make_solid(shell));
+      } catch (const MeshError& e) {
+        throw ContactError(e.what(), e.point());
+      }
+  if (bodies.size() < 2) return;
+  std::vector<OuterBox> boxes;
+  for (const Solid& s : bodies) boxes.push_back(outer_box(s.box_lo, s.box_hi));
+  LocalConeCache cones(bodies.size());
+  for (const auto& [i, j] : overlapping_pairs(boxes)) {
+    try {
+      analyse_pair(bodies, i, j, ContactBound::outer, cones);
+    } catch (const ContactError& e) {
+      throw ContactError("part \"" + solid.name + "\" (" + solid.source + "): its shells overlap: " + e.what(),
+                         e.point());
+    }
+  }
+}
+
 }  // namespace
 
 ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const PolyhedralContactOptions& options) {
@@ -408,6 +483,7 @@ ContactAnalysis polyhedral_contacts(const std::vector<PartMesh>& parts, const Po
   out.assembly.ambient = 3;
   for (const PartMesh& part : parts) out.assembly.parts.push_back(part.name);
   const std::vector<Solid> solids = make_solids(parts, out.notes);
+  for (const Solid& s : solids) check_shells_apart(s);
   std::vector<OuterBox> boxes;
   for (const Solid& s : solids) boxes.push_back(outer_box(s.box_lo, s.box_hi));
   const std::vector<std::pair<std::size_t, std::size_t>> candidates = overlapping_pairs(boxes);

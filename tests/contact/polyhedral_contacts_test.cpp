@@ -156,6 +156,43 @@ TEST(PolyhedralContacts, OverlapErrorCarriesThePointAndNamesTheDepth) {
   }
 }
 
+// The faces of b appended to a's mesh, reversed if `cavity` (b's box a hole in a).
+PartMesh with_shell(PartMesh a, const PartMesh& b, bool cavity) {
+  const std::size_t base = a.vertices.size();
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (std::vector<std::size_t> f : b.faces) {
+    for (std::size_t& v : f) v += base;
+    if (cavity) std::reverse(f.begin(), f.end());
+    a.faces.push_back(f);
+  }
+  return a;
+}
+
+// Two overlapping shells in one part used to give only a note (from the reader).
+TEST(PolyhedralContacts, OverlappingShellsOfOnePartAreAnError) {
+  const PartMesh a = box_mesh("a", at(0, 0, 0), at(2, 2, 2));
+  try {
+    analyse({with_shell(a, box_mesh("a", at(1, 1, 1), at(3, 3, 3)), false)});
+    FAIL() << "no error";
+  } catch (const ContactError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "part \"a\" (test box a): its shells overlap: parts \"a shell 1\" / \"a shell 2\" overlap"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.point().size(), 3u);
+  }
+  // Nested bodies overlap too; a cavity's wall and bodies apart do not.
+  const PartMesh big = box_mesh("a", at(0, 0, 0), at(4, 4, 4)), small = box_mesh("a", at(1, 1, 1), at(2, 2, 2));
+  EXPECT_THROW(analyse({with_shell(big, small, false)}), ContactError);
+  EXPECT_NO_THROW(analyse({with_shell(big, small, true)}));
+  EXPECT_NO_THROW(analyse({with_shell(a, box_mesh("a", at(3, 0, 0), at(4, 1, 1)), false)}));
+  // A body in the cavity (a rattle) lies in a hole, not in the body.
+  EXPECT_THROW(analyse({with_shell(
+                   with_shell(box_mesh("a", at(0, 0, 0), at(4, 4, 4)), box_mesh("a", at(1, 1, 1), at(3, 3, 3)), true),
+                   box_mesh("a", at(2, 2, 2), at(5, 5, 5)), false)}),
+               ContactError);
+}
+
 TEST(PolyhedralContacts, OpenMeshIsAnError) {
   PartMesh open = box_mesh("a", at(0, 0, 0), at(1, 1, 1));
   open.faces.pop_back();
