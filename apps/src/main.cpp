@@ -131,13 +131,17 @@ class Progress {
     last_ = {};  // the next update is due at once
   }
   void update(const PartitionStats& s) {
-    // A run of auto starts from the preparation's counts again.
-    if (s.lps < last_lps_ || runs_ == 0) ++runs_;
-    last_lps_ = s.lps;
+    // auto's rounds grow the work budget; a run of mcc or sides has one round.
+    if (s.budget > budget_) {
+      ++rounds_;
+      budget_ = s.budget;
+    }
     std::string line = method_;
-    if (method_ == "auto") line += " run " + std::to_string(runs_);
+    if (method_ == "auto")
+      line += " round " + std::to_string(rounds_) + " (" + to_string(s.running) + ", work " + std::to_string(work(s)) +
+              " of " + std::to_string(s.budget) + ")";
     line += ": ";
-    if (method_ == "mcc")
+    if (s.running == PartitionMethod::mcc)
       line += "chart " + std::to_string(s.charts) + (charts_ ? " of " + std::to_string(charts_) : "") + ", ";
     line += counted(s.candidates, "candidate") + ", " + counted(s.lps, "LP") + ", " +
             counted(s.covering_sets, "covering set");
@@ -170,8 +174,8 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
   std::string method_ = "search";
   std::size_t charts_ = 0;
-  std::size_t runs_ = 0;
-  std::size_t last_lps_ = 0;
+  std::size_t rounds_ = 0;
+  std::size_t budget_ = 0;
 };
 
 struct Arguments {

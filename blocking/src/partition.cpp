@@ -71,6 +71,8 @@ class Engine {
     options_.cancelled = cancelled;
     result_ = prepared_;
     result_.method = method;
+    result_.stats.running = method;
+    result_.stats.budget = budget.value_or(0);
     seen_.clear();
     if (!locked_shortcut() && !disconnected_shortcut() && !translation_shortcut()) {
       switch (options_.method) {

@@ -302,7 +302,7 @@ class SideSearch {
 
   void visit() {
     ++stats_.candidates;
-    if (progress_ && stats_.candidates % 256 == 0) progress_(stats_);
+    if (progress_ && stats_.candidates % 256 == 1) progress_(stats_);  // the first at once
   }
 
   void branch(Node& node, std::size_t first_new) {

@@ -206,6 +206,11 @@ TEST(Cli, ProgressForcedWhenStderrIsNotATerminal) {
   EXPECT_EQ(r.out,
             "reading the contacts file\npreparing the pair cones of 2 parts\n"
             "mcc: chart 3 of 3, 2 candidates, 2 LPs, 1 covering set\n");
+  // auto names its round, the method running and the round's work budget.
+  r = run_cli("partition " + example("peg_in_hole.json") + " --motion rigid --progress 2>&1 >/dev/null | cat");
+  EXPECT_NE(r.out.find("\nauto round 1 (sides, work 3 of 2000): 1 candidate, 3 LPs, 0 covering sets\n"),
+            std::string::npos)
+      << r.out;
   r = run_cli("partition " + example("peg_in_hole.json") + " --method mcc 2>&1 >/dev/null | cat");
   EXPECT_EQ(r.out, "");  // not a terminal, not asked
   r = run_cli("cells " + std::string(INTERLOCK_SOURCE_DIR) +

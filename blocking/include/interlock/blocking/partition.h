@@ -45,6 +45,9 @@ struct PartitionStats {
   std::size_t abandoned_work = 0;      // the work those runs did (see work(); not included above)
   double seconds = 0;
   double dbg_seconds = 0;  // of which building and testing blocking graphs (pruning tests included)
+  // For progress displays: the method counting, and its work budget (auto's round; 0: none).
+  PartitionMethod running = PartitionMethod::mcc;
+  std::size_t budget = 0;
 };
 
 // The sides search's tree in depth-first order, for certificates
