@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "interlock/apps/report.h"
@@ -155,23 +156,55 @@ nlohmann::json tolerance_json(const ToleranceReport& r) {
                        {"merged_vertices", p.merged_vertices},
                        {"inserted_vertices", p.inserted_vertices},
                        {"dropped_faces", p.dropped_faces}});
-  return {{"distance", r.distance.to_string()},
-          {"max_angle", r.max_angle},
-          {"rotated_frame", r.rotated_frame},
-          {"normal_clusters", clusters},
-          {"planes", planes},
-          {"changes", changes},
-          {"repairs", repairs},
-          {"contact_planes", r.contact_planes},
-          {"snapped_face_pairs", r.snapped_face_pairs},
-          {"moved_vertices", r.moved_vertices},
-          {"t_junction_vertices", r.t_junction_vertices},
-          {"triangulated_faces", r.triangulated_faces},
-          {"largest_gap", r.largest_gap},
-          {"largest_overlap", r.largest_overlap},
-          {"largest_move", r.largest_move},
-          {"largest_angle_change", r.largest_angle_change},
-          {"largest_offset_change", r.largest_offset_change}};
+  nlohmann::json out = {{"distance", r.distance.to_string()},
+                        {"max_angle", r.max_angle},
+                        {"rotated_frame", r.rotated_frame},
+                        {"normal_clusters", clusters},
+                        {"planes", planes},
+                        {"changes", changes},
+                        {"repairs", repairs},
+                        {"contact_planes", r.contact_planes},
+                        {"snapped_face_pairs", r.snapped_face_pairs},
+                        {"moved_vertices", r.moved_vertices},
+                        {"t_junction_vertices", r.t_junction_vertices},
+                        {"triangulated_faces", r.triangulated_faces},
+                        {"largest_gap", r.largest_gap},
+                        {"largest_overlap", r.largest_overlap},
+                        {"largest_move", r.largest_move},
+                        {"largest_angle_change", r.largest_angle_change},
+                        {"largest_offset_change", r.largest_offset_change}};
+  if (r.rotated_frame) {
+    out["frame_rotation"] = nlohmann::json::array();
+    for (const Vector& row : r.frame_rotation) out["frame_rotation"].push_back(exact_strings(row));
+    out["frame_origin"] = exact_strings(r.frame_origin);
+  }
+  return out;
+}
+
+// The twist (v, w) seen in tolerance mode's rotated frame (world = R p + o):
+// w' = R^T w and v' = R^T (v + w x o), as a primitive integer vector; the
+// design's directions are small integers there. nullopt without such a frame.
+std::optional<Vector> twist_in_frame(const SolveResult& result, const MotionSpace& space, const Vector& twist) {
+  const std::optional<ToleranceReport>& r = result.contacts.tolerance;
+  if (!r || !r->rotated_frame || space.ambient != 3) return std::nullopt;
+  const auto transposed_times = [&](const Vector& x) {
+    Vector out(3);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) out[j] += r->frame_rotation[i][j] * x[i];
+    return out;
+  };
+  Vector v(twist.begin(), twist.begin() + 3), w(twist.begin() + 3, twist.end());
+  if (!w.empty()) {
+    const Vector& o = r->frame_origin;
+    v = {v[0] + w[1] * o[2] - w[2] * o[1], v[1] + w[2] * o[0] - w[0] * o[2], v[2] + w[0] * o[1] - w[1] * o[0]};
+  }
+  Vector out = transposed_times(v);
+  if (!w.empty()) {
+    const Vector turned = transposed_times(w);
+    out.insert(out.end(), turned.begin(), turned.end());
+  }
+  make_primitive(out);
+  return out;
 }
 
 nlohmann::json analysis_member(const ContactAnalysis& contacts) {
@@ -278,7 +311,15 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
     out << undecided_text(result, space);
     return out.str();
   }
-  out << partition_text(a, space, result.partition);
+  std::string answer = partition_text(a, space, result.partition);
+  if (result.partition.separable)
+    if (const std::optional<Vector> turned =
+            twist_in_frame(result, space, result.partition.separations.front().twist)) {
+      const std::size_t stats = answer.rfind("stats: ");  // beside the world frame's twist, before the stats
+      answer.insert(stats == std::string::npos ? answer.size() : stats,
+                    "  in the snapped frame: " + describe_twist(space, *turned) + "\n");
+    }
+  out << answer;
   return out.str();
 }
 
@@ -287,6 +328,12 @@ std::string solve_json(const SolveResult& result, MotionKind motion) {
   nlohmann::json out = nlohmann::json::parse(partition_json(result.contacts.assembly, space, result.partition));
   out["result"] = to_string(result.result);
   out["bound"] = to_string(result.bound);
+  if (result.partition.separable && result.result != Result::undecided)
+    if (const std::optional<Vector> turned =
+            twist_in_frame(result, space, result.partition.separations.front().twist)) {
+      out["frame_twist"] = nlohmann::json::array();
+      for (const Rational& x : *turned) out["frame_twist"].push_back(x.to_string());
+    }
   if (result.result == Result::undecided) {
     // The outer bound's separation is not an answer, only what was tried.
     out["tried"] = {{"subset", out["subset"]}, {"twist", out["twist"]}, {"description", out["description"]}};

@@ -1074,6 +1074,10 @@ PartMesh output_mesh(const PartMesh& input, const PreparedPart& part, const std:
 
 void report_clusters(const Snapping& s, ToleranceReport& report) {
   report.rotated_frame = s.frame.rotated;
+  if (s.frame.rotated) {
+    for (const Vec3& row : s.frame.rotation) report.frame_rotation.push_back(to_vector(row));
+    report.frame_origin = to_vector(s.frame.origin);
+  }
   for (const DirectionCluster& cluster : s.clusters) {
     NormalCluster out;
     out.normal = to_vector(primitive(s.frame.rotate(cluster.normal)));

@@ -8,10 +8,12 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 
 #include "interlock/io/writers.h"
 #include "support/cli.h"
+#include "support/float_exports.h"
 #include "support/meshes.h"
 
 namespace {
@@ -211,6 +213,39 @@ TEST(CliMeshes, JsonErrorCarriesTheExactPoint) {
   // Errors without a point have none.
   const CliRun missing = run_cli("solve " + dir + "/nothing.off --json 2>/dev/null | cat");
   EXPECT_FALSE(nlohmann::json::parse(missing.out)["error"].contains("point")) << missing.out;
+}
+
+// A CAD export end to end: a peg in a blind hole as binary STL files with
+// float32 coordinates, each part placed by the same float32 rotation and
+// offset, through the real binary. The answer is the exact example's, along
+// the hole's axis, a small integer vector (in the snapped frame if rotated).
+TEST(CliMeshes, BinaryFloat32StlExportGivesTheExactAnswer) {
+  for (const bool rotated : {false, true}) {
+    std::mt19937 rng(7);
+    const interlock::test::Placement placement =
+        rotated ? interlock::test::random_placement(rng, 10) : interlock::test::identity_placement(rng, 10);
+    double noise = 0;
+    const std::vector<interlock::PartMesh> parts = interlock::test::float_export(
+        interlock::test::peg_in_blind_hole(), placement, interlock::test::ExportKind::float32, rng, noise);
+    const std::string dir = ::testing::TempDir() + (rotated ? "rotated" : "unrotated") + "_peg_stl";
+    std::filesystem::create_directories(dir);
+    for (const interlock::PartMesh& part : parts)
+      std::ofstream(dir + "/" + part.name + ".stl", std::ios::binary) << interlock::test::binary_stl(part);
+    for (const char* eps : {"1e-5", "1e-3"}) {
+      const CliRun r = run_cli("solve " + dir + " --fixed block --quiet --json --tolerance " + eps);
+      ASSERT_EQ(r.status, 0) << eps << ": " << r.out;
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["result"], "separable") << eps;
+      EXPECT_EQ(j["subset"], nlohmann::json::array({"peg"})) << eps;
+      EXPECT_EQ(j.contains("frame_twist"), rotated) << r.out;
+      const nlohmann::json& along = rotated ? j["frame_twist"] : j["twist"];
+      ASSERT_EQ(along.size(), 3u) << r.out;
+      int entries = 0;  // one axis of the snapped frame, either way
+      for (const auto& x : along) entries += x == "1" || x == "-1" ? 1 : x == "0" ? 0 : 10;
+      EXPECT_EQ(entries, 1) << r.out;
+      if (!rotated) EXPECT_EQ(along, nlohmann::json::array({"0", "0", "1"})) << r.out;
+    }
+  }
 }
 
 TEST(CliMeshes, DuplicatedVerticesAreMergedWithANote) {

@@ -40,19 +40,7 @@ ExampleCase example(const std::string& name, const std::vector<std::string>& par
   return c;
 }
 
-// A square peg in a blind hole of a block, as unit voxel squares (the way a
-// triangulated export splits faces): the peg only rises.
-ExampleCase peg_in_blind_hole() {
-  VoxelGrid grid;
-  grid.nx = grid.ny = grid.nz = 3;
-  grid.ids = {"block", "peg"};
-  grid.cells.assign(27, 0);
-  for (std::size_t y = 0; y < 3; ++y)
-    for (std::size_t x = 0; x < 3; ++x)
-      for (std::size_t z = 0; z < 2; ++z) grid.cells[grid.index(x, y, z)] = 1;
-  grid.cells[grid.index(1, 1, 1)] = grid.cells[grid.index(1, 1, 2)] = 2;
-  return {"peg_in_blind_hole", {test::voxel_part_mesh(grid, 1), test::voxel_part_mesh(grid, 2)}, {"block"}};
-}
+ExampleCase peg_in_blind_hole() { return {"peg_in_blind_hole", test::peg_in_blind_hole(), {"block"}}; }
 
 // The dovetail with the tail one unit longer than the socket: its side faces
 // meet the socket's top face (z = 4) along lines.

@@ -1,11 +1,14 @@
 // Float exports of exact assemblies, as CAD tools write them: every part
 // placed by one float32 rotation and offset, then either rounded to float32
 // (binary STL) or perturbed by about 1e-7 relative noise (OBJ, ASCII STL).
-// Also a reader for the generated examples' exact OFF files.
+// Also a square peg in a blind hole, a binary STL writer for such exports
+// and a reader for the generated examples' exact OFF files.
 #pragma once
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <random>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "interlock/model/mesh.h"
+#include "support/meshes.h"
 
 namespace interlock::test {
 
@@ -94,6 +98,48 @@ inline std::vector<PartMesh> float_export(const std::vector<PartMesh>& parts, co
     exported.source = part.source + " (float export)";
     out.push_back(std::move(exported));
   }
+  return out;
+}
+
+// A square peg in a blind hole of a block, as unit voxel squares (the way a
+// triangulated export splits faces): the peg only rises, along +z.
+inline std::vector<PartMesh> peg_in_blind_hole() {
+  VoxelGrid grid;
+  grid.nx = grid.ny = grid.nz = 3;
+  grid.ids = {"block", "peg"};
+  grid.cells.assign(27, 0);
+  for (std::size_t y = 0; y < 3; ++y)
+    for (std::size_t x = 0; x < 3; ++x)
+      for (std::size_t z = 0; z < 2; ++z) grid.cells[grid.index(x, y, z)] = 1;
+  grid.cells[grid.index(1, 1, 1)] = grid.cells[grid.index(1, 1, 2)] = 2;
+  return {voxel_part_mesh(grid, 1), voxel_part_mesh(grid, 2)};
+}
+
+// A binary STL (little-endian) of a mesh with convex faces, each split into
+// a fan of triangles, its coordinates rounded to float32 (exact for a
+// float32 export).
+inline std::string binary_stl(const PartMesh& mesh) {
+  std::string out = mesh.name;
+  out.resize(80, ' ');
+  const auto u32 = [&](std::uint32_t x) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((x >> (8 * i)) & 0xff));
+  };
+  const auto f32 = [&](double x) {
+    const float f = static_cast<float>(x);
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    u32(bits);
+  };
+  std::uint32_t triangles = 0;
+  for (const std::vector<std::size_t>& face : mesh.faces) triangles += static_cast<std::uint32_t>(face.size() - 2);
+  u32(triangles);
+  for (const std::vector<std::size_t>& face : mesh.faces)
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) {
+      for (int i = 0; i < 3; ++i) f32(0);  // a normal readers ignore
+      for (const std::size_t v : {face[0], face[k], face[k + 1]})
+        for (const Rational& x : mesh.vertices[v]) f32(x.to_double());
+      out += std::string(2, '\0');
+    }
   return out;
 }
 

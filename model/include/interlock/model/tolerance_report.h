@@ -60,6 +60,10 @@ struct ToleranceReport {
   Rational distance;
   double max_angle = 0;
   bool rotated_frame = false;  // directions were snapped in a rotated frame (step 3)
+  // With rotated_frame: that frame exactly, world = rotation * p + origin
+  // (rotation as rows, exactly orthogonal); empty otherwise.
+  std::vector<Vector> frame_rotation;
+  Vector frame_origin;
   std::vector<NormalCluster> normal_clusters;
   std::vector<TolerancePlane> planes;
   std::vector<ToleranceRelation> changes;
