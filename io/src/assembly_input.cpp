@@ -28,8 +28,10 @@ bool is_puz_file(const std::string& path) {
 Assembly read_by_content(const std::string& path) {
   const std::string bytes = read_text_file(path);
   const std::size_t start = bytes.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos)
+    throw InputError(path, "", "the input is empty; expected an assembly: JSON, a mesh or a .puz puzzle");
   Assembly out;
-  if (start != std::string::npos && bytes[start] >= '0' && bytes[start] <= '9') {
+  if (bytes[start] >= '0' && bytes[start] <= '9') {
     out.voxels = parse_puz(bytes, path);
   } else {
     out = parse_assembly_bytes(bytes, path);

@@ -196,6 +196,9 @@ TEST(Cli, StandardInputIsAnInput) {
   EXPECT_NE(r.out.find("/dev/stdin: only one part (\"stdin\")"), std::string::npos) << r.out;
   r = run_cli("solve /dev/stdin --quiet < " + stack + "/assembly.json");  // a manifest; its files are relative
   EXPECT_NE(r.out.find("base.off"), std::string::npos) << r.out;
+  r = run_cli("solve /dev/stdin < /dev/null");  // was read as an OBJ: "no faces (no "f" statement)"
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("/dev/stdin: the input is empty; expected an assembly"), std::string::npos) << r.out;
 }
 
 // Progress used to show on a terminal only, so logs of long runs had none.
