@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -609,6 +610,60 @@ std::optional<std::array<Double3, 3>> perpendicular_frame(const std::vector<Dire
   return std::nullopt;
 }
 
+// The primitive integer vectors with entries of at most kSmallEntry, as
+// unit vectors, the smallest largest entry first.
+std::vector<Double3> small_unit_directions() {
+  std::vector<std::pair<int, Double3>> found;
+  const int n = static_cast<int>(kSmallEntry);
+  for (int x = -n; x <= n; ++x)
+    for (int y = -n; y <= n; ++y)
+      for (int z = -n; z <= n; ++z) {
+        if (std::gcd(std::gcd(x, y), z) != 1) continue;
+        const Double3 v{double(x), double(y), double(z)};
+        found.push_back({std::max({std::abs(x), std::abs(y), std::abs(z)}), (1 / norm(v)) * v});
+      }
+  std::stable_sort(found.begin(), found.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  std::vector<Double3> out;
+  for (const auto& [entry, unit] : found) out.push_back(unit);
+  return out;
+}
+
+// The orthonormal frame (e1, e2, e3) of a and the part of b across it.
+std::array<Double3, 3> frame_of(const Double3& a, const Double3& b) {
+  Double3 across = b - dot(a, b) * a;
+  across = (1 / norm(across)) * across;
+  return {a, across, cross(a, across)};
+}
+
+// For a design without perpendicular clusters (a wedge, tetrahedra): the
+// frame in which the first cluster and the first one not parallel to it are
+// small integer vectors u and v, the simplest pair (smallest largest entry)
+// whose angle matches theirs within both tilt bounds; the frame maps u and v
+// onto the clusters' means.
+std::optional<std::array<Double3, 3>> matched_frame(const std::vector<DirectionCluster>& clusters, double eps,
+                                                    double max_angle) {
+  if (clusters.empty()) return std::nullopt;
+  const DirectionCluster& a = clusters.front();
+  const auto b = std::find_if(clusters.begin(), clusters.end(), [&](const DirectionCluster& c) {
+    return std::abs(dot(a.mean, c.mean)) < std::cos(max_angle);
+  });
+  if (b == clusters.end()) return std::nullopt;
+  const double cosine = dot(a.mean, b->mean), sine = norm(cross(a.mean, b->mean));
+  const double slack = (tilt_bound(a, eps, max_angle) + tilt_bound(*b, eps, max_angle)) * sine;
+  static const std::vector<Double3> units = small_unit_directions();
+  for (std::size_t k = 0; k < units.size(); ++k)
+    for (std::size_t i = 0; i <= k; ++i)
+      for (const auto& [u, v] : {std::pair{units[i], units[k]}, std::pair{units[k], units[i]}}) {
+        if (std::abs(dot(u, v) - cosine) > slack) continue;
+        const std::array<Double3, 3> design = frame_of(u, v), world = frame_of(a.mean, b->mean);
+        std::array<Double3, 3> axes{};  // the world images of the design's axes
+        for (int j = 0; j < 3; ++j)
+          for (int m = 0; m < 3; ++m) axes[j] = axes[j] + design[m][j] * world[m];
+        return axes;
+      }
+  return std::nullopt;
+}
+
 // Step 4: one plane, normal . p = offset in the snapping frame.
 struct PlaneGroup {
   std::size_t cluster = 0;
@@ -929,8 +984,10 @@ Frame choose_frame(const std::vector<PreparedPart>& parts, const std::vector<Dir
                    double max_angle) {
   Frame frame = identity_frame(frame_origin(parts, eps));
   const std::size_t small_here = small_directions(clusters, eps, max_angle);
-  const std::optional<std::array<Double3, 3>> axes = perpendicular_frame(clusters, max_angle);
-  if (small_here == clusters.size() || !axes) return frame;
+  if (small_here == clusters.size()) return frame;
+  std::optional<std::array<Double3, 3>> axes = perpendicular_frame(clusters, max_angle);
+  if (!axes) axes = matched_frame(clusters, eps, max_angle);
+  if (!axes) return frame;
   double extent = eps;
   for (const PreparedPart& part : parts)
     for (const Double3& x : part.approx_points) extent = std::max(extent, norm(x - frame.approx_origin));

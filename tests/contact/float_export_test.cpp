@@ -214,5 +214,55 @@ TEST(FloatExports, GiveOneAnswerFromJustAboveTheNoiseTo1em3) {
   EXPECT_EQ(tally.refused, 0u);
 }
 
+// A tetrahedron and a smaller mirror image standing on its face: no two
+// face normals are perpendicular, yet all are small integer vectors in the
+// design's frame. Rotated and exported, they used to get no shared frame
+// (normals with 14-digit entries); now the frame is matched from the two
+// largest clusters.
+TEST(FloatExports, ARotatedDesignWithoutRightAnglesKeepsItsFrame) {
+  const auto tetrahedron = [](const std::string& name, const std::array<Vector, 4>& corners) {
+    PartMesh m;
+    m.name = name;
+    m.source = "test " + name;
+    m.vertices = {corners.begin(), corners.end()};
+    m.faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+    return m;
+  };
+  using test::point3;
+  const std::vector<PartMesh> design = {
+      tetrahedron("base", {point3(3, 3, 3), point3(3, -3, -3), point3(-3, 3, -3), point3(-3, -3, 3)}),
+      tetrahedron("top", {point3(-3, -3, -3), point3(1, -2, -2), point3(-2, 1, -2), point3(-2, -2, 1)})};
+  std::mt19937 rng(5);
+  const Placement placement = test::random_placement(rng, 10);
+  double noise = 0;
+  const std::vector<PartMesh> exported = test::float_export(design, placement, ExportKind::float32, rng, noise);
+  for (const double eps : {1e-5, 1e-3}) {
+    ToleranceOptions options;
+    options.distance = Rational::from_double(eps);
+    ToleranceReport report;
+    const std::vector<PartMesh> snapped = snap_to_tolerance(exported, options, report);
+    ASSERT_TRUE(report.rotated_frame) << eps;
+    ASSERT_EQ(report.frame_rotation.size(), 3u);
+    const auto in_frame = [&](const Vector& world) {  // R^T world, primitive
+      Vector out(3);
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j) out[j] += report.frame_rotation[i][j] * world[i];
+      make_primitive(out);
+      return out;
+    };
+    const auto small = [](const Vector& v) {
+      return std::all_of(v.begin(), v.end(),
+                         [](const Rational& x) { return x.is_integer() && x.abs() <= Rational(8); });
+    };
+    for (const NormalCluster& c : report.normal_clusters) EXPECT_TRUE(small(in_frame(c.normal))) << eps;
+    const ContactAnalysis analysis = polyhedral_contacts(snapped, {});
+    PartitionOptions partition_options;
+    partition_options.stationary = {0};
+    const PartitionResult result = partition(analysis.assembly, partition_options);
+    ASSERT_TRUE(result.separable) << eps;
+    EXPECT_EQ(result.separations.front().subset, std::vector<std::size_t>{1}) << eps;
+  }
+}
+
 }  // namespace
 }  // namespace interlock

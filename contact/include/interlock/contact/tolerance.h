@@ -33,10 +33,13 @@
 //     every cluster's mean direction is within its tilt bound (below) of an
 //     integer vector with entries of at most 8 (or the cluster is exactly
 //     one direction already), the model's own axes; otherwise, if two
-//     clusters are perpendicular within max_angle, the frame they span,
-//     rounded to an exact rational rotation (from an integer quaternion,
-//     so it is exactly orthogonal) when more clusters are small integer
-//     vectors in it. All snapping below happens in that frame, with the
+//     clusters are perpendicular within max_angle, the frame they span, or
+//     else (no right angles: wedges, tetrahedra) the frame that maps the
+//     simplest pair of small integer vectors whose angle matches that of
+//     the first cluster and the first one not parallel to it (within their
+//     tilt bounds) onto those two, rounded to an exact rational rotation
+//     (from an integer quaternion, so it is exactly orthogonal) when more
+//     clusters are small integer vectors in it. All snapping below happens in that frame, with the
 //     origin at the simplest point within EPS / 16 of the first vertex of
 //     the first part, and the result is mapped back exactly: a rotated
 //     design keeps one rotated frame, shared by all its parts, and its right
