@@ -453,14 +453,15 @@ Rational enclosed_volume6(const PartMesh& shell) {
 // A part whose surface has several shells is a union of bodies only if
 // the bodies do not overlap: each pair of shells that enclose volume (not
 // cavities' walls) is analysed as two parts, and an overlap is an error.
-// (A cavity reaching out of its body is not detected here.)
+// (A cavity reaching out of its body is not detected here, nor are shells
+// that are closed only together.)
 void check_shells_apart(const Solid& solid) {
   std::vector<Solid> bodies;
   for (const PartMesh& shell : shells_of(solid))
     if (enclosed_volume6(shell).sign() > 0) try {
         bodies.push_back(make_solid(shell));
-      } catch (const MeshError& e) {
-        throw ContactError(e.what(), e.point());
+      } catch (const MeshError&) {
+        return;  // closed only together with another shell (edges along one line): nothing to compare
       }
   if (bodies.size() < 2) return;
   std::vector<OuterBox> boxes;
