@@ -73,6 +73,8 @@ class Engine {
     options_.extend_budget = std::move(extend_budget);
     result_ = prepared_;
     result_.method = method;
+    result_.stats.running = method;
+    result_.stats.budget = budget.value_or(0);
     seen_.clear();
     if (!locked_shortcut() && !disconnected_shortcut() && !translation_shortcut()) {
       switch (options_.method) {

@@ -379,7 +379,7 @@ class SideSearch {
 
   void visit() {
     ++stats_.candidates;
-    if (progress_ && stats_.candidates % 256 == 0) progress_(stats_);
+    if (progress_ && stats_.candidates % 256 == 1) progress_(stats_);  // the first at once
   }
 
   // Searches below `node`, which it uses up (the last child takes it over).
