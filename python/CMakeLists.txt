@@ -9,7 +9,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/interlock)
 pybind11_add_module(_interlock src/module.cpp src/convert.cpp)
-target_link_libraries(_interlock PRIVATE interlock::interlock interlock::io)
+target_link_libraries(_interlock PRIVATE interlock::interlock interlock::io interlock::text)
 target_compile_definitions(_interlock PRIVATE INTERLOCK_VERSION="${PROJECT_VERSION}")
 set_target_properties(_interlock PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

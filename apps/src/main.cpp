@@ -14,6 +14,7 @@
 #include "certificate_commands.h"
 #include "interlock/apps/chart_svg.h"
 #include "interlock/apps/dot_output.h"
+#include "interlock/apps/note_text.h"
 #include "interlock/apps/report.h"
 #include "interlock/apps/solve_report.h"
 #include "interlock/blocking/partition_internal.h"
@@ -464,7 +465,8 @@ int run_contacts(const Arguments& args) {
   progress.clear();
   if (args.summary) {
     std::cout << args.file << ": " << analysis_text(contacts);
-    for (const UnionContactNote& note : contacts.union_notes) std::cout << "  union: " << note.description << "\n";
+    for (const UnionContactNote& note : contacts.union_notes)
+      std::cout << "  union: " << union_note_text(note, contacts.assembly.parts) << "\n";
     return kExitAnswer;
   }
   std::cout << analysis_json(contacts, "contacts of " + args.file + " (" + args.bound + " bound)",

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "interlock/apps/note_text.h"
+
 namespace interlock {
 
 std::string join_exact(const Vector& v) {
@@ -189,8 +191,8 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
     out << undecided_text(assembly, space, result, *only);
   } else if (!result.separable) {
     out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
-    if (!result.shortcut.empty()) {
-      out << "  evidence: " << result.shortcut << "\n";
+    if (result.shortcut != Shortcut::none) {
+      out << "  evidence: " << shortcut_text(result.shortcut) << "\n";
     } else {
       out << "  evidence: " << interlocked_evidence(result) << "\n";
     }
@@ -201,7 +203,7 @@ std::string partition_text(const ContactSet& assembly, const MotionSpace& space,
     out << "  " << describe_twist(space, s.twist) << "\n";
     if (touches_nothing(assembly, s.subset)) out << "  it moves because nothing touches it: no contact with the rest\n";
   }
-  if (result.separable && !result.shortcut.empty()) out << "  (" << result.shortcut << ")\n";
+  if (result.separable && result.shortcut != Shortcut::none) out << "  (" << shortcut_text(result.shortcut) << ")\n";
   const PartitionStats& st = result.stats;
   out << "stats: bodies " << st.bodies;
   if (st.locked) out << " (" << st.locked << " more glued: locked to others)";
@@ -240,7 +242,10 @@ std::string partition_json(const ContactSet& assembly, const MotionSpace& space,
       for (const char* key : {"subset", "twist", "description", "separations"}) out.erase(key);
     }
   }
-  if (!result.shortcut.empty()) out["shortcut"] = result.shortcut;
+  if (result.shortcut != Shortcut::none) {
+    out["shortcut"] = shortcut_text(result.shortcut);
+    out["shortcut_kind"] = to_string(result.shortcut);
+  }
   out["stats"] = stats_json(result.stats);
   return out.dump(2) + "\n";
 }

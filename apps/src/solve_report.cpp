@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "interlock/apps/note_text.h"
 #include "interlock/apps/report.h"
 #include "interlock/io/writers.h"
 
@@ -174,15 +175,75 @@ nlohmann::json tolerance_json(const ToleranceReport& r) {
           {"largest_offset_change", r.largest_offset_change}};
 }
 
+nlohmann::json exact_point(const Vec3& p) { return {p[0].to_string(), p[1].to_string(), p[2].to_string()}; }
+
+// The data of a note, beside its sentence: the kind and its fields.
+nlohmann::json note_json(const Note& note) {
+  nlohmann::json out = {{"kind", to_string(note.kind)}};
+  if (!note.part.empty()) out["part"] = note.part;
+  switch (note.kind) {
+    case Note::Kind::disconnected_shells:
+    case Note::Kind::repeated_points:
+    case Note::Kind::merged_vertices:
+    case Note::Kind::zero_area_faces:
+      out["count"] = note.count;
+      break;
+    case Note::Kind::reflecting_transform:
+      out["det"] = note.value.to_string();
+      break;
+    default:
+      break;
+  }
+  if (!note.names.empty()) out["names"] = note.names;
+  if (!note.file.empty()) out["file"] = note.file;
+  return out;
+}
+
+nlohmann::json notes_json(const std::vector<Note>& notes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Note& note : notes) out.push_back(note_json(note));
+  return out;
+}
+
+nlohmann::json place_json(const UnionContactPlace& place, UnionContactNote::Source source) {
+  const bool segment = place.kind == UnionContactPlace::Kind::segment;
+  nlohmann::json out = {{"kind", segment ? "segment" : "point"}, {"point", exact_point(place.from)}};
+  if (segment) {
+    out["end"] = exact_point(place.to);
+    out["bound"] = to_string(place.bound);
+    if (place.bound == ContactBound::outer) out["outer_at"] = exact_point(place.outer_at);
+  }
+  if (source == UnionContactNote::Source::voxels)
+    out["cells"] = {exact_point(place.moving_cell), exact_point(place.fixed_cell)};
+  return out;
+}
+
+// A union contact's origin: the sentence ("description") and its data.
+nlohmann::json union_note_json(const UnionContactNote& note, const std::vector<std::string>& parts) {
+  nlohmann::json places = nlohmann::json::array();
+  for (const UnionContactPlace& place : note.places) places.push_back(place_json(place, note.source));
+  nlohmann::json out = {{"from_segment", note.from_segment},
+                        {"description", union_note_text(note, parts)},
+                        {"source", note.source == UnionContactNote::Source::voxels ? "voxels" : "meshes"},
+                        {"moving", parts.at(note.moving)},
+                        {"fixed", parts.at(note.fixed)},
+                        {"places", places}};
+  if (note.source == UnionContactNote::Source::meshes) out["planes"] = note.planes;
+  return out;
+}
+
 nlohmann::json analysis_member(const ContactAnalysis& contacts) {
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [name, value] : contacts.counts) counts[name] = value;
   nlohmann::json pairs = nlohmann::json::array();
   for (const PairSummary& s : contacts.pairs) pairs.push_back(pair_json(contacts, s));
   nlohmann::json unions = nlohmann::json::array();
-  for (const UnionContactNote& note : contacts.union_notes)
-    unions.push_back({{"from_segment", note.from_segment}, {"description", note.description}});
-  nlohmann::json out = {{"counts", counts}, {"pairs", pairs}, {"union_contacts", unions}, {"notes", contacts.notes}};
+  for (const UnionContactNote& note : contacts.union_notes) unions.push_back(union_note_json(note, contacts.assembly.parts));
+  nlohmann::json out = {{"counts", counts},
+                        {"pairs", pairs},
+                        {"union_contacts", unions},
+                        {"notes", note_lines(contacts.notes)},
+                        {"note_data", notes_json(contacts.notes)}};
   if (contacts.tolerance) out["tolerance"] = tolerance_json(*contacts.tolerance);
   return out;
 }
@@ -203,7 +264,7 @@ std::string row_description(const ContactSet& a, std::size_t row) {
 std::vector<std::string> union_lines(const ContactAnalysis& contacts, const std::vector<std::size_t>& unions) {
   std::vector<std::string> out;
   for (std::size_t u : unions)
-    out.push_back(u < contacts.union_notes.size() ? contacts.union_notes[u].description
+    out.push_back(u < contacts.union_notes.size() ? union_note_text(contacts.union_notes[u], contacts.assembly.parts)
                                                   : "union contact " + std::to_string(u) + " of the inner bound");
   return out;
 }
@@ -244,7 +305,7 @@ std::string analysis_text(const ContactAnalysis& contacts) {
   out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << contacts.pairs.size() << ", "
       << counted(a.contacts.size(), "point contact") << ", " << counted(a.union_contacts.size(), "union contact")
       << "\n";
-  for (const std::string& note : contacts.notes) out << "note: " << note << "\n";
+  for (const Note& note : contacts.notes) out << "note: " << note_text(note) << "\n";
   if (contacts.tolerance)
     for (const std::string& line : tolerance_lines(*contacts.tolerance, a.parts)) out << "snapped: " << line << "\n";
   for (const PairSummary& s : contacts.pairs) out << pair_line(a, s);
@@ -265,7 +326,7 @@ std::string solve_text(const SolveResult& result, MotionKind motion) {
   out << "contacts: " << counted(a.parts.size(), "part") << ", pairs in contact: " << result.contacts.pairs.size()
       << ", " << counted(a.contacts.size(), "point contact") << ", "
       << counted(a.union_contacts.size(), "union contact") << " (" << to_string(result.bound) << " bound)\n";
-  for (const std::string& note : result.contacts.notes) out << "note: " << note << "\n";
+  for (const Note& note : result.contacts.notes) out << "note: " << note_text(note) << "\n";
   if (result.contacts.tolerance)
     out << "snapped: " << tolerance_lines(*result.contacts.tolerance, a.parts).front()
         << " (details: interlock contacts --summary)\n";
@@ -302,7 +363,8 @@ std::string solve_json(const SolveResult& result, MotionKind motion) {
   nlohmann::json pairs = nlohmann::json::array();
   for (const PairSummary& s : result.contacts.pairs) pairs.push_back(pair_json(result.contacts, s));
   contacts["pairs"] = pairs;
-  contacts["notes"] = result.contacts.notes;
+  contacts["notes"] = note_lines(result.contacts.notes);
+  contacts["note_data"] = notes_json(result.contacts.notes);
   if (result.contacts.tolerance) contacts["tolerance"] = tolerance_json(*result.contacts.tolerance);
   out["contacts"] = contacts;
   out["seconds"] = {{"contacts", result.contact_seconds}, {"partition", result.partition_seconds}};

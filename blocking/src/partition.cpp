@@ -117,7 +117,7 @@ class Engine {
     std::size_t components = 0;
     for (std::size_t c : component) components = std::max(components, c + 1);
     if (components < 2) return false;
-    result_.shortcut = "disconnected contact graph";
+    result_.shortcut = Shortcut::disconnected;
     Vector twist(static_cast<std::size_t>(space_.dimension()));
     twist[0] = 1;
     for (std::size_t c = 0; c < components; ++c) {
@@ -165,7 +165,7 @@ class Engine {
   // Every body locked to the others (locked_bodies.h): interlocked.
   bool locked_shortcut() {
     if (body_count() > 1) return false;
-    result_.shortcut = "every body is locked to its neighbours: no relative motion at all";
+    result_.shortcut = Shortcut::every_body_locked;
     return true;
   }
 
@@ -196,7 +196,7 @@ class Engine {
     bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
     Vector twist = s.twist;
     twist.resize(static_cast<std::size_t>(space_.dimension()));  // w = 0
-    result_.shortcut = "a translation separates";
+    result_.shortcut = Shortcut::translation_separates;
     report(bodies, twist);
     return true;
   }
@@ -555,6 +555,20 @@ const char* to_string(PartitionMethod method) {
       return "sides";
     case PartitionMethod::automatic:
       return "auto";
+  }
+  return "?";
+}
+
+const char* to_string(Shortcut shortcut) {
+  switch (shortcut) {
+    case Shortcut::none:
+      return "none";
+    case Shortcut::disconnected:
+      return "disconnected";
+    case Shortcut::every_body_locked:
+      return "every_body_locked";
+    case Shortcut::translation_separates:
+      return "translation_separates";
   }
   return "?";
 }

@@ -1,31 +1,15 @@
 // Exact 3-D vector arithmetic for the contact analysis (internal).
 #pragma once
 
-#include <array>
 #include <cstdio>
 #include <string>
 
 #include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/kernel/vec3.h"
 
 namespace interlock {
 
-using Vec3 = std::array<Rational, 3>;
-
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 operator-(const Vec3& a) { return {-a[0], -a[1], -a[2]}; }
-inline Vec3 operator*(const Rational& s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline Rational dot(const Vec3& a, const Vec3& b) {
-  Rational out = a[0] * b[0];
-  out.add_product(a[1], b[1]);
-  out.add_product(a[2], b[2]);
-  return out;
-}
-inline Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline bool is_zero(const Vec3& a) { return a[0].is_zero() && a[1].is_zero() && a[2].is_zero(); }
 inline bool lex_less(const Vec3& a, const Vec3& b) {
   for (int k = 0; k < 3; ++k)
     if (a[k] != b[k]) return a[k] < b[k];

@@ -101,7 +101,8 @@ ContactAnalysis planar_contacts(const std::vector<PolygonPart>& parts, const Pol
     // In the plane a degenerate contact is a vertex touching a vertex: one
     // point (the prisms' vertical edge), so its union is exact for rigid
     // motions too.
-    out.union_notes.push_back({false, spatial.union_notes[u].description});
+    out.union_notes.push_back(spatial.union_notes[u]);
+    out.union_notes.back().from_segment = false;
   }
   out.pairs = pair_summaries(out.assembly);
   out.counts = spatial.counts;

@@ -231,6 +231,10 @@ class PairAnalysis {
  private:
   std::string names() const { return "\"" + a_.name + "\" / \"" + b_.name + "\""; }
 
+  UnionContactNote note(bool from_segment, std::size_t planes, const UnionContactPlace& place) const {
+    return {UnionContactNote::Source::meshes, summary_.moving, summary_.fixed, from_segment, planes, {place}};
+  }
+
   // For each query point, the faces of `solid` that contain it.
   static std::vector<std::vector<std::size_t>> faces_containing(const Solid& solid, const std::vector<Vec3>& queries) {
     std::vector<OuterBox> point_boxes;
@@ -268,8 +272,7 @@ class PairAnalysis {
     for (const std::vector<Vec3>& u : c.unions) {
       PendingUnion pending;
       for (const Vec3& n : u) pending.alternatives.push_back({{p, n}});
-      pending.note.description =
-          names() + ": point " + to_text(p) + ", " + std::to_string(u.size()) + " separating planes";
+      pending.note = note(false, u.size(), UnionContactPlace::point(p));
       unions_.push_back(std::move(pending));
     }
   }
@@ -295,19 +298,17 @@ class PairAnalysis {
   }
 
   void add_segment_union(const std::array<Vec3, 2>& s, const std::vector<Vec3>& u) {
-    const std::string where = names() + ": segment " + to_text(s[0]) + "-" + to_text(s[1]) + ", " +
-                              std::to_string(u.size()) + " separating planes";
     if (bound_ == ContactBound::inner) {
       PendingUnion pending;
       for (const Vec3& n : u) pending.alternatives.push_back({{s[0], n}, {s[1], n}});
-      pending.note = {true, where + ", inner bound (one plane for the whole segment)"};
+      pending.note = note(true, u.size(), UnionContactPlace::segment(s[0], s[1], bound_, s[0]));
       unions_.push_back(std::move(pending));
       return;
     }
     for (const Vec3& q : s) {
       PendingUnion pending;
       for (const Vec3& n : u) pending.alternatives.push_back({{q, n}});
-      pending.note = {true, where + ", outer bound at " + to_text(q)};
+      pending.note = note(true, u.size(), UnionContactPlace::segment(s[0], s[1], bound_, q));
       unions_.push_back(std::move(pending));
     }
   }
@@ -321,7 +322,7 @@ class PairAnalysis {
   std::vector<PendingUnion> unions_;
 };
 
-std::vector<Solid> make_solids(const std::vector<PartMesh>& parts, std::vector<std::string>& notes) {
+std::vector<Solid> make_solids(const std::vector<PartMesh>& parts, std::vector<Note>& notes) {
   std::vector<Solid> solids;
   for (const PartMesh& part : parts) {
     try {

@@ -238,7 +238,7 @@ void orient_outward(Solid& solid) {
     face.normal = -face.normal;
     face.offset = -face.offset;
   }
-  solid.notes.push_back("part \"" + solid.name + "\": faces were oriented inward; flipped all of them");
+  solid.notes.push_back(Note::on_part(Note::Kind::flipped_faces, solid.name));
 }
 
 // Boxes (exact and outward-rounded doubles) and the double filters.
@@ -281,14 +281,13 @@ Solid make_solid(const PartMesh& mesh) {
   // Exported polygon soups repeat vertices; merging them is what makes the
   // faces share edges, but it changes the mesh, so say so.
   if (merged.merged_vertices > 0)
-    solid.notes.push_back("part \"" + mesh.name + "\": merged " + std::to_string(merged.merged_vertices) +
-                          " duplicated vertex(es) (equal coordinates)");
+    solid.notes.push_back(Note::on_part(Note::Kind::merged_vertices, mesh.name, merged.merged_vertices));
   const std::size_t dropped = merged.dropped_faces;
   add_faces(solid, std::move(merged));
   if (solid.faces.empty())
     throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
   if (dropped > 0)
-    solid.notes.push_back("part \"" + mesh.name + "\": ignored " + std::to_string(dropped) + " face(s) of zero area");
+    solid.notes.push_back(Note::on_part(Note::Kind::zero_area_faces, mesh.name, dropped));
   solid.edges = check_closed(solid);
   orient_outward(solid);
   add_boxes_and_doubles(solid);

@@ -18,6 +18,7 @@
 #include "broad_phase.h"
 #include "exact3.h"
 #include "interlock/model/mesh.h"
+#include "interlock/model/note.h"
 #include "plane_view.h"
 
 namespace interlock {
@@ -45,7 +46,7 @@ struct Solid {
   // Outward-rounded double boxes of `edges` and `faces`, for the broad phases.
   std::vector<OuterBox> edge_boxes, face_boxes;
   Vec3 box_lo, box_hi;
-  std::vector<std::string> notes;  // repairs made, one line each
+  std::vector<Note> notes;  // repairs made
 };
 
 // Thrown for meshes that cannot be a solid's boundary; what() names the part.

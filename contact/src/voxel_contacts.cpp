@@ -84,10 +84,6 @@ bool in_hull(const std::vector<Point2>& hull, const Point2& p) {
   return true;
 }
 
-std::string point_text(const GridPoint& p) {
-  return "(" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) + ")";
-}
-
 Vector to_vector(const GridPoint& p) { return {Rational(p[0]), Rational(p[1]), Rational(p[2])}; }
 
 Vector axis_normal(int axis, int sign) {
@@ -128,26 +124,6 @@ bool implies(const UnionKey& u1, const UnionKey& u2) {
     if (!found) return false;
   }
   return true;
-}
-
-std::string describe(const UnionKey& key, const std::vector<DegenerateSource>& sources, const VoxelGrid& grid,
-                     ContactBound bound) {
-  const std::string& a = grid.ids[key.moving];
-  const std::string& b = grid.ids[key.fixed];
-  std::string text = a + " / " + b + ":";
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const DegenerateSource& s = sources[i];
-    text += i == 0 ? " " : "; ";
-    if (s.kind == DegenerateKind::vertex) {
-      text += "vertex " + point_text(s.p);
-    } else {
-      text += "edge " + point_text(s.p) + "-" + point_text(s.q);
-      text += bound == ContactBound::outer ? ", outer bound at " + point_text(s.union_points.front())
-                                           : ", inner bound (one plane along the edge)";
-    }
-    text += " [cells " + point_text(s.moving_cell) + " of " + a + ", " + point_text(s.fixed_cell) + " of " + b + "]";
-  }
-  return text;
 }
 
 void check_grid(const VoxelGrid& grid) {
@@ -428,6 +404,24 @@ UnionContact union_contact(const UnionKey& key) {
   return contact;
 }
 
+Vec3 to_vec3(const GridPoint& p) { return {Rational(p[0]), Rational(p[1]), Rational(p[2])}; }
+
+UnionContactPlace union_place(const DegenerateSource& s, ContactBound bound) {
+  UnionContactPlace place = s.kind == DegenerateKind::vertex
+                                ? UnionContactPlace::point(to_vec3(s.p))
+                                : UnionContactPlace::segment(to_vec3(s.p), to_vec3(s.q), bound,
+                                                             to_vec3(s.union_points.front()));
+  place.moving_cell = to_vec3(s.moving_cell);
+  place.fixed_cell = to_vec3(s.fixed_cell);
+  return place;
+}
+
+UnionContactNote union_note(const UnionContact& contact, const UnionContactInfo& info, ContactBound bound) {
+  UnionContactNote note{UnionContactNote::Source::voxels, contact.moving, contact.fixed, info.from_segment, 0, {}};
+  for (const DegenerateSource& s : info.sources) note.places.push_back(union_place(s, bound));
+  return note;
+}
+
 }  // namespace
 
 VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
@@ -452,28 +446,22 @@ VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound) {
     UnionContactInfo info;
     info.from_segment = std::any_of(sources.begin(), sources.end(),
                                     [](const DegenerateSource& s) { return s.kind == DegenerateKind::edge; });
-    info.description = describe(key, sources, grid, bound);
     info.sources = std::move(sources);
     out.union_info.push_back(std::move(info));
   }
   return out;
 }
 
-ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes) {
-  VoxelContacts result = voxel_contacts(grid, bound);
-  if (notes != nullptr) {
-    notes->clear();
-    for (UnionContactInfo& info : result.union_info) notes->push_back(std::move(info.description));
-  }
-  return std::move(result.assembly);
+ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound) {
+  return std::move(voxel_contacts(grid, bound).assembly);
 }
 
 ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound) {
   VoxelContacts contacts = voxel_contacts(grid, bound);
   ContactAnalysis out;
   out.pairs = pair_summaries(contacts.assembly);
-  for (const UnionContactInfo& info : contacts.union_info)
-    out.union_notes.push_back({info.from_segment, info.description});
+  for (std::size_t u = 0; u < contacts.union_info.size(); ++u)
+    out.union_notes.push_back(union_note(contacts.assembly.union_contacts[u], contacts.union_info[u], bound));
   const VoxelContactStats& s = contacts.stats;
   out.counts = {{"parts", grid.ids.size()},
                 {"point_contacts", contacts.assembly.contacts.size()},

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "interlock/kernel/rational.h"
+#include "interlock/io/message_text.h"
 #include "interlock/model/assembly.h"
 #include "json_document.h"
 
@@ -27,9 +28,6 @@ std::string read_part_name(const JsonDocument& doc, const nlohmann::json& part, 
                            PartPointers& parts);
 // The optional top-level "groups" and "fixed", naming parts in `parts`.
 void read_groups_and_fixed(const JsonDocument& doc, const PartPointers& parts, Assembly& out);
-
-// "a, b, c" with at most `cap` items, then "and N more".
-std::string capped_list(const std::vector<std::string>& items, std::size_t cap = 10);
 
 // The formats: the document's "format" (or COMPAS shape) is already known.
 Assembly read_manifest(const JsonDocument& doc, const std::string& base_directory);

@@ -76,6 +76,13 @@ std::string capped_list(const std::vector<std::string>& items, std::size_t cap) 
   return out;
 }
 
+std::string ignored_files_text(const std::vector<std::string>& names) {
+  std::vector<std::string> shown;
+  for (const std::string& name : names) shown.push_back(printable(name, 80));
+  return std::to_string(names.size()) + (names.size() == 1 ? " file" : " files") +
+         " without a mesh extension: " + capped_list(shown);
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -119,13 +126,12 @@ void check_distinct_names(const std::vector<PartMesh>& parts, const std::string&
 }
 
 // The parts of one mesh file; a note when an STL file holds several solids.
-std::vector<PartMesh> read_mesh_parts(const std::string& path, std::vector<std::string>& notes) {
+std::vector<PartMesh> read_mesh_parts(const std::string& path, std::vector<Note>& notes) {
   std::vector<PartMesh> parts = read_mesh_file(path);
   if (parts.size() > 1 && mesh_format_of(path) == MeshFormat::stl) {
     std::vector<std::string> names;
-    for (const PartMesh& part : parts) names.push_back(in_quotes(part.name, 60));
-    notes.push_back(printable(path, 200) + ": " + std::to_string(parts.size()) +
-                    " solids, read as one part each: " + capped_list(names));
+    for (const PartMesh& part : parts) names.push_back(part.name);
+    notes.push_back(Note::on_names(Note::Kind::stl_solids, std::move(names), path));
   }
   return parts;
 }
@@ -155,8 +161,7 @@ std::size_t shell_count(const PartMesh& part) {
 void add_shell_notes(Assembly& assembly) {
   for (const PartMesh& part : assembly.parts)
     if (const std::size_t shells = shell_count(part); shells > 1)
-      assembly.notes.push_back("part " + in_quotes(part.name, 60) + " has " + std::to_string(shells) +
-                               " disconnected shells (separate bodies, or walls of cavities); they move as one part");
+      assembly.notes.push_back(Note::on_part(Note::Kind::disconnected_shells, part.name, shells));
 }
 
 Assembly read_mesh_directory(const std::string& path) {
@@ -176,19 +181,17 @@ Assembly read_mesh_directory(const std::string& path) {
     const fs::file_status status = fs::status(entry, status_error);
     if (fs::is_directory(status)) continue;  // subdirectories are not parts
     if (!mesh_format_of(name)) {
-      ignored.push_back(printable(name, 80));
+      ignored.push_back(name);
       continue;
     }
     if (status_error || !fs::is_regular_file(status)) fail_unreadable_entry(entry, status_error);
     for (PartMesh& part : read_mesh_parts(entry.string(), out.notes)) out.parts.push_back(std::move(part));
   }
-  const std::string ignored_text = std::to_string(ignored.size()) + (ignored.size() == 1 ? " file" : " files") +
-                                   " without a mesh extension: " + capped_list(ignored);
   if (out.parts.empty())
-    throw InputError(
-        where, "",
-        "no mesh files (.off, .obj, .stl, .ply) in the directory" + (ignored.empty() ? "" : " (" + ignored_text + ")"));
-  if (!ignored.empty()) out.notes.push_back("ignored " + ignored_text);
+    throw InputError(where, "",
+                     "no mesh files (.off, .obj, .stl, .ply) in the directory" +
+                         (ignored.empty() ? "" : " (" + ignored_files_text(ignored) + ")"));
+  if (!ignored.empty()) out.notes.push_back(Note::on_names(Note::Kind::ignored_files, std::move(ignored)));
   check_distinct_names(out.parts, where);
   return out;
 }
@@ -237,7 +240,7 @@ Assembly read_assembly_at(const std::string& path) {
     const fs::path manifest = fs::path(path) / kDirectoryManifest;
     if (!fs::is_regular_file(manifest, error)) return read_mesh_directory(path);
     Assembly out = read_assembly_at(manifest.string());
-    out.notes.insert(out.notes.begin(), "read the directory's manifest " + printable(manifest.string(), 1000));
+    out.notes.insert(out.notes.begin(), Note::on_file(Note::Kind::directory_manifest, manifest.string()));
     return out;
   }
   const std::string extension = lowercase(fs::path(path).extension().string());

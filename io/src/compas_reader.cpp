@@ -161,7 +161,7 @@ Assembly read_compas(const JsonDocument& doc) {
     doc.require_object(node.value, node.pointer, "a node (an object)");
     const auto block = node.value.find("block");
     if (block == node.value.end() || block->is_null()) {
-      skipped.push_back(printable(it.key(), 40));
+      skipped.push_back(it.key());
       continue;
     }
     if (it.key().empty()) doc.fail(node.pointer, "empty node key; a part needs a name");
@@ -176,15 +176,13 @@ Assembly read_compas(const JsonDocument& doc) {
     part.source = doc.source() + " (node " + it.key() + ")";
     if (is_support(doc, node, support_by_default)) {
       out.fixed.push_back(part.name);
-      supports.push_back(printable(part.name, 40));
+      supports.push_back(part.name);
     }
     out.parts.push_back(std::move(part));
   }
   if (out.parts.empty()) doc.fail(nodes.pointer, "no node has a block; there are no parts");
-  if (!supports.empty()) out.notes.push_back("fixed: supports " + capped_list(supports) + " (COMPAS is_support)");
-  if (!skipped.empty())
-    out.notes.push_back("skipped " + std::to_string(skipped.size()) + (skipped.size() == 1 ? " node" : " nodes") +
-                        " without a block: " + capped_list(skipped));
+  if (!supports.empty()) out.notes.push_back(Note::on_names(Note::Kind::compas_supports, std::move(supports)));
+  if (!skipped.empty()) out.notes.push_back(Note::on_names(Note::Kind::compas_skipped_nodes, std::move(skipped)));
   return out;
 }
 

@@ -30,6 +30,8 @@
 #include <string_view>
 #include <vector>
 
+#include "interlock/io/message_text.h"
+
 namespace interlock {
 
 inline constexpr std::size_t kMaxJsonDepth = 1000;
@@ -70,12 +72,6 @@ std::string read_text_file(const std::string& path);
 std::string json_pointer_child(const std::string& parent, std::string_view key);
 std::string json_pointer_child(const std::string& parent, std::size_t index);
 
-// Text from a file made safe for a one-line message: control characters
-// and backslashes escaped, at most `max_bytes` bytes kept (cut on a UTF-8
-// character boundary, "..." appended when cut).
-std::string printable(std::string_view text, std::size_t max_bytes = 200);
-// printable(text) in double quotes (not named "quoted": ADL would find std::quoted).
-std::string in_quotes(std::string_view text, std::size_t max_bytes = 80);
 // A JSON pointer for messages: the root ("") is shown as "/".
 std::string display_pointer(const std::string& pointer);
 

@@ -135,9 +135,10 @@ Assembly read_manifest(const JsonDocument& doc, const std::string& base_director
     PartMesh mesh = read_entry_mesh(doc, part, pointer, base_directory);
     mesh.name = std::move(name);
     if (transform) apply(*transform, det, mesh);
-    if (det.sign() < 0)
-      out.notes.push_back("part " + in_quotes(mesh.name) + ": the transform reflects (det R = " + det.to_string() +
-                          "); the vertex order of its faces was reversed to keep them outward");
+    if (det.sign() < 0) {
+      out.notes.push_back(Note::on_part(Note::Kind::reflecting_transform, mesh.name));
+      out.notes.back().value = det;
+    }
     out.parts.push_back(std::move(mesh));
   }
   read_groups_and_fixed(doc, pointers, out);

@@ -95,7 +95,7 @@ void check_simple(const JsonDocument& doc, const std::vector<Corner>& corners, c
 }
 
 PolygonPart read_polygon(const JsonDocument& doc, const json& part, const std::string& pointer, std::string name,
-                         std::vector<std::string>& notes) {
+                         std::vector<Note>& notes) {
   const std::string polygon_pointer = json_pointer_child(pointer, "polygon");
   const json& polygon = doc.require_array(doc.require_key(part, pointer, "polygon", "the part's boundary"),
                                           polygon_pointer, "an array of points [x, y]");
@@ -110,8 +110,7 @@ PolygonPart read_polygon(const JsonDocument& doc, const json& part, const std::s
     doc.fail(polygon_pointer, "only " + std::to_string(corners.size()) +
                                   " distinct points once consecutive repeats are dropped; a polygon needs at least 3");
   if (corners.size() < read.size())
-    notes.push_back("part " + in_quotes(name) + ": dropped " + std::to_string(read.size() - corners.size()) +
-                    " repeated consecutive points (zero-length edges)");
+    notes.push_back(Note::on_part(Note::Kind::repeated_points, name, read.size() - corners.size()));
   check_simple(doc, corners, polygon_pointer);
 
   PolygonPart out;
@@ -126,7 +125,7 @@ PolygonPart read_polygon(const JsonDocument& doc, const json& part, const std::s
   // A simple polygon encloses positive area, so the sign is never 0 here.
   if (twice_area.sign() < 0) {
     std::reverse(out.boundary.begin(), out.boundary.end());
-    notes.push_back("part " + in_quotes(name) + ": clockwise polygon reversed to counter-clockwise");
+    notes.push_back(Note::on_part(Note::Kind::clockwise_polygon, name));
   }
   out.source = doc.source() + " (part " + name + ")";
   out.name = std::move(name);

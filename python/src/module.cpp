@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "convert.h"
+#include "interlock/apps/note_text.h"
 #include "interlock/interlock.h"
 #include "interlock/io/assembly_loader.h"
 #include "interlock/io/input_files.h"
@@ -221,7 +222,7 @@ void bind_contact_set(py::module_& m) {
           "The contact analysis' named counts, in report order (empty for contacts from a file)")
       .def(
           "notes",
-          [](const ContactSet& contacts) { return contacts.explanation ? contacts.explanation->notes : Names{}; },
+          [](const ContactSet& contacts) { return contacts.explanation ? note_lines(contacts.explanation->notes) : Names{}; },
           "The contact analysis' repairs and assumptions, one line each")
       .def(
           "to_json",
@@ -236,7 +237,7 @@ void bind_assembly(py::module_& m) {
       .def_readonly("ambient", &Assembly::ambient)
       .def_readonly("groups", &Assembly::groups)
       .def_readonly("fixed", &Assembly::fixed)
-      .def_readonly("notes", &Assembly::notes)
+      .def_property_readonly("notes", [](const Assembly& assembly) { return note_lines(assembly.notes); })
       .def_readonly("source", &Assembly::source)
       .def_readonly("tolerance", &Assembly::tolerance)
       .def_property_readonly("parts", [](const Assembly& assembly) { return part_names(assembly); })

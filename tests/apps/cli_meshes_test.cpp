@@ -202,6 +202,8 @@ TEST(CliMeshes, DuplicatedVerticesAreMergedWithANote) {
   const nlohmann::json j = solve_json(dir, "translation");
   EXPECT_EQ(j["contacts"]["notes"],
             nlohmann::json::array({"part \"top\": merged 4 duplicated vertex(es) (equal coordinates)"}));
+  EXPECT_EQ(j["contacts"]["note_data"],
+            nlohmann::json::parse(R"([{"kind": "merged_vertices", "part": "top", "count": 4}])"));
   const CliRun text = run_cli("solve " + dir);
   EXPECT_NE(text.out.find("note: part \"top\": merged 4 duplicated vertex(es)"), std::string::npos) << text.out;
 }

@@ -37,6 +37,13 @@ ContactSet turning_only() {
 // that "in" also translates upwards.
 enum class Variant { plain, locked, lift };
 
+// The note of the side's union contact under `bound`, at `outer_at` for the outer bound.
+UnionContactNote side_note(ContactBound bound, const Vec3& outer_at = {}) {
+  const UnionContactPlace side = UnionContactPlace::segment({Rational(1), Rational(0), Rational(0)},
+                                                           {Rational(1), Rational(1), Rational(0)}, bound, outer_at);
+  return {UnionContactNote::Source::meshes, 0, 1, true, 2, {side}};
+}
+
 ContactAnalysis analysis(ContactBound bound, Variant variant = Variant::plain) {
   ContactAnalysis c;
   ContactSet a = turning_only();
@@ -47,11 +54,11 @@ ContactAnalysis analysis(ContactBound bound, Variant variant = Variant::plain) {
     const auto side = [](const Vector& n) { return std::vector<PointPlane>{{v2(1, 0), n}, {v2(1, 1), n}}; };
     if (bound == ContactBound::inner) {
       a.union_contacts.push_back({0, 1, {side(v2(1, 0)), side(v2(-1, 0))}});
-      c.union_notes.push_back({true, "\"in\" / \"out\": segment (1, 0)-(1, 1), inner bound"});
+      c.union_notes.push_back(side_note(ContactBound::inner));
     } else {
       for (const Vector& p : {v2(1, 0), v2(1, 1)}) {
         a.union_contacts.push_back({0, 1, {{{p, v2(1, 0)}}, {{p, v2(-1, 0)}}}});
-        c.union_notes.push_back({true, "\"in\" / \"out\": segment (1, 0)-(1, 1), outer bound at an endpoint"});
+        c.union_notes.push_back(side_note(ContactBound::outer, {p[0], p[1], Rational(0)}));
       }
     }
   }
@@ -75,16 +82,20 @@ TEST(Solve, BoundsThatDisagreeGiveUndecidedWithTheResponsibleContacts) {
   ASSERT_EQ(r.violated_unions.size(), 1u);
   const UnionContactNote& reason = r.inner.union_notes.at(r.violated_unions[0]);
   EXPECT_TRUE(reason.from_segment);
-  EXPECT_NE(reason.description.find("inner bound"), std::string::npos) << reason.description;
+  EXPECT_EQ(reason.places.at(0).bound, ContactBound::inner);
   ASSERT_EQ(r.segment_contacts.size(), 2u);  // the outer bound's two endpoint unions
-  EXPECT_NE(r.contacts.union_notes.at(r.segment_contacts[0]).description.find("outer bound"), std::string::npos);
+  EXPECT_EQ(r.contacts.union_notes.at(r.segment_contacts[0]).places.at(0).bound, ContactBound::outer);
   const std::string text = solve_text(r, MotionKind::rigid);
   EXPECT_NE(text.find("UNDECIDED"), std::string::npos) << text;
   EXPECT_NE(text.find("outer bound's separation: {"), std::string::npos) << text;
-  EXPECT_NE(text.find("segment (1, 0)-(1, 1), inner bound"), std::string::npos) << text;
+  const std::string inner_line =
+      "\"in\" / \"out\": segment (1, 0, 0)-(1, 1, 0), 2 separating planes, inner bound (one plane for the whole "
+      "segment)";
+  EXPECT_NE(text.find("    " + inner_line + "\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("outer bound at (1, 1, 0)\n"), std::string::npos) << text;
   const nlohmann::json json = nlohmann::json::parse(solve_json(r, MotionKind::rigid));
   EXPECT_EQ(json["result"], "undecided");
-  EXPECT_EQ(json["reasons"], nlohmann::json::array({reason.description}));
+  EXPECT_EQ(json["reasons"], nlohmann::json::array({inner_line}));
   EXPECT_EQ(json["tried"]["twist"].size(), 3u);
   EXPECT_FALSE(json.contains("subset"));
 }

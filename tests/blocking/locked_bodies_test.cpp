@@ -50,7 +50,7 @@ TEST(LockedBodies, ChainsOfLocksProveInterlockedWithoutSearch) {
   enclose(a, 3, 2);
   const PartitionResult r = partition(a, {});
   EXPECT_FALSE(r.separable);
-  EXPECT_NE(r.shortcut.find("locked"), std::string::npos);
+  EXPECT_EQ(r.shortcut, Shortcut::every_body_locked);
   EXPECT_EQ(r.stats.covering_sets, 0u);
   PartitionOptions subsets;
   subsets.method = PartitionMethod::subsets;

@@ -246,7 +246,7 @@ TEST(Partition, GroupsAndTheDisconnectedShortcut) {
   a.parts.push_back("loose");
   const PartitionResult r = run(a, MotionKind::translation);
   EXPECT_TRUE(r.separable);
-  EXPECT_EQ(r.shortcut, "disconnected contact graph");
+  EXPECT_EQ(r.shortcut, Shortcut::disconnected);
   expect_valid(a, MotionKind::translation, r);
   PartitionOptions glued;
   glued.groups = {{0, 1}};

@@ -100,8 +100,7 @@ TEST(PolyhedralContacts, InwardMeshIsFlippedAndSaidSo) {
   const ContactAnalysis c = analyse({inward, box_mesh("b", at(0, 0, 1), at(1, 1, 2))});
   ASSERT_EQ(c.assembly.contacts.size(), 4u);
   EXPECT_EQ(c.assembly.contacts[0].normal, (Vector{Rational(0), Rational(0), Rational(-1)}));
-  ASSERT_EQ(c.notes.size(), 1u);
-  EXPECT_NE(c.notes[0].find("flipped"), std::string::npos);
+  EXPECT_EQ(c.notes, std::vector<Note>{Note::on_part(Note::Kind::flipped_faces, "a")});
 }
 
 TEST(PolyhedralContacts, DuplicatedVerticesAreMergedAndSaidSo) {
@@ -119,7 +118,7 @@ TEST(PolyhedralContacts, DuplicatedVerticesAreMergedAndSaidSo) {
                                      {v3(1, 0, 1), v3(0, 0, 1)},
                                      {v3(1, 1, 1), v3(0, 0, 1)},
                                      {v3(0, 1, 1), v3(0, 0, 1)}}));
-  EXPECT_EQ(c.notes, std::vector<std::string>{"part \"top\": merged 4 duplicated vertex(es) (equal coordinates)"});
+  EXPECT_EQ(c.notes, std::vector<Note>{Note::on_part(Note::Kind::merged_vertices, "top", 4)});
 }
 
 TEST(PolyhedralContacts, OpenMeshIsAnError) {

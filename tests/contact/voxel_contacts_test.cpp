@@ -52,6 +52,8 @@ P3 as_p3(const Vector& v) {
 }
 
 // (moving, fixed, point, normal) of a regular contact.
+Vec3 vec3(const P3& p) { return {Rational(p[0]), Rational(p[1]), Rational(p[2])}; }
+
 using C = std::tuple<std::size_t, std::size_t, P3, P3>;
 std::vector<C> contacts_of(const ContactSet& a) {
   std::vector<C> out;
@@ -153,13 +155,29 @@ TEST(VoxelContacts, EdgeOnly) {
   // P1 at (0,0,0), P2 at (1,1,0): D = (1,1,0), common edge (1,1,0)-(1,1,1).
   const VoxelGrid g = make_grid(2, 2, 1, 2, {{0, 0, 0, 1}, {1, 1, 0, 2}});
   const P3 p{1, 1, 0}, q{1, 1, 1};
-  std::vector<std::string> notes;
-  const ContactSet outer = voxel_assembly(g, ContactBound::outer, &notes);
+  const ContactSet outer = voxel_assembly(g, ContactBound::outer);
   EXPECT_TRUE(outer.contacts.empty());
   EXPECT_EQ(unions_of(outer),
             (std::vector<U>{{0, 1, {{{p, kMinusX}}, {{p, kMinusY}}}}, {0, 1, {{{q, kMinusX}}, {{q, kMinusY}}}}}));
-  ASSERT_EQ(notes.size(), 2u);
-  EXPECT_EQ(notes[0], "P1 / P2: edge (1,1,0)-(1,1,1), outer bound at (1,1,0) [cells (0,0,0) of P1, (1,1,0) of P2]");
+  // The analysis' notes: one per union contact, the edge with its end and cells.
+  const ContactAnalysis analysis = voxel_analysis(g, ContactBound::outer);
+  ASSERT_EQ(analysis.union_notes.size(), 2u);
+  for (std::size_t u = 0; u < 2; ++u) {
+    const UnionContactNote& note = analysis.union_notes[u];
+    EXPECT_EQ(note.source, UnionContactNote::Source::voxels);
+    EXPECT_EQ(note.moving, 0u);
+    EXPECT_EQ(note.fixed, 1u);
+    EXPECT_TRUE(note.from_segment);
+    ASSERT_EQ(note.places.size(), 1u);
+    const UnionContactPlace& place = note.places[0];
+    EXPECT_EQ(place.kind, UnionContactPlace::Kind::segment);
+    EXPECT_EQ(place.from, vec3(p));
+    EXPECT_EQ(place.to, vec3(q));
+    EXPECT_EQ(place.bound, ContactBound::outer);
+    EXPECT_EQ(place.outer_at, vec3(u == 0 ? p : q));
+    EXPECT_EQ(place.moving_cell, vec3({0, 0, 0}));
+    EXPECT_EQ(place.fixed_cell, vec3({1, 1, 0}));
+  }
 
   const VoxelContacts inner = voxel_contacts(g, ContactBound::inner);
   EXPECT_TRUE(inner.assembly.contacts.empty());
@@ -175,9 +193,10 @@ TEST(VoxelContacts, EdgeOnly) {
   EXPECT_EQ(s.moving_cell, (P3{0, 0, 0}));
   EXPECT_EQ(s.fixed_cell, (P3{1, 1, 0}));
   EXPECT_EQ(s.union_points, (std::vector<P3>{p, q}));
-  EXPECT_EQ(
-      inner.union_info[0].description,
-      "P1 / P2: edge (1,1,0)-(1,1,1), inner bound (one plane along the edge) [cells (0,0,0) of P1, (1,1,0) of P2]");
+  const ContactAnalysis analysis_inner = voxel_analysis(g, ContactBound::inner);
+  ASSERT_EQ(analysis_inner.union_notes.size(), 1u);
+  ASSERT_EQ(analysis_inner.union_notes[0].places.size(), 1u);
+  EXPECT_EQ(analysis_inner.union_notes[0].places[0].bound, ContactBound::inner);
 }
 
 TEST(VoxelContacts, VertexOnly) {
@@ -189,7 +208,15 @@ TEST(VoxelContacts, VertexOnly) {
     EXPECT_EQ(unions_of(r.assembly), (std::vector<U>{{0, 1, {{{p, kPlusX}}, {{p, kPlusY}}, {{p, kPlusZ}}}}}));
     ASSERT_EQ(r.union_info.size(), 1u);
     EXPECT_FALSE(r.union_info[0].from_segment);
-    EXPECT_EQ(r.union_info[0].description, "P1 / P2: vertex (1,1,1) [cells (1,1,1) of P1, (0,0,0) of P2]");
+    const ContactAnalysis analysis = voxel_analysis(make_grid(2, 2, 2, 2, {{0, 0, 0, 2}, {1, 1, 1, 1}}), bound);
+    ASSERT_EQ(analysis.union_notes.size(), 1u);
+    const UnionContactNote& note = analysis.union_notes[0];
+    EXPECT_FALSE(note.from_segment);
+    ASSERT_EQ(note.places.size(), 1u);
+    EXPECT_EQ(note.places[0].kind, UnionContactPlace::Kind::point);
+    EXPECT_EQ(note.places[0].from, vec3(p));
+    EXPECT_EQ(note.places[0].moving_cell, vec3({1, 1, 1}));
+    EXPECT_EQ(note.places[0].fixed_cell, vec3({0, 0, 0}));
   }
 }
 

@@ -43,11 +43,6 @@ void expect_json_error(const std::string& text, const std::string& pointer, cons
   EXPECT_NE(message.find(phrase), std::string::npos) << message << "\nexpected phrase: " << phrase;
 }
 
-bool has_note(const Assembly& a, const std::string& phrase) {
-  for (const std::string& note : a.notes)
-    if (note.find(phrase) != std::string::npos) return true;
-  return false;
-}
 
 Vector point(std::initializer_list<Rational> xs) { return Vector(xs); }
 
@@ -77,8 +72,8 @@ TEST(AssemblyLoaderCompas, NewerLayoutInKeyOrderWithSupports) {
   EXPECT_EQ(a.parts[1].name, "10");
   EXPECT_EQ(a.parts[0].source, data_path("compas_blocks.json") + " (node 2)");
   EXPECT_EQ(a.fixed, std::vector<std::string>{"10"});
-  EXPECT_TRUE(has_note(a, "fixed: supports 10 (COMPAS is_support)"));
-  EXPECT_TRUE(has_note(a, "skipped 1 node without a block: 7"));
+  EXPECT_EQ(a.notes, (std::vector<Note>{Note::on_names(Note::Kind::compas_supports, {"10"}),
+                                        Note::on_names(Note::Kind::compas_skipped_nodes, {"7"})}));
 
   const PartMesh& top = a.parts[0];
   ASSERT_EQ(top.vertices.size(), 8u);
@@ -157,11 +152,12 @@ TEST(AssemblyLoaderPolygons, FileWithRepeatsAndClockwiseReversed) {
   EXPECT_EQ(square.name, "square");
   // The repeated (0, 0) is dropped and the clockwise order reversed.
   EXPECT_EQ(square.boundary, (std::vector<Vector>{point({1, 0}), point({1, 1}), point({0, 1}), point({0, 0})}));
-  EXPECT_TRUE(has_note(a, "part \"square\": dropped 1 repeated consecutive points"));
-  EXPECT_TRUE(has_note(a, "part \"square\": clockwise polygon reversed to counter-clockwise"));
   EXPECT_EQ(a.polygons[1].boundary,
             (std::vector<Vector>{point({0, 1}), point({1, 1}), point({Rational(1, 2), Rational(3, 2)})}));
-  EXPECT_EQ(a.notes.size(), 2u);  // nothing about the counter-clockwise roof
+  // Nothing about the counter-clockwise roof.
+  EXPECT_EQ(a.notes,
+            (std::vector<Note>{Note::on_part(Note::Kind::repeated_points, "square", 1),
+                               Note::on_part(Note::Kind::clockwise_polygon, "square")}));
   EXPECT_EQ(a.fixed, std::vector<std::string>{"square"});
 }
 
@@ -265,9 +261,9 @@ TEST(AssemblyLoaderManifest, ReflectionReversesFaces) {
               std::vector<std::size_t>(plain.parts[0].faces[f].rbegin(), plain.parts[0].faces[f].rend()));
   EXPECT_EQ(six_volume(mirrored), Rational(6));  // still outward
   ASSERT_EQ(a.notes.size(), 1u);
-  EXPECT_EQ(a.notes[0],
-            "part \"box\": the transform reflects (det R = -1); the vertex order of its faces was reversed "
-            "to keep them outward");
+  EXPECT_EQ(a.notes[0].kind, Note::Kind::reflecting_transform);
+  EXPECT_EQ(a.notes[0].part, "box");
+  EXPECT_EQ(a.notes[0].value, Rational(-1));
 }
 
 TEST(AssemblyLoaderManifest, FourByFourTransformAndObjectSelection) {
@@ -394,7 +390,7 @@ TEST(AssemblyLoaderDirectory, MeshFilesInByteOrder) {
   EXPECT_EQ(six_volume(a.parts[0]), Rational(1, 2));
   EXPECT_EQ(a.parts[1].vertices.size(), 8u);
   EXPECT_EQ(a.parts[1].faces.size(), 6u);
-  EXPECT_EQ(a.notes, std::vector<std::string>{"ignored 2 files without a mesh extension: c.mtl, readme.txt"});
+  EXPECT_EQ(a.notes, std::vector<Note>{Note::on_names(Note::Kind::ignored_files, {"c.mtl", "readme.txt"})});
 }
 
 TEST(AssemblyLoaderDirectory, Errors) {
@@ -456,7 +452,7 @@ TEST(AssemblyLoaderDirectory, LinksThatAreNotMeshesAreNotedAndGoodLinksRead) {
   const Assembly a = load_assembly(dir.path());
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[1].name, "copy");
-  EXPECT_EQ(a.notes, std::vector<std::string>{"ignored 1 file without a mesh extension: notes.txt"});
+  EXPECT_EQ(a.notes, std::vector<Note>{Note::on_names(Note::Kind::ignored_files, {"notes.txt"})});
 }
 
 TEST(AssemblyLoaderMeshFile, TwoSolidsInOneStlAreTwoPartsWithANote) {
@@ -470,8 +466,7 @@ TEST(AssemblyLoaderMeshFile, TwoSolidsInOneStlAreTwoPartsWithANote) {
   ASSERT_EQ(a.parts.size(), 2u);
   EXPECT_EQ(a.parts[0].name, "a");
   EXPECT_EQ(a.parts[1].name, "b");
-  EXPECT_EQ(a.notes,
-            std::vector<std::string>{dir.file("pair.stl") + ": 2 solids, read as one part each: \"a\", \"b\""});
+  EXPECT_EQ(a.notes, std::vector<Note>{Note::on_names(Note::Kind::stl_solids, {"a", "b"}, dir.file("pair.stl"))});
 }
 
 // A part made of two cubes used to be taken as one body without a word.
@@ -491,8 +486,7 @@ TEST(AssemblyLoaderMeshFile, TwoShellsInOnePartAreNoted) {
   std::fputs(off.c_str(), file);
   std::fclose(file);
   EXPECT_EQ(load_assembly(dir.file("twins.off")).notes,
-            std::vector<std::string>{"part \"twins\" has 2 disconnected shells (separate bodies, or walls of "
-                                     "cavities); they move as one part"});
+            std::vector<Note>{Note::on_part(Note::Kind::disconnected_shells, "twins", 2)});
   // One cube is one shell.
   EXPECT_TRUE(load_assembly(data_path("dir_blocks/a.off")).notes.empty());
 }
@@ -509,7 +503,7 @@ TEST(AssemblyLoaderDirectory, ADirectoryWithItsManifestIsReadAsTheManifest) {
     EXPECT_EQ(from_directory.parts[i].vertices, from_manifest.parts[i].vertices);
   }
   ASSERT_FALSE(from_directory.notes.empty());
-  EXPECT_EQ(from_directory.notes.front(), "read the directory's manifest " + directory + "/assembly.json");
+  EXPECT_EQ(from_directory.notes.front(), Note::on_file(Note::Kind::directory_manifest, directory + "/assembly.json"));
 }
 
 TEST(AssemblyLoaderMeshFile, EachObjectAPart) {

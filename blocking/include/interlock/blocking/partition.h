@@ -93,12 +93,22 @@ struct Separation {
   Vector twist;
 };
 
+// How an answer came without search.
+enum class Shortcut {
+  none,                  // it needed the search
+  disconnected,          // the contact graph is not connected: any twist separates its components
+  every_body_locked,     // every body is locked to its neighbours: no relative motion at all
+  translation_separates  // rigid motion: a translation (found by the translation search) separates
+};
+
+// The shortcut's name, as in JSON: "disconnected".
+const char* to_string(Shortcut shortcut);
+
 struct PartitionResult {
   PartitionMethod method = PartitionMethod::mcc;  // the method that decided (never automatic)
   bool separable = false;
   std::vector<Separation> separations;  // first (or every, with `all`) separation found
-  // Set when the answer came without search, e.g. "disconnected contact graph".
-  std::string shortcut;
+  Shortcut shortcut = Shortcut::none;
   PartitionStats stats;
   // With record_sides_tree, when the sides search decided: its tree.
   std::shared_ptr<const SidesTree> sides_tree;

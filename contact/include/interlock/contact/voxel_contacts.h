@@ -114,9 +114,6 @@ struct UnionContactInfo {
   // Some source is an edge: under rigid motion this union contact is part
   // of a bound (outer or inner), not of the exact allowed set.
   bool from_segment = false;
-  // One line naming the parts and the geometry, e.g.
-  // "3 / 7: edge (1,1,0)-(1,1,1), outer bound at (1,1,0) [cells (0,0,0) of 3, (1,1,0) of 7]".
-  std::string description;
 };
 
 struct VoxelContactStats {
@@ -138,12 +135,11 @@ struct VoxelContacts {
 // nx * ny * nz, or a cell value > ids.size()).
 VoxelContacts voxel_contacts(const VoxelGrid& grid, ContactBound bound);
 
-// The assembly alone; if `notes` is given it receives one line per union
-// contact (notes[i] describes assembly.union_contacts[i], see
-// UnionContactInfo::description).
-ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound, std::vector<std::string>* notes = nullptr);
+// The assembly alone.
+ContactSet voxel_assembly(const VoxelGrid& grid, ContactBound bound);
 
-// The same as a ContactAnalysis (for `interlock solve` and `contacts`).
+// The same as a ContactAnalysis (for `interlock solve` and `contacts`); its
+// union notes have one place per source, the cells included.
 ContactAnalysis voxel_analysis(const VoxelGrid& grid, ContactBound bound);
 
 }  // namespace interlock

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "interlock/model/mesh.h"
+#include "interlock/model/note.h"
 #include "interlock/model/tolerance_report.h"
 #include "interlock/model/voxel_grid.h"
 
@@ -22,7 +23,7 @@ struct Assembly {
   std::optional<VoxelGrid> voxels;
   std::vector<std::vector<std::string>> groups;  // part names glued into one body each
   std::vector<std::string> fixed;                // part names glued together as the ground
-  std::vector<std::string> notes;                // what loading changed or assumed, one line each
+  std::vector<Note> notes;                       // what loading changed or assumed
   std::string source;                            // what it was read from, for messages
   // Meshes snapped to a tolerance: what snapping did (its distance included).
   std::optional<ToleranceReport> tolerance;

@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "interlock/kernel/vec3.h"
 #include "interlock/model/contact_set.h"
+#include "interlock/model/note.h"
 #include "interlock/model/tolerance_report.h"
 
 namespace interlock {
@@ -19,11 +21,46 @@ enum class ContactBound { outer, inner };
 
 const char* to_string(ContactBound bound);  // "outer", "inner"
 
+// One degenerate place of a contact set behind a union contact.
+struct UnionContactPlace {
+  enum class Kind { point, segment };
+  Kind kind = Kind::point;
+  Vec3 from{}, to{};  // the point (to == from), or the segment's ends
+  // Segments: the bound the union contact belongs to; the outer bound
+  // requires the union at one end, `outer_at`.
+  ContactBound bound = ContactBound::outer;
+  Vec3 outer_at{};
+  // Voxel puzzles: the cells (cube coordinates) of the moving and the fixed part's cubes.
+  Vec3 moving_cell{}, fixed_cell{};
+
+  static UnionContactPlace point(const Vec3& p) {
+    UnionContactPlace place;
+    place.from = place.to = place.outer_at = p;
+    return place;
+  }
+  static UnionContactPlace segment(const Vec3& from, const Vec3& to, ContactBound bound, const Vec3& outer_at) {
+    UnionContactPlace place;
+    place.kind = Kind::segment;
+    place.from = from;
+    place.to = to;
+    place.bound = bound;
+    place.outer_at = outer_at;
+    return place;
+  }
+};
+
+// Where a union contact comes from: data for an explanation (the CLI phrases it).
 struct UnionContactNote {
+  enum class Source { meshes, voxels };
+  Source source = Source::meshes;
+  std::size_t moving = 0, fixed = 0;  // the parts, as in the union contact
   // The union comes from a contact segment: under rigid motion it is part of
   // a bound (outer or inner), not of the exact allowed set.
   bool from_segment = false;
-  std::string description;  // one line naming the parts and the geometry
+  std::size_t planes = 0;  // meshes: the separating planes at the place
+  // Meshes: the one place; voxels: every degenerate cube pair whose union
+  // contact this is (identical ones merged).
+  std::vector<UnionContactPlace> places;
 };
 
 // What a pair's contact set is made of, told apart by the local geometry at
@@ -67,7 +104,7 @@ struct ContactExplanation {
   std::vector<UnionContactNote> union_notes;  // parallel to the union contacts
   std::vector<PairSummary> pairs;
   std::vector<std::pair<std::string, std::size_t>> counts;  // named statistics, in report order
-  std::vector<std::string> notes;                           // repairs and assumptions, one line each
+  std::vector<Note> notes;                                  // repairs and assumptions
   std::optional<ToleranceReport> tolerance;                 // tolerance mode only: what snapping did
 };
 
