@@ -11,7 +11,8 @@ std::string part_text(const std::string& name, std::size_t max_bytes = 80) {
 
 std::string printable_list(const std::vector<std::string>& names, std::size_t max_bytes, bool quoted) {
   std::vector<std::string> shown;
-  for (const std::string& name : names) shown.push_back(quoted ? in_quotes(name, max_bytes) : printable(name, max_bytes));
+  for (const std::string& name : names)
+    shown.push_back(quoted ? in_quotes(name, max_bytes) : printable(name, max_bytes));
   return capped_list(shown);
 }
 

@@ -238,7 +238,8 @@ nlohmann::json analysis_member(const ContactAnalysis& contacts) {
   nlohmann::json pairs = nlohmann::json::array();
   for (const PairSummary& s : contacts.pairs) pairs.push_back(pair_json(contacts, s));
   nlohmann::json unions = nlohmann::json::array();
-  for (const UnionContactNote& note : contacts.union_notes) unions.push_back(union_note_json(note, contacts.assembly.parts));
+  for (const UnionContactNote& note : contacts.union_notes)
+    unions.push_back(union_note_json(note, contacts.assembly.parts));
   nlohmann::json out = {{"counts", counts},
                         {"pairs", pairs},
                         {"union_contacts", unions},

@@ -286,8 +286,7 @@ Solid make_solid(const PartMesh& mesh) {
   add_faces(solid, std::move(merged));
   if (solid.faces.empty())
     throw MeshError("part \"" + mesh.name + "\" (" + mesh.source + "): no face of positive area");
-  if (dropped > 0)
-    solid.notes.push_back(Note::on_part(Note::Kind::zero_area_faces, mesh.name, dropped));
+  if (dropped > 0) solid.notes.push_back(Note::on_part(Note::Kind::zero_area_faces, mesh.name, dropped));
   solid.edges = check_closed(solid);
   orient_outward(solid);
   add_boxes_and_doubles(solid);

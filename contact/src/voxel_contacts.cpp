@@ -407,10 +407,10 @@ UnionContact union_contact(const UnionKey& key) {
 Vec3 to_vec3(const GridPoint& p) { return {Rational(p[0]), Rational(p[1]), Rational(p[2])}; }
 
 UnionContactPlace union_place(const DegenerateSource& s, ContactBound bound) {
-  UnionContactPlace place = s.kind == DegenerateKind::vertex
-                                ? UnionContactPlace::point(to_vec3(s.p))
-                                : UnionContactPlace::segment(to_vec3(s.p), to_vec3(s.q), bound,
-                                                             to_vec3(s.union_points.front()));
+  UnionContactPlace place =
+      s.kind == DegenerateKind::vertex
+          ? UnionContactPlace::point(to_vec3(s.p))
+          : UnionContactPlace::segment(to_vec3(s.p), to_vec3(s.q), bound, to_vec3(s.union_points.front()));
   place.moving_cell = to_vec3(s.moving_cell);
   place.fixed_cell = to_vec3(s.fixed_cell);
   return place;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "interlock/kernel/rational.h"
 #include "interlock/io/message_text.h"
+#include "interlock/kernel/rational.h"
 #include "interlock/model/assembly.h"
 #include "json_document.h"
 

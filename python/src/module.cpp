@@ -222,7 +222,9 @@ void bind_contact_set(py::module_& m) {
           "The contact analysis' named counts, in report order (empty for contacts from a file)")
       .def(
           "notes",
-          [](const ContactSet& contacts) { return contacts.explanation ? note_lines(contacts.explanation->notes) : Names{}; },
+          [](const ContactSet& contacts) {
+            return contacts.explanation ? note_lines(contacts.explanation->notes) : Names{};
+          },
           "The contact analysis' repairs and assumptions, one line each")
       .def(
           "to_json",

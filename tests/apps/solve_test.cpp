@@ -40,7 +40,7 @@ enum class Variant { plain, locked, lift };
 // The note of the side's union contact under `bound`, at `outer_at` for the outer bound.
 UnionContactNote side_note(ContactBound bound, const Vec3& outer_at = {}) {
   const UnionContactPlace side = UnionContactPlace::segment({Rational(1), Rational(0), Rational(0)},
-                                                           {Rational(1), Rational(1), Rational(0)}, bound, outer_at);
+                                                            {Rational(1), Rational(1), Rational(0)}, bound, outer_at);
   return {UnionContactNote::Source::meshes, 0, 1, true, 2, {side}};
 }
 

@@ -43,7 +43,6 @@ void expect_json_error(const std::string& text, const std::string& pointer, cons
   EXPECT_NE(message.find(phrase), std::string::npos) << message << "\nexpected phrase: " << phrase;
 }
 
-
 Vector point(std::initializer_list<Rational> xs) { return Vector(xs); }
 
 // Six times the signed volume (divergence theorem over fan triangles):
@@ -155,9 +154,8 @@ TEST(AssemblyLoaderPolygons, FileWithRepeatsAndClockwiseReversed) {
   EXPECT_EQ(a.polygons[1].boundary,
             (std::vector<Vector>{point({0, 1}), point({1, 1}), point({Rational(1, 2), Rational(3, 2)})}));
   // Nothing about the counter-clockwise roof.
-  EXPECT_EQ(a.notes,
-            (std::vector<Note>{Note::on_part(Note::Kind::repeated_points, "square", 1),
-                               Note::on_part(Note::Kind::clockwise_polygon, "square")}));
+  EXPECT_EQ(a.notes, (std::vector<Note>{Note::on_part(Note::Kind::repeated_points, "square", 1),
+                                        Note::on_part(Note::Kind::clockwise_polygon, "square")}));
   EXPECT_EQ(a.fixed, std::vector<std::string>{"square"});
 }
 
