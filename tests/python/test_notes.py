@@ -18,7 +18,7 @@ def test_notes_are_the_clis_sentences(tmp_path):
     expected = ['part "a": dropped 1 repeated consecutive points (zero-length edges)',
                 'part "a": clockwise polygon reversed to counter-clockwise']
     assert assembly.notes == expected
-    assert interlock.find_contacts(assembly).notes() == expected
+    assert interlock.find_contacts(assembly).notes == expected
     cli = cli_json("solve", path)["contacts"]
     assert cli["notes"] == expected
     assert [note["kind"] for note in cli["note_data"]] == ["repeated_points", "clockwise_polygon"]
