@@ -74,6 +74,25 @@ TEST(CliMeshes, ContactsFileFeedsPartition) {
   EXPECT_NE(summary.out.find("tail / socket"), std::string::npos) << summary.out;
 }
 
+// Union contacts: their lines as the CLI always printed them, and in JSON
+// the same line with its data.
+TEST(CliMeshes, UnionContactOriginsAsLinesAndData) {
+  const CliRun summary = run_cli("contacts " + example("dovetail/assembly.json") + " --summary");
+  ASSERT_EQ(summary.status, 0) << summary.out;
+  const std::string line =
+      "\"tail\" / \"socket\": segment (-1, 0, 0)-(-1, 0, 4), 2 separating planes, outer bound at (-1, 0, 0)";
+  EXPECT_NE(summary.out.find("\n  union: " + line + "\n"), std::string::npos) << summary.out;
+  const CliRun contacts = run_cli("contacts " + example("dovetail/assembly.json") + " --quiet");
+  ASSERT_EQ(contacts.status, 0) << contacts.out;
+  const nlohmann::json unions = nlohmann::json::parse(contacts.out)["analysis"]["union_contacts"];
+  ASSERT_EQ(unions.size(), 4u);
+  nlohmann::json expected = nlohmann::json::parse(R"({"from_segment": true, "source": "meshes", "moving": "tail",
+      "fixed": "socket", "planes": 2, "places": [{"kind": "segment", "point": ["-1", "0", "0"],
+      "end": ["-1", "0", "4"], "bound": "outer", "outer_at": ["-1", "0", "0"]}]})");
+  expected["description"] = line;
+  EXPECT_EQ(unions[0], expected);
+}
+
 // The contacts of an assembly, written to a file for `partition`.
 std::string contacts_file(const std::string& assembly, const std::string& name) {
   const CliRun contacts = run_cli("contacts " + example(assembly) + " --quiet");

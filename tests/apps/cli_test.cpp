@@ -37,6 +37,22 @@ TEST(Cli, PartitionTextAndJson) {
   EXPECT_TRUE(j["stats"].contains("lps"));
 }
 
+// A shortcut is a sentence in the text and in JSON, and its kind in JSON.
+TEST(Cli, ShortcutAsTextAndKind) {
+  const std::string evidence = "every body is locked to its neighbours: no relative motion at all";
+  CliRun r = run_cli("partition " + example("square_in_frame_2d.json"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\n  evidence: " + evidence + "\n"), std::string::npos) << r.out;
+  r = run_cli("partition " + example("square_in_frame_2d.json") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["shortcut"], evidence);
+  EXPECT_EQ(j["shortcut_kind"], "every_body_locked");
+  r = run_cli("partition " + example("square_in_frame_2d.json") + " --motion rigid --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(nlohmann::json::parse(r.out).contains("shortcut_kind")) << r.out;
+}
+
 TEST(Cli, PartitionMethodsAgreeOnExamples) {
   for (const char* name :
        {"block_on_table.json", "peg_in_hole.json", "drawer.json", "square_in_frame_2d.json", "corner_touch_2d.json"}) {
