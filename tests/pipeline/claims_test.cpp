@@ -143,6 +143,14 @@ TEST(Claims, AGrazingFloatTwistIsJudgedExactlyAsWritten) {
 // inner bound asks one plane for both ends; exactly, every point of the
 // segment needs one. The twist (2, 1, 4) moves (0, y) with (2 - 4y, 1).
 // `regular`: point contacts of "in" on "out" in both bounds.
+UnionContactNote segment_note() {
+  UnionContactNote note;
+  note.moving = 0;
+  note.fixed = 1;
+  note.from_segment = true;
+  return note;
+}
+
 ClaimsInput segment_contact(const Vector& n1, const Vector& n2, const std::vector<Contact>& regular = {}) {
   const Vector start = {Rational(0), Rational(0)};
   const Vector end = {Rational(0), Rational(1)};
@@ -152,14 +160,14 @@ ClaimsInput segment_contact(const Vector& n1, const Vector& n2, const std::vecto
   input.contacts.assembly.contacts = regular;
   for (const Vector& p : {start, end}) {
     input.contacts.assembly.union_contacts.push_back({0, 1, {{{p, n1}}, {{p, n2}}}});
-    input.contacts.union_notes.push_back({true, "outer bound at an end"});
+    input.contacts.union_notes.push_back(segment_note());
   }
   ContactAnalysis inner;
   inner.assembly.ambient = 2;
   inner.assembly.parts = input.contacts.assembly.parts;
   inner.assembly.contacts = regular;
   inner.assembly.union_contacts.push_back({0, 1, {{{start, n1}, {end, n1}}, {{start, n2}, {end, n2}}}});
-  inner.union_notes.push_back({true, "inner bound"});
+  inner.union_notes.push_back(segment_note());
   input.inner = [inner] { return inner; };
   return input;
 }
