@@ -8,6 +8,7 @@ interlock_module(blocking
     src/blocking_graph.cpp
     src/partition.cpp
     src/nonzero_cone.cpp
+    src/block_cone.cpp
     src/certificate.cpp
     src/multi_hand.cpp
     src/central_twist.cpp

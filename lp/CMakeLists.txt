@@ -11,5 +11,6 @@ interlock_module(lp
     src/certify_claim.cpp
     src/filtered_lexmin.cpp
     src/cgal_lp.cpp
+    src/nonnegative_combination.cpp
   PUBLIC interlock::kernel
   PRIVATE interlock::kernel_gmp CGAL::CGAL ${GMPXX_LIBRARY} ${GMP_LIBRARY})

@@ -3,9 +3,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "block_cone.h"
 #include "certificate_rows.h"
 #include "interlock/blocking/pair_cones.h"
-#include "nonzero_cone.h"
 
 namespace interlock {
 namespace {
@@ -27,19 +27,23 @@ class MultiHand {
     certificate_.fixed = options.stationary;
   }
 
+  // Peeling alone often locks every body; otherwise the two-handed engine
+  // looks for a motion before the LPs over what is left.
   MultiHandResult run(const PartitionOptions& options) {
-    if (std::optional<Vector> x = two_handed_motion(options)) {
-      mobile_ = std::move(x);
-      return finish({});
-    }
     LeafRows rows;
     for (std::size_t k = 0; k < assembly_.contacts.size(); ++k) {
       const Contact& c = assembly_.contacts[k];
       if (body(c.moving) != body(c.fixed))
         rows.add(CertificateRow{false, k, 0}, expand(contact_row(space_, c.point, c.normal), c.moving, c.fixed));
     }
+    BlockCone cone(rows.rows, dimension_, motion_dimension_);
+    if (!cone.peel(lps_))
+      if (std::optional<Vector> x = two_handed_motion(options)) {
+        mobile_ = std::move(x);
+        return finish({});
+      }
     std::vector<bool> chosen(assembly_.union_contacts.size(), false);
-    return finish(decide(rows, chosen));
+    return finish(decide(rows, cone, chosen));
   }
 
  private:
@@ -118,11 +122,10 @@ class MultiHand {
 
   // The proof that `rows` with some alternative of every open union contact
   // allow only 0; or, if they do not, sets mobile_.
-  CertificateNode decide(const LeafRows& rows, std::vector<bool>& chosen) {
-    if (const std::optional<ZeroProof> proof = zero_cone_proof(rows.rows, dimension_, lps_))
-      return zero_node(rows, *proof);
-    const std::optional<Vector> x = nonzero_cone_element(rows.rows, dimension_, lps_);
-    if (!x) throw std::logic_error("multi-handed test: the cone tests disagree");
+  CertificateNode decide(const LeafRows& rows, BlockCone& cone, std::vector<bool>& chosen) {
+    BlockConeAnswer answer = cone.decide(lps_);
+    if (answer.proof) return zero_node(rows, *answer.proof);
+    const std::optional<Vector>& x = answer.element;
     const std::optional<std::size_t> u = violated_union(*x, chosen);
     if (!u) {
       mobile_ = x;
@@ -137,7 +140,8 @@ class MultiHand {
       LeafRows option = rows;
       for (std::size_t c = 0; c < alternative.size(); ++c)
         option.add(CertificateRow{true, *u, c}, alternative_row(contact, alternative[c]));
-      node.children.push_back(decide(option, chosen));
+      BlockCone option_cone(option.rows, dimension_, motion_dimension_);
+      node.children.push_back(decide(option, option_cone, chosen));
       if (mobile_) break;
     }
     chosen[*u] = false;

@@ -1,0 +1,30 @@
+// Exact nonnegative combinations of many sparse rows in high dimension, as
+// the multi-handed test needs (hundreds of coordinates, where a simplex in
+// rationals is slow): a simplex in doubles proposes which rows, an exact
+// solve (p-adic lifting, then checked in rationals) gives the weights.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "interlock/kernel/linear_algebra.h"
+
+namespace interlock {
+
+struct BasisCombination {
+  std::vector<std::size_t> basis;  // D linearly independent rows (proved by their determinant mod a prime)
+  Vector weights;                  // >= 0, one per basis row: sum weights[k] rows[basis[k]] = target exactly
+};
+
+// Weights >= 0 on D independent rows of `rows` (integer vectors of
+// dimension D = target.size()) combining to `target` (integer). nullopt
+// when the doubles find none or their answer does not survive the exact
+// check: that proves nothing, the caller decides exactly another way.
+std::optional<BasisCombination> nonnegative_basis_combination(const Matrix& rows, const Vector& target);
+
+// x with sum x[k] columns[k] = b exactly, for D integer columns of dimension
+// D that are independent mod some prime tried; nullopt otherwise.
+std::optional<Vector> solve_columns(const Matrix& columns, const Vector& b);
+
+}  // namespace interlock
