@@ -82,6 +82,22 @@ bool BlockCone::peel(std::size_t& lps) {
   return std::all_of(peeled_.begin(), peeled_.end(), [](bool p) { return p; });
 }
 
+bool BlockCone::locks_quickly(std::size_t& lps) {
+  if (peel(lps)) return true;
+  bool all = true;
+  for (std::vector<std::size_t>& component : components()) {
+    std::vector<std::size_t> rows = rows_within(component);
+    ++lps;
+    std::optional<ZeroProof> proof = zero_cone_proof_from_doubles(projected(rows, component), component.size() * block_);
+    if (!proof) {
+      all = false;
+      continue;
+    }
+    add_group(std::move(component), std::move(rows), std::move(*proof));
+  }
+  return all;
+}
+
 std::vector<std::vector<std::size_t>> BlockCone::components() const {
   std::vector<std::vector<std::size_t>> out;
   std::vector<bool> seen = peeled_;

@@ -27,8 +27,9 @@ class MultiHand {
     certificate_.fixed = options.stationary;
   }
 
-  // Peeling alone often locks every body; otherwise the two-handed engine
-  // looks for a motion before the LPs over what is left.
+  // Peeling and LPs in doubles (checked exactly) often prove it locked;
+  // otherwise the two-handed engine looks for a motion before the exact
+  // LPs over what is left.
   MultiHandResult run(const PartitionOptions& options) {
     LeafRows rows;
     for (std::size_t k = 0; k < assembly_.contacts.size(); ++k) {
@@ -37,7 +38,7 @@ class MultiHand {
         rows.add(CertificateRow{false, k, 0}, expand(contact_row(space_, c.point, c.normal), c.moving, c.fixed));
     }
     BlockCone cone(rows.rows, dimension_, motion_dimension_);
-    if (!cone.peel(lps_))
+    if (!cone.locks_quickly(lps_))
       if (std::optional<Vector> x = two_handed_motion(options)) {
         mobile_ = std::move(x);
         return finish({});

@@ -68,21 +68,6 @@ std::vector<std::size_t> independent_rows(const Matrix& rows) {
 // rationals an LP costs D^2 big numbers per pivot.
 constexpr std::size_t kDoublesFrom = 24;
 
-// With s the sum of all the rows: weights l >= 0 on D independent rows with
-// sum l_i g_i = -s make 1 + l a zero combination, positive on every row.
-// The doubles propose the rows, an exact solve proves the weights
-// (nonnegative_combination.h); no answer proves nothing.
-std::optional<ZeroProof> zero_proof_from_doubles(const Matrix& rows, std::size_t dimension) {
-  Vector sum(dimension);
-  for (const Vector& g : rows)
-    for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
-  const std::optional<BasisCombination> combination = nonnegative_basis_combination(rows, -sum);
-  if (!combination) return std::nullopt;
-  ZeroProof proof{Vector(rows.size(), Rational(1)), combination->basis};
-  for (std::size_t k = 0; k < proof.basis.size(); ++k) proof.weights[proof.basis[k]] += combination->weights[k];
-  return proof;
-}
-
 }  // namespace
 
 std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
@@ -101,7 +86,7 @@ std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimen
 std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
   if (dimension >= kDoublesFrom && rows.size() > dimension) {
     ++lps;
-    if (std::optional<ZeroProof> proof = zero_proof_from_doubles(rows, dimension)) return proof;
+    if (std::optional<ZeroProof> proof = zero_cone_proof_from_doubles(rows, dimension)) return proof;
   }
   ZeroProof proof;
   proof.basis = independent_rows(rows);
@@ -121,6 +106,17 @@ std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimensi
     if (row == rows.size() + 1) shift += weight;
   }
   for (std::size_t b : proof.basis) proof.weights[b] += shift;
+  return proof;
+}
+
+std::optional<ZeroProof> zero_cone_proof_from_doubles(const Matrix& rows, std::size_t dimension) {
+  Vector sum(dimension);
+  for (const Vector& g : rows)
+    for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
+  const std::optional<BasisCombination> combination = nonnegative_basis_combination(rows, -sum);
+  if (!combination) return std::nullopt;
+  ZeroProof proof{Vector(rows.size(), Rational(1)), combination->basis};
+  for (std::size_t k = 0; k < proof.basis.size(); ++k) proof.weights[proof.basis[k]] += combination->weights[k];
   return proof;
 }
 
