@@ -41,9 +41,7 @@ Matrix BlockCone::projected(const std::vector<std::size_t>& rows, const std::vec
 }
 
 std::vector<std::size_t> BlockCone::rows_within(const std::vector<std::size_t>& blocks) const {
-  const auto inside = [&](std::size_t b) {
-    return peeled_[b] || std::binary_search(blocks.begin(), blocks.end(), b);
-  };
+  const auto inside = [&](std::size_t b) { return peeled_[b] || std::binary_search(blocks.begin(), blocks.end(), b); };
   std::vector<std::size_t> out;
   for (std::size_t b : blocks)
     for (std::size_t r : rows_of_block_[b]) {
@@ -88,7 +86,8 @@ bool BlockCone::locks_quickly(std::size_t& lps) {
   for (std::vector<std::size_t>& component : components()) {
     std::vector<std::size_t> rows = rows_within(component);
     ++lps;
-    std::optional<ZeroProof> proof = zero_cone_proof_from_doubles(projected(rows, component), component.size() * block_);
+    std::optional<ZeroProof> proof =
+        zero_cone_proof_from_doubles(projected(rows, component), component.size() * block_);
     if (!proof) {
       all = false;
       continue;

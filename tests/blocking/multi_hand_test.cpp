@@ -76,6 +76,64 @@ TEST(MultiHand, UnionContactsAreBranchedOn) {
   testing::expect_valid_certificate("multi_hand_union", certificate_text(result, a));
 }
 
+// Planar translation, parts 1..n after the ground 0. chain: part i rests
+// on part i - 1 with normals positively spanning R^2, so each part is held
+// by the one below alone (peeled one by one). cycle: part i pushes on part
+// i + 1 (the last on the ground) along (1, 0) and (0, 1) only, and the
+// ground on part 1: no part is held by its neighbours alone, but around the
+// cycle X_1 >= X_2 >= ... >= X_n >= 0 >= X_1.
+ContactSet planar_chain_or_cycle(std::size_t n, bool cycle) {
+  ContactSet a;
+  a.ambient = 2;
+  for (std::size_t i = 0; i <= n; ++i) a.parts.push_back("P" + std::to_string(i));
+  for (std::size_t i = 1; i <= n; ++i) {
+    if (!cycle) {
+      for (Vector normal : {ints({1, 1}), ints({-1, 1}), ints({0, -1})}) add_contact(a, i, i - 1, ints({0, 0}), normal);
+      continue;
+    }
+    for (Vector normal : {ints({1, 0}), ints({0, 1})}) add_contact(a, i, i == n ? 0 : i + 1, ints({0, 0}), normal);
+  }
+  if (cycle)
+    for (Vector normal : {ints({-1, 0}), ints({0, -1})}) add_contact(a, 1, 0, ints({0, 0}), normal);
+  return a;
+}
+
+TEST(MultiHand, PartsHeldByThePartsBelowArePeeled) {
+  const ContactSet a = planar_chain_or_cycle(20, false);
+  PartitionOptions options;
+  options.stationary = {0};
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
+  ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
+  EXPECT_EQ(result.certificate.tree.zero.basis.size(), 40u);
+  EXPECT_EQ(result.certificate.tree.zero.rows.size(), 60u);  // every row, by the cancellation from the top down
+  testing::expect_valid_certificate("multi_hand_chain", certificate_text(result, a));
+}
+
+// D = 30: the LP in doubles proposes the rows, the exact solve proves them.
+TEST(MultiHand, ALockingCycleIsProvedInOneCombination) {
+  const ContactSet a = planar_chain_or_cycle(15, true);
+  PartitionOptions options;
+  options.stationary = {0};
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
+  ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
+  EXPECT_EQ(result.certificate.tree.zero.basis.size(), 30u);
+  EXPECT_EQ(result.certificate.tree.zero.rows.size(), 32u);  // 1 + the LP's weight on every row
+  testing::expect_valid_certificate("multi_hand_cycle", certificate_text(result, a));
+}
+
+TEST(MultiHand, ACycleWithALinkMissingMoves) {
+  ContactSet a = planar_chain_or_cycle(15, true);
+  a.contacts.erase(a.contacts.begin() + 10);  // part 6 pushes on part 7 along (0, 1) only
+  PartitionOptions options;
+  options.stationary = {0};
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::mobile);
+  EXPECT_TRUE(motion_field_allowed(a, {2, MotionKind::translation}, result.certificate.motion_field));
+  testing::expect_valid_certificate("multi_hand_open_cycle", certificate_text(result, a));
+}
+
 // Random assemblies: the answer agrees with the two-handed one where that
 // is mobile, and every certificate is valid.
 TEST(MultiHand, RandomAssemblies) {
