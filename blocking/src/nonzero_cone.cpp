@@ -94,6 +94,15 @@ std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimensi
   Vector sum(dimension);
   for (std::size_t b : proof.basis)
     for (std::size_t l = 0; l < dimension; ++l) sum[l] += rows[b][l];
+  // Weights l >= 0 with sum l_i g_i = -sum, proposed in doubles and solved
+  // exactly, plus 1 on the basis rows: a sparse proof without CGAL.
+  if (std::optional<BasisCombination> combination = nonnegative_basis_combination(rows, -sum)) {
+    proof.weights.assign(rows.size(), Rational(0));
+    for (std::size_t b : proof.basis) proof.weights[b] += 1;
+    for (std::size_t k = 0; k < combination->basis.size(); ++k)
+      proof.weights[combination->basis[k]] += combination->weights[k];
+    return proof;
+  }
   const LinearProgramResult r = normalized_cone_lp(rows, sum, lps);
   if (r.status == LinearProgramResult::Status::optimal) return std::nullopt;
   // sum l_i (-g_i) + (l_m - l_m+1) s = 0 with l_m - l_m+1 < 0: the rows

@@ -12,6 +12,9 @@
 namespace interlock {
 namespace {
 
+// Up to this size exact elimination is cheaper than lifting.
+constexpr std::size_t kEliminationUpTo = 12;
+
 using SparseColumn = std::vector<std::pair<std::size_t, double>>;
 
 // Phase one of the revised simplex in doubles for { lambda >= 0 : sum
@@ -334,6 +337,7 @@ bool combines_to(const Matrix& columns, const Vector& x, const Vector& b) {
 std::optional<Vector> solve_columns(const Matrix& columns, const Vector& b) {
   const std::size_t n = b.size();
   if (columns.size() != n) return std::nullopt;
+  if (n <= kEliminationUpTo) return solve(transpose(columns), b);
   std::vector<std::vector<std::pair<std::size_t, mpz_class>>> sparse(n);
   std::vector<mpz_class> rhs;
   for (std::size_t k = 0; k < n; ++k)

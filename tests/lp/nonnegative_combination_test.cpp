@@ -32,7 +32,14 @@ TEST(SolveColumns, ExactRationalSolution) {
 
 TEST(SolveColumns, RefusesSingularAndFractionalColumns) {
   EXPECT_FALSE(solve_columns({ints({1, 2}), ints({2, 4})}, ints({1, 2})).has_value());
-  EXPECT_FALSE(solve_columns({Vector{Rational(1, 2), Rational(0)}, ints({0, 1})}, ints({1, 1})).has_value());
+  Matrix identity(13, Vector(13));
+  for (std::size_t k = 0; k < 13; ++k) identity[k][k] = 1;
+  const Vector ones(13, Rational(1));
+  EXPECT_EQ(solve_columns(identity, ones), ones);  // lifting from 13 columns on
+  identity[0][0] = Rational(1, 2);
+  EXPECT_FALSE(solve_columns(identity, ones).has_value());  // which needs integers
+  identity[0][0] = 0;
+  EXPECT_FALSE(solve_columns(identity, ones).has_value());
   EXPECT_FALSE(solve_columns({ints({1, 0})}, ints({1, 1})).has_value());  // not square
 }
 

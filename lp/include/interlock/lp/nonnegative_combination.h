@@ -13,7 +13,7 @@
 namespace interlock {
 
 struct BasisCombination {
-  std::vector<std::size_t> basis;  // D linearly independent rows (proved by their determinant mod a prime)
+  std::vector<std::size_t> basis;  // D linearly independent rows (proved exactly, see solve_columns)
   Vector weights;                  // >= 0, one per basis row: sum weights[k] rows[basis[k]] = target exactly
 };
 
@@ -23,8 +23,11 @@ struct BasisCombination {
 // check: that proves nothing, the caller decides exactly another way.
 std::optional<BasisCombination> nonnegative_basis_combination(const Matrix& rows, const Vector& target);
 
-// x with sum x[k] columns[k] = b exactly, for D integer columns of dimension
-// D that are independent mod some prime tried; nullopt otherwise.
+// x with sum x[k] columns[k] = b exactly for D independent columns of
+// dimension D; nullopt if they are dependent. Up to 12 columns by exact
+// elimination; beyond, the columns and b must be integer (else nullopt),
+// independence is shown by a nonzero determinant mod a prime (two are
+// tried) and x by p-adic lifting, checked in rationals.
 std::optional<Vector> solve_columns(const Matrix& columns, const Vector& b);
 
 }  // namespace interlock
