@@ -8,11 +8,12 @@
 // fixed part in body j != i gives the row a on X_i and -a on X_j (the ground
 // contributes nothing). MOBILE iff the twists allowed by every regular
 // contact and some alternative of every union contact between different
-// bodies are more than {0}. Exact LPs decide: if the regular rows (with the
-// alternatives chosen so far) allow only 0, that is locked, proved by a zero
-// combination (certificate.h); else a nonzero allowed X satisfies every
-// union contact (mobile) or violates one, which is branched on, one option
-// per alternative.
+// bodies are more than {0}. If the regular rows (with the alternatives
+// chosen so far) allow only 0, that is locked, proved by a zero combination
+// (certificate.h; found by peeling bodies and LPs in doubles solved
+// exactly, else by exact LPs: docs/method.md 7b); else a nonzero allowed X
+// satisfies every union contact (mobile) or violates one, which is branched
+// on, one option per alternative.
 #pragma once
 
 #include <cstddef>
