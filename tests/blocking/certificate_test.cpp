@@ -97,6 +97,12 @@ ContactSet with_random_unions(ContactSet a, std::mt19937& rng) {
   a.contacts = kept;
   return a;
 }
+// Leaf proofs stay sparse: a basis of the cut rows and the rows of one LP
+// basis, at most 2 D rows however many the sides cut.
+void expect_sparse_zero_nodes(const CertificateNode& node) {
+  if (node.kind == CertificateNode::Kind::zero) EXPECT_LE(node.zero.rows.size(), 2 * node.zero.basis.size());
+  for (const CertificateNode& c : node.children) expect_sparse_zero_nodes(c);
+}
 
 // Every answer of every method, on random assemblies with and without
 // unions, gets a certificate both checkers accept; interlocked ones occur.
@@ -118,6 +124,7 @@ TEST(Certificate, RandomAssembliesAllMethods) {
     options.record_sides_tree = trial % 2 == 0;
     const Certificate c = certify("random_" + std::to_string(trial), a, options);
     if (c.claim == CertificateClaim::interlocked) ++interlocked;
+    expect_sparse_zero_nodes(c.tree);
   }
   EXPECT_GE(interlocked, 5u);
 }
