@@ -38,11 +38,10 @@ class MultiHand {
         rows.add(CertificateRow{false, k, 0}, expand(contact_row(space_, c.point, c.normal), c.moving, c.fixed));
     }
     BlockCone cone(rows.rows, dimension_, motion_dimension_);
-    if (!cone.locks_quickly(lps_))
-      if (std::optional<Vector> x = two_handed_motion(options)) {
-        mobile_ = std::move(x);
-        return finish({});
-      }
+    if (!cone.locks_quickly(lps_)) {
+      mobile_ = two_handed_motion(options);
+      if (mobile_) return finish({});
+    }
     std::vector<bool> chosen(assembly_.union_contacts.size(), false);
     return finish(decide(rows, cone, chosen));
   }
