@@ -309,19 +309,24 @@ class Lifting {
   ModularLu lu_;
 };
 
-// log2 of Hadamard's bound on |det| with one column replaced by b, plus
-// margin: enough bits for numerator and denominator of every x_k.
+// Bits of Hadamard's bound on |det| with one column replaced by b (a
+// column's 2-norm is at most sqrt(entries) times its largest entry), twice
+// over plus margin: enough for numerator and denominator of every x_k.
 std::size_t lifting_bits(const std::vector<std::vector<std::pair<std::size_t, mpz_class>>>& columns,
                          const std::vector<mpz_class>& b) {
-  double bits = 0, b_norm = 0;
+  const auto norm_bits = [](std::size_t entries, std::size_t largest_bits) {
+    return largest_bits + static_cast<std::size_t>(std::ceil(0.5 * std::log2(static_cast<double>(entries) + 1)));
+  };
+  std::size_t bits = 0, largest = 0;
   for (const auto& column : columns) {
-    double norm = 0;
-    for (const auto& entry : column) norm += std::pow(entry.second.get_d(), 2);
-    bits += 0.5 * std::log2(std::max(norm, 1.0));
+    std::size_t column_largest = 0;
+    for (const auto& entry : column)
+      column_largest = std::max(column_largest, mpz_sizeinbase(entry.second.get_mpz_t(), 2));
+    bits += norm_bits(column.size(), column_largest);
   }
-  for (const mpz_class& v : b) b_norm += std::pow(v.get_d(), 2);
-  bits += 0.5 * std::log2(std::max(b_norm, 1.0));
-  return static_cast<std::size_t>(2 * bits) + 64;
+  for (const mpz_class& v : b) largest = std::max(largest, mpz_sizeinbase(v.get_mpz_t(), 2));
+  bits += norm_bits(b.size(), largest);
+  return 2 * bits + 64;
 }
 
 bool combines_to(const Matrix& columns, const Vector& x, const Vector& b) {
