@@ -123,6 +123,24 @@ TEST(MultiHand, ALockingCycleIsProvedInOneCombination) {
   testing::expect_valid_certificate("multi_hand_cycle", certificate_text(result, a));
 }
 
+// A chain of 5 parts on the ground, then a cycle of 15 closing on the
+// chain's top: the cycle's proof leaves weight on the top part's twist,
+// which the chain's rows cancel, part by part down to the ground.
+TEST(MultiHand, ACycleOnAPeeledChainIsOneCombination) {
+  ContactSet a = planar_chain_or_cycle(5, false);
+  const ContactSet cycle = planar_chain_or_cycle(15, true);
+  for (std::size_t i = 1; i < cycle.parts.size(); ++i) a.parts.push_back("C" + std::to_string(i));
+  const auto part = [](std::size_t i) { return i == 0 ? std::size_t{5} : i + 5; };  // the cycle's ground is P5
+  for (const Contact& c : cycle.contacts) add_contact(a, part(c.moving), part(c.fixed), c.point, c.normal);
+  PartitionOptions options;
+  options.stationary = {0};
+  const MultiHandResult result = multi_hand(a, options);
+  ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
+  ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
+  EXPECT_EQ(result.certificate.tree.zero.basis.size(), 40u);
+  testing::expect_valid_certificate("multi_hand_chain_and_cycle", certificate_text(result, a));
+}
+
 TEST(MultiHand, ACycleWithALinkMissingMoves) {
   ContactSet a = planar_chain_or_cycle(15, true);
   a.contacts.erase(a.contacts.begin() + 10);  // part 6 pushes on part 7 along (0, 1) only
@@ -147,7 +165,9 @@ TEST(MultiHand, RandomAssemblies) {
     PartitionOptions options;
     options.motion = trial % 4 == 0 ? MotionKind::rigid : MotionKind::translation;
     const MultiHandResult result = multi_hand(a, options);
-    if (partition(a, options).separable) EXPECT_EQ(result.certificate.claim, CertificateClaim::mobile);
+    if (partition(a, options).separable) {
+      EXPECT_EQ(result.certificate.claim, CertificateClaim::mobile);
+    }
     testing::expect_valid_certificate("multi_hand_random_" + std::to_string(trial), certificate_text(result, a));
   }
 }
