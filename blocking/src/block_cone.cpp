@@ -86,13 +86,12 @@ bool BlockCone::locks_quickly(std::size_t& lps) {
   for (std::vector<std::size_t>& component : components()) {
     std::vector<std::size_t> rows = rows_within(component);
     ++lps;
-    std::optional<ZeroProof> proof =
-        zero_cone_proof_from_doubles(projected(rows, component), component.size() * block_);
-    if (!proof) {
+    ConeFromDoubles answer = cone_from_doubles(projected(rows, component), component.size() * block_);
+    if (!answer.proof) {
       all = false;
       continue;
     }
-    add_group(std::move(component), std::move(rows), std::move(*proof));
+    add_group(std::move(component), std::move(rows), std::move(*answer.proof));
   }
   return all;
 }
@@ -120,11 +119,14 @@ BlockConeAnswer BlockCone::decide(std::size_t& lps) {
     std::vector<std::size_t> rows = rows_within(component);
     const Matrix m = projected(rows, component);
     const std::size_t dimension = component.size() * block_;
-    if (std::optional<ZeroProof> proof = zero_cone_proof(m, dimension, lps)) {
-      add_group(std::move(component), std::move(rows), std::move(*proof));
+    ++lps;
+    ConeFromDoubles quick = cone_from_doubles(m, dimension);
+    if (!quick.proof && !quick.element) quick.proof = zero_cone_proof(m, dimension, lps);
+    if (quick.proof) {
+      add_group(std::move(component), std::move(rows), std::move(*quick.proof));
       continue;
     }
-    const std::optional<Vector> x = nonzero_cone_element(m, dimension, lps);
+    const std::optional<Vector> x = quick.element ? quick.element : nonzero_cone_element(m, dimension, lps);
     if (!x) throw std::logic_error("block cone: the cone tests disagree");
     Vector element(dimension_);
     const std::vector<std::size_t> coords = coordinates(component);

@@ -40,7 +40,7 @@ class BlockCone {
 
   // Peels what it can (LPs counted in `lps`); whether every block was peeled.
   bool peel(std::size_t& lps);
-  // Peels, then tries each component left by zero_cone_proof_from_doubles
+  // Peels, then tries each component left by cone_from_doubles
   // alone: whether that proves the cone {0} (decide then only combines).
   bool locks_quickly(std::size_t& lps);
   // Peels if not done yet, then decides the components left.

@@ -86,7 +86,7 @@ std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimen
 std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
   if (dimension >= kDoublesFrom && rows.size() > dimension) {
     ++lps;
-    if (std::optional<ZeroProof> proof = zero_cone_proof_from_doubles(rows, dimension)) return proof;
+    if (std::optional<ZeroProof> proof = cone_from_doubles(rows, dimension).proof) return proof;
   }
   ZeroProof proof;
   proof.basis = independent_rows(rows);
@@ -96,7 +96,7 @@ std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimensi
     for (std::size_t l = 0; l < dimension; ++l) sum[l] += rows[b][l];
   // Weights l >= 0 with sum l_i g_i = -sum, proposed in doubles and solved
   // exactly, plus 1 on the basis rows: a sparse proof without CGAL.
-  if (std::optional<BasisCombination> combination = nonnegative_basis_combination(rows, -sum)) {
+  if (std::optional<BasisCombination> combination = nonnegative_combination(rows, -sum).combination) {
     proof.weights.assign(rows.size(), Rational(0));
     for (std::size_t b : proof.basis) proof.weights[b] += 1;
     for (std::size_t k = 0; k < combination->basis.size(); ++k)
@@ -118,15 +118,16 @@ std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimensi
   return proof;
 }
 
-std::optional<ZeroProof> zero_cone_proof_from_doubles(const Matrix& rows, std::size_t dimension) {
+ConeFromDoubles cone_from_doubles(const Matrix& rows, std::size_t dimension) {
   Vector sum(dimension);
   for (const Vector& g : rows)
     for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
-  const std::optional<BasisCombination> combination = nonnegative_basis_combination(rows, -sum);
-  if (!combination) return std::nullopt;
-  ZeroProof proof{Vector(rows.size(), Rational(1)), combination->basis};
-  for (std::size_t k = 0; k < proof.basis.size(); ++k) proof.weights[proof.basis[k]] += combination->weights[k];
-  return proof;
+  const NonnegativeCombination answer = nonnegative_combination(rows, -sum);
+  if (answer.separation) return {std::nullopt, -*answer.separation};
+  if (!answer.combination) return {};
+  ZeroProof proof{Vector(rows.size(), Rational(1)), answer.combination->basis};
+  for (std::size_t k = 0; k < proof.basis.size(); ++k) proof.weights[proof.basis[k]] += answer.combination->weights[k];
+  return {std::move(proof), std::nullopt};
 }
 
 }  // namespace interlock

@@ -28,14 +28,20 @@ struct ZeroProof {
   Vector weights;                  // one per row
   std::vector<std::size_t> basis;  // D independent rows, each of positive weight
 };
-// From dimension 24 up, zero_cone_proof_from_doubles is tried first.
+// From dimension 24 up, cone_from_doubles is tried first.
 std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimension, std::size_t& lps);
 
-// The same proof found fast in high dimension, where a simplex in rationals
-// is slow: with s the sum of all the rows, weights l >= 0 on D independent
-// rows with sum l_i g_i = -s make 1 + l a zero combination, positive on
-// every row. An LP in doubles proposes the rows, an exact solve proves the
-// weights (interlock/lp/nonnegative_combination.h); nullopt proves nothing.
-std::optional<ZeroProof> zero_cone_proof_from_doubles(const Matrix& rows, std::size_t dimension);
+// The cone decided fast in high dimension, where a simplex in rationals is
+// slow: with s the sum of all the rows, weights l >= 0 on D independent
+// rows with sum l_i g_i = -s make 1 + l a zero combination (the proof),
+// positive on every row; a y with g_i . y <= 0 for every row and -s . y > 0
+// gives X = -y != 0 in the cone (the element). An LP in doubles proposes,
+// exact solves prove (interlock/lp/nonnegative_combination.h); neither
+// proves nothing.
+struct ConeFromDoubles {
+  std::optional<ZeroProof> proof;
+  std::optional<Vector> element;
+};
+ConeFromDoubles cone_from_doubles(const Matrix& rows, std::size_t dimension);
 
 }  // namespace interlock

@@ -42,7 +42,8 @@ class FloatPhaseOne {
     for (std::size_t r = 0; r < d_; ++r) in_basis_[m_ + r] = true;
   }
 
-  // The D rows of a feasible basis, or nullopt.
+  // The D rows of a feasible basis, or nullopt; infeasible() tells whether
+  // phase one ended with a positive residual (its basis then separates).
   std::optional<std::vector<std::size_t>> run() {
     const std::size_t cap = 20 * (d_ + m_);
     std::size_t degenerate = 0;
@@ -59,9 +60,34 @@ class FloatPhaseOne {
     double residual = 0;
     for (std::size_t i = 0; i < d_; ++i)
       if (basis_[i] >= m_) residual += x_[i];
-    if (residual > 1e-9 * (1 + scale_)) return std::nullopt;
+    if (residual > 1e-9 * (1 + scale_)) {
+      infeasible_ = true;
+      return std::nullopt;
+    }
     if (!drive_out_artificials()) return std::nullopt;
     return basis_;
+  }
+
+  bool infeasible() const { return infeasible_; }
+
+  // The final basis' columns (rows, or sign(b_r) e_r for artificial r) and
+  // costs: y with column . y = cost for each has rows . y <= 0 wherever
+  // no reduced cost is negative, and target . y = the residual.
+  std::pair<Matrix, Vector> basis_system(const Matrix& rows, const Vector& target) const {
+    Matrix columns;
+    Vector costs;
+    for (std::size_t j : basis_) {
+      if (j < m_) {
+        columns.push_back(rows[j]);
+        costs.emplace_back(0);
+        continue;
+      }
+      Vector unit(d_);
+      unit[j - m_] = target[j - m_].sign() < 0 ? -1 : 1;
+      columns.push_back(std::move(unit));
+      costs.emplace_back(1);
+    }
+    return {columns, costs};
   }
 
  private:
@@ -156,6 +182,7 @@ class FloatPhaseOne {
   std::vector<std::size_t> basis_;
   std::vector<bool> in_basis_;
   double scale_ = 0;
+  bool infeasible_ = false;
 };
 
 // LU factors of a dense square matrix mod a prime p < 2^31, row pivoting.
@@ -373,16 +400,35 @@ std::optional<Vector> solve_columns(const Matrix& columns, const Vector& b) {
   return std::nullopt;
 }
 
-std::optional<BasisCombination> nonnegative_basis_combination(const Matrix& rows, const Vector& target) {
-  const std::optional<std::vector<std::size_t>> basis = FloatPhaseOne(rows, target).run();
-  if (!basis) return std::nullopt;
+namespace {
+
+// y with rows . y <= 0 and target . y > 0, from phase one's final
+// basis: the solution of column . y = cost over its columns, checked exactly.
+std::optional<Vector> separation_of(const FloatPhaseOne& phase_one, const Matrix& rows, const Vector& target) {
+  const auto [columns, costs] = phase_one.basis_system(rows, target);
+  std::optional<Vector> y = solve_columns(transpose(columns), costs);
+  if (!y || dot(target, *y).sign() <= 0) return std::nullopt;
+  for (const Vector& row : rows)
+    if (dot(row, *y).sign() > 0) return std::nullopt;
+  return y;
+}
+
+}  // namespace
+
+NonnegativeCombination nonnegative_combination(const Matrix& rows, const Vector& target) {
+  FloatPhaseOne phase_one(rows, target);
+  const std::optional<std::vector<std::size_t>> basis = phase_one.run();
+  if (!basis) {
+    if (!phase_one.infeasible()) return {};
+    return {std::nullopt, separation_of(phase_one, rows, target)};
+  }
   Matrix columns;
   for (std::size_t k : *basis) columns.push_back(rows[k]);
   std::optional<Vector> weights = solve_columns(columns, target);
-  if (!weights) return std::nullopt;
+  if (!weights) return {};
   for (const Rational& w : *weights)
-    if (w.sign() < 0) return std::nullopt;
-  return BasisCombination{*basis, std::move(*weights)};
+    if (w.sign() < 0) return {};
+  return {BasisCombination{*basis, std::move(*weights)}, std::nullopt};
 }
 
 }  // namespace interlock

@@ -43,9 +43,9 @@ TEST(SolveColumns, RefusesSingularAndFractionalColumns) {
   EXPECT_FALSE(solve_columns({ints({1, 0})}, ints({1, 1})).has_value());  // not square
 }
 
-TEST(NonnegativeBasisCombination, FindsOneWhereTheTargetIsInTheCone) {
+TEST(NonnegativeCombination, FindsOneWhereTheTargetIsInTheCone) {
   const Matrix rows = {ints({1, 0, 0}), ints({0, 1, 0}), ints({0, 0, 1}), ints({-1, -1, -1}), ints({1, 1, 0})};
-  const std::optional<BasisCombination> c = nonnegative_basis_combination(rows, ints({-2, 3, 1}));
+  const std::optional<BasisCombination> c = nonnegative_combination(rows, ints({-2, 3, 1})).combination;
   ASSERT_TRUE(c.has_value());
   ASSERT_EQ(c->basis.size(), 3u);
   for (const Rational& w : c->weights) EXPECT_GE(w.sign(), 0);
@@ -55,16 +55,20 @@ TEST(NonnegativeBasisCombination, FindsOneWhereTheTargetIsInTheCone) {
   EXPECT_EQ(rank(basis), 3u);
 }
 
-TEST(NonnegativeBasisCombination, NoneOutsideTheConeOrWithoutSpan) {
+TEST(NonnegativeCombination, NoneOutsideTheConeOrWithoutSpan) {
   const Matrix orthant = {ints({1, 0, 0}), ints({0, 1, 0}), ints({0, 0, 1})};
-  EXPECT_FALSE(nonnegative_basis_combination(orthant, ints({-1, 0, 0})).has_value());
+  const NonnegativeCombination outside = nonnegative_combination(orthant, ints({-1, 2, 0}));
+  EXPECT_FALSE(outside.combination.has_value());
+  ASSERT_TRUE(outside.separation.has_value());  // rows . y <= 0 < target . y
+  EXPECT_GT(dot(ints({-1, 2, 0}), *outside.separation).sign(), 0);
+  for (const Vector& row : orthant) EXPECT_LE(dot(row, *outside.separation).sign(), 0);
   const Matrix plane = {ints({1, 0, 0}), ints({0, 1, 0}), ints({-1, -1, 0})};
-  EXPECT_FALSE(nonnegative_basis_combination(plane, ints({1, 1, 0})).has_value());  // no 3 independent rows
+  EXPECT_FALSE(nonnegative_combination(plane, ints({1, 1, 0})).combination.has_value());  // no 3 independent rows
 }
 
 // Sparse integer rows in dimension 60, the target a positive combination
 // of some of them: the weights found combine to it exactly.
-TEST(NonnegativeBasisCombination, HighDimensionSparseRows) {
+TEST(NonnegativeCombination, HighDimensionSparseRows) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> coordinate(0, 59), entry(-9, 9), weight(1, 5);
   const std::size_t d = 60;
@@ -84,7 +88,7 @@ TEST(NonnegativeBasisCombination, HighDimensionSparseRows) {
   Vector target(d);
   for (std::size_t i = 2 * d; i < rows.size(); i += 3)
     for (std::size_t l = 0; l < d; ++l) target[l] += Rational(weight(rng)) * rows[i][l];
-  const std::optional<BasisCombination> c = nonnegative_basis_combination(rows, target);
+  const std::optional<BasisCombination> c = nonnegative_combination(rows, target).combination;
   ASSERT_TRUE(c.has_value());
   for (const Rational& w : c->weights) EXPECT_GE(w.sign(), 0);
   EXPECT_EQ(combination(rows, *c, d), target);

@@ -18,10 +18,16 @@ struct BasisCombination {
 };
 
 // Weights >= 0 on D independent rows of `rows` (integer vectors of
-// dimension D = target.size()) combining to `target` (integer). nullopt
-// when the doubles find none or their answer does not survive the exact
-// check: that proves nothing, the caller decides exactly another way.
-std::optional<BasisCombination> nonnegative_basis_combination(const Matrix& rows, const Vector& target);
+// dimension D = target.size()) combining to `target` (integer); or, when
+// there are none, a separation: y with rows[i] . y <= 0 for every row and
+// target . y > 0. Both are checked exactly; when the doubles' answer does
+// not survive that, neither is given, which proves nothing: the caller
+// decides exactly another way.
+struct NonnegativeCombination {
+  std::optional<BasisCombination> combination;
+  std::optional<Vector> separation;
+};
+NonnegativeCombination nonnegative_combination(const Matrix& rows, const Vector& target);
 
 // x with sum x[k] columns[k] = b exactly for D independent columns of
 // dimension D; nullopt if they are dependent. Up to 12 columns by exact
