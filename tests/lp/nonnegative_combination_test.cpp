@@ -94,5 +94,35 @@ TEST(NonnegativeCombination, HighDimensionSparseRows) {
   EXPECT_EQ(combination(rows, *c, d), target);
 }
 
+// The same rows with nothing below 0 in the first coordinate: a target
+// with a negative first coordinate is separated, in dimension 60 (lifting).
+TEST(NonnegativeCombination, HighDimensionSeparation) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(1, 59), entry(-9, 9), first(0, 3);
+  const std::size_t d = 60;
+  Matrix rows;
+  for (std::size_t l = 0; l < d; ++l) {
+    Vector plus(d), minus(d);
+    plus[l] = 1;
+    minus[l] = -1;
+    rows.push_back(plus);
+    if (l > 0) rows.push_back(minus);
+  }
+  for (int i = 0; i < 200; ++i) {
+    Vector row(d);
+    row[0] = first(rng);
+    for (int t = 0; t < 3; ++t) row[static_cast<std::size_t>(coordinate(rng))] = entry(rng);
+    rows.push_back(row);
+  }
+  Vector target(d);
+  for (std::size_t l = 0; l < d; ++l) target[l] = entry(rng);
+  target[0] = -1;
+  const NonnegativeCombination answer = nonnegative_combination(rows, target);
+  EXPECT_FALSE(answer.combination.has_value());
+  ASSERT_TRUE(answer.separation.has_value());
+  EXPECT_GT(dot(target, *answer.separation).sign(), 0);
+  for (const Vector& row : rows) EXPECT_LE(dot(row, *answer.separation).sign(), 0);
+}
+
 }  // namespace
 }  // namespace interlock
