@@ -4,6 +4,7 @@
 
 #include "interlock/lp/certificate.h"
 #include "interlock/lp/cgal_lp.h"
+#include "interlock/lp/nonnegative_combination.h"
 
 namespace interlock {
 
@@ -63,6 +64,10 @@ std::vector<std::size_t> independent_rows(const Matrix& rows) {
   return chosen;
 }
 
+// Dimension from which an LP in doubles, checked exactly, goes first: in
+// rationals an LP costs D^2 big numbers per pivot.
+constexpr std::size_t kDoublesFrom = 24;
+
 }  // namespace
 
 std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
@@ -79,12 +84,25 @@ std::optional<Vector> nonzero_cone_element(const Matrix& rows, std::size_t dimen
 }
 
 std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimension, std::size_t& lps) {
+  if (dimension >= kDoublesFrom && rows.size() > dimension) {
+    ++lps;
+    if (std::optional<ZeroProof> proof = cone_from_doubles(rows, dimension).proof) return proof;
+  }
   ZeroProof proof;
   proof.basis = independent_rows(rows);
   if (proof.basis.size() < dimension) return std::nullopt;
   Vector sum(dimension);
   for (std::size_t b : proof.basis)
     for (std::size_t l = 0; l < dimension; ++l) sum[l] += rows[b][l];
+  // Weights l >= 0 with sum l_i g_i = -sum, proposed in doubles and solved
+  // exactly, plus 1 on the basis rows: a sparse proof without CGAL.
+  if (std::optional<BasisCombination> combination = nonnegative_combination(rows, -sum).combination) {
+    proof.weights.assign(rows.size(), Rational(0));
+    for (std::size_t b : proof.basis) proof.weights[b] += 1;
+    for (std::size_t k = 0; k < combination->basis.size(); ++k)
+      proof.weights[combination->basis[k]] += combination->weights[k];
+    return proof;
+  }
   const LinearProgramResult r = normalized_cone_lp(rows, sum, lps);
   if (r.status == LinearProgramResult::Status::optimal) return std::nullopt;
   // sum l_i (-g_i) + (l_m - l_m+1) s = 0 with l_m - l_m+1 < 0: the rows
@@ -98,6 +116,18 @@ std::optional<ZeroProof> zero_cone_proof(const Matrix& rows, std::size_t dimensi
   }
   for (std::size_t b : proof.basis) proof.weights[b] += shift;
   return proof;
+}
+
+ConeFromDoubles cone_from_doubles(const Matrix& rows, std::size_t dimension) {
+  Vector sum(dimension);
+  for (const Vector& g : rows)
+    for (std::size_t l = 0; l < dimension; ++l) sum[l] += g[l];
+  const NonnegativeCombination answer = nonnegative_combination(rows, -sum);
+  if (answer.separation) return {std::nullopt, -*answer.separation};
+  if (!answer.combination) return {};
+  ZeroProof proof{Vector(rows.size(), Rational(1)), answer.combination->basis};
+  for (std::size_t k = 0; k < proof.basis.size(); ++k) proof.weights[proof.basis[k]] += answer.combination->weights[k];
+  return {std::move(proof), std::nullopt};
 }
 
 }  // namespace interlock
