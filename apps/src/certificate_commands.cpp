@@ -69,7 +69,7 @@ std::string print_multi_hand(const MultiHandSolve& run, bool json) {
     return out.dump() + "\n";
   }
   std::string out;
-  const std::string motion = to_string(c.motion);
+  const std::string motion = motion_words(c.motion);
   if (run.answer == MultiHandAnswer::locked) {
     out = "LOCKED under infinitesimal " + motion +
           ", multi-handed: no part can move, each with its own twist, without all moving together\n";

@@ -184,13 +184,15 @@ std::string undecided_text(const ContactSet& assembly, const MotionSpace& space,
 
 }  // namespace
 
+const char* motion_words(MotionKind kind) { return kind == MotionKind::rigid ? "rigid motion" : "translation"; }
+
 std::string partition_text(const ContactSet& assembly, const MotionSpace& space, const PartitionResult& result,
                            std::optional<ContactBound> bound) {
   std::ostringstream out;
   if (const std::optional<ContactBound> only = undecided_bound(bound, space, result)) {
     out << undecided_text(assembly, space, result, *only);
   } else if (!result.separable) {
-    out << "INTERLOCKED under infinitesimal " << to_string(space.kind) << ": no proper subset can move\n";
+    out << "INTERLOCKED under infinitesimal " << motion_words(space.kind) << ": no proper subset can move\n";
     if (result.shortcut != Shortcut::none) {
       out << "  evidence: " << shortcut_text(result.shortcut) << "\n";
     } else {

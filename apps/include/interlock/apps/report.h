@@ -18,6 +18,8 @@ std::string counted(std::size_t count, const std::string& singular, const std::s
 
 // "(x1, x2, ...)", each coordinate exactly.
 std::string join_exact(const Vector& v);
+// "translation" or "rigid motion", as in "under infinitesimal rigid motion".
+const char* motion_words(MotionKind kind);
 
 // The twist as a screw people can read: translation direction, or rotation
 // axis, a point on it and the pitch (exact rationals).
