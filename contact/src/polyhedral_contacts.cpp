@@ -429,7 +429,7 @@ std::vector<PartMesh> shells_of(const Solid& solid) {
     std::vector<std::size_t> loop;
     for (const std::size_t v : f.loop) {
       const auto [at, fresh] = index_in_shell[it->second].emplace(v, shell.vertices.size());
-      if (fresh) shell.vertices.push_back(to_vector(solid.vertices[v]));
+      if (fresh) shell.vertices.push_back(solid.vertices[v]);
       loop.push_back(at->second);
     }
     shell.faces.push_back(std::move(loop));
@@ -443,11 +443,8 @@ std::vector<PartMesh> shells_of(const Solid& solid) {
 Rational enclosed_volume6(const PartMesh& shell) {
   Rational volume6;
   for (const std::vector<std::size_t>& f : shell.faces)
-    for (std::size_t i = 1; i + 1 < f.size(); ++i) {
-      const Vector &a = shell.vertices[f[0]], &b = shell.vertices[f[i]], &c = shell.vertices[f[i + 1]];
-      volume6 +=
-          a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-    }
+    for (std::size_t i = 1; i + 1 < f.size(); ++i)
+      volume6 += dot(shell.vertices[f[0]], cross(shell.vertices[f[i]], shell.vertices[f[i + 1]]));
   return volume6;
 }
 

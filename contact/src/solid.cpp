@@ -218,9 +218,7 @@ MergedMesh merge_equal_vertices(const PartMesh& mesh) {
   std::map<Vec3, std::size_t, Vec3Less> index_of;
   std::vector<std::size_t> merged(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (mesh.vertices[i].size() != 3)
-      throw MeshError(part + ": vertex " + std::to_string(i + 1) + " has not 3 coordinates");
-    const Vec3 p{mesh.vertices[i][0], mesh.vertices[i][1], mesh.vertices[i][2]};
+    const Vec3& p = mesh.vertices[i];
     const auto [it, added] = index_of.emplace(p, out.points.size());
     if (added) {
       out.points.push_back(p);

@@ -66,7 +66,7 @@ class MeshError : public std::runtime_error {
 // as a loop without repeated consecutive vertices; faces of zero area (fewer
 // than three vertices or a zero Newell normal) are left out and counted.
 // make_solid and the tolerance mode both start from it. Throws MeshError for
-// a vertex without three coordinates or a vertex index out of range.
+// a vertex index out of range.
 struct MergedMesh {
   std::vector<Vec3> points;
   std::vector<std::size_t> input_vertex;  // an input index of each point

@@ -1113,7 +1113,7 @@ PartMesh output_mesh(const PartMesh& input, const PreparedPart& part, const std:
   PartMesh mesh;
   mesh.name = input.name;
   mesh.source = input.source;
-  for (const Vec3& point : points) mesh.vertices.push_back(to_vector(point));
+  mesh.vertices = points;
   for (const PreparedFace& face : part.faces) {
     if (exactly_planar(points, face.loop)) {
       mesh.faces.push_back(face.loop);

@@ -39,23 +39,24 @@ PartMesh convex_part(const std::string& name, const std::vector<Plane>& planes) 
   mesh.name = name;
   mesh.source = "example part " + name;
   // Vertices: points where three independent planes meet, inside all others.
+  std::vector<Vector> points;
   for (std::size_t i = 0; i < planes.size(); ++i)
     for (std::size_t j = i + 1; j < planes.size(); ++j)
       for (std::size_t k = j + 1; k < planes.size(); ++k) {
         const std::optional<Vector> x = solve({planes[i].normal, planes[j].normal, planes[k].normal},
                                               {planes[i].offset, planes[j].offset, planes[k].offset});
         if (!x || !inside(planes, *x)) continue;
-        if (std::find(mesh.vertices.begin(), mesh.vertices.end(), *x) == mesh.vertices.end())
-          mesh.vertices.push_back(*x);
+        if (std::find(points.begin(), points.end(), *x) == points.end()) points.push_back(*x);
       }
-  if (mesh.vertices.size() < 4) throw std::invalid_argument(name + ": the planes bound no solid");
+  if (points.size() < 4) throw std::invalid_argument(name + ": the planes bound no solid");
   for (const Plane& p : planes) {
     std::vector<std::size_t> face;
-    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-      if (dot(p.normal, mesh.vertices[v]) == p.offset) face.push_back(v);
+    for (std::size_t v = 0; v < points.size(); ++v)
+      if (dot(p.normal, points[v]) == p.offset) face.push_back(v);
     if (face.size() < 3) continue;  // redundant plane, or touching in an edge or a vertex
-    mesh.faces.push_back(ordered_face(mesh.vertices, std::move(face), p.normal));
+    mesh.faces.push_back(ordered_face(points, std::move(face), p.normal));
   }
+  for (const Vector& x : points) mesh.vertices.push_back({x[0], x[1], x[2]});
   // Bounded and solid iff Euler's formula holds for the face lattice found
   // and no face repeats (two planes describing the same face).
   std::size_t edges2 = 0;
@@ -111,7 +112,7 @@ PartMesh extruded_part(const std::string& name, const std::vector<Vector>& polyg
 }
 
 PartMesh translated(PartMesh mesh, const Vector& offset) {
-  for (Vector& v : mesh.vertices)
+  for (Vec3& v : mesh.vertices)
     for (std::size_t l = 0; l < 3; ++l) v[l] += offset[l];
   return mesh;
 }
@@ -120,7 +121,10 @@ PartMesh transformed(PartMesh mesh, const Matrix& linear) {
   const Rational determinant = dot(linear[0], cross(linear[1], linear[2]));
   if (determinant.sign() <= 0)
     throw std::invalid_argument(mesh.name + ": a transform must keep orientation (positive determinant)");
-  for (Vector& v : mesh.vertices) v = {dot(linear[0], v), dot(linear[1], v), dot(linear[2], v)};
+  for (Vec3& v : mesh.vertices) {
+    const Vector x(v.begin(), v.end());
+    v = {dot(linear[0], x), dot(linear[1], x), dot(linear[2], x)};
+  }
   return mesh;
 }
 

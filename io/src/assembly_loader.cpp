@@ -146,7 +146,7 @@ std::size_t shell_count(const PartMesh& part) {
     return v;
   };
   const auto join = [&](std::size_t a, std::size_t b) { parent[root(a)] = root(b); };
-  std::map<Vector, std::size_t> at_point;
+  std::map<Vec3, std::size_t> at_point;
   for (std::size_t v = 0; v < part.vertices.size(); ++v) {
     const auto [it, inserted] = at_point.emplace(part.vertices[v], v);
     if (!inserted) join(v, it->second);

@@ -2,6 +2,7 @@
 // (dtype + data/graph/data, compas 2) and the older one (a bare network,
 // compas 1). A foreign format: keys this reader does not need are ignored.
 #include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -70,7 +71,7 @@ void drop_unused_vertices(PartMesh& mesh) {
   for (const auto& face : mesh.faces)
     for (std::size_t v : face) used[v] = true;
   std::vector<std::size_t> new_index(mesh.vertices.size());
-  std::vector<Vector> kept;
+  std::vector<Vec3> kept;
   for (std::size_t v = 0; v < used.size(); ++v) {
     if (!used[v]) continue;
     new_index[v] = kept.size();
@@ -93,12 +94,13 @@ PartMesh read_block_mesh(const JsonDocument& doc, const Located& mesh) {
     if (!index_of.emplace(*key, out.vertices.size()).second)
       doc.fail(pointer, "vertex key " + in_quotes(it.key()) + " repeats the integer " + key->to_string());
     const json& vertex = doc.require_object(it.value(), pointer, "a vertex {\"x\", \"y\", \"z\"}");
-    Vector point;
-    for (const char* axis : {"x", "y", "z"}) {
+    Vec3 point;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const char* const axis = std::array{"x", "y", "z"}[k];
       if (const auto c = vertex.find(axis); c != vertex.end()) {
-        point.push_back(doc.number(*c, json_pointer_child(pointer, axis)));
+        point[k] = doc.number(*c, json_pointer_child(pointer, axis));
       } else if (defaults && defaults->value.contains(axis)) {
-        point.push_back(doc.number(defaults->value[axis], json_pointer_child(defaults->pointer, axis)));
+        point[k] = doc.number(defaults->value[axis], json_pointer_child(defaults->pointer, axis));
       } else {
         doc.fail(pointer, std::string("missing coordinate \"") + axis + "\" (and no default vertex attribute)");
       }

@@ -19,7 +19,7 @@ using json = nlohmann::json;
 
 struct Affine {
   Matrix linear;  // R, 3 x 3
-  Vector shift;   // t
+  Vec3 shift;     // t
 };
 
 Rational determinant(const Matrix& r) {
@@ -46,7 +46,7 @@ Affine read_transform(const JsonDocument& doc, const json& value, const std::str
   Affine out;
   for (std::size_t i = 0; i < 3; ++i) {
     out.linear.push_back({rows[i][0], rows[i][1], rows[i][2]});
-    out.shift.push_back(rows[i][3]);
+    out.shift[i] = rows[i][3];
   }
   return out;
 }
@@ -54,8 +54,8 @@ Affine read_transform(const JsonDocument& doc, const json& value, const std::str
 // Moves the part by x -> R x + t; a reflection also reverses every face so
 // that faces stay counter-clockwise seen from outside.
 void apply(const Affine& transform, const Rational& det, PartMesh& part) {
-  for (Vector& x : part.vertices) {
-    Vector moved = transform.shift;
+  for (Vec3& x : part.vertices) {
+    Vec3 moved = transform.shift;
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t k = 0; k < 3; ++k) moved[i].add_product(transform.linear[i][k], x[k]);
     x = std::move(moved);

@@ -41,14 +41,14 @@ bool equals_ignoring_case(std::string_view a, std::string_view b);
 // the vertices its faces use, renumbered in first-use order.
 class PartCompactor {
  public:
-  explicit PartCompactor(const std::vector<Vector>& vertices)
+  explicit PartCompactor(const std::vector<Vec3>& vertices)
       : vertices_(vertices), new_index_(vertices.size(), kUnused) {}
   // `faces` index `vertices`; they are renumbered in place.
   PartMesh part(std::string name, std::string source, std::vector<std::vector<std::size_t>> faces);
 
  private:
   static constexpr std::size_t kUnused = static_cast<std::size_t>(-1);
-  const std::vector<Vector>& vertices_;
+  const std::vector<Vec3>& vertices_;
   std::vector<std::size_t> new_index_;  // kUnused except during part()
 };
 

@@ -6,7 +6,7 @@
 namespace interlock {
 namespace {
 
-void write_vertex(std::ostringstream& out, const Vector& v) { out << v[0] << ' ' << v[1] << ' ' << v[2] << '\n'; }
+void write_vertex(std::ostringstream& out, const Vec3& v) { out << v[0] << ' ' << v[1] << ' ' << v[2] << '\n'; }
 
 // "n i_1 ... i_n" with indices from `base`.
 void write_face(std::ostringstream& out, const std::vector<std::size_t>& face, std::size_t base, bool count) {
@@ -22,7 +22,7 @@ std::string off_text(const PartMesh& mesh, const std::string& comment) {
   out << "OFF\n";
   if (!comment.empty()) out << "# " << comment << '\n';
   out << mesh.vertices.size() << ' ' << mesh.faces.size() << " 0\n";
-  for (const Vector& v : mesh.vertices) write_vertex(out, v);
+  for (const Vec3& v : mesh.vertices) write_vertex(out, v);
   for (const auto& face : mesh.faces) write_face(out, face, 0, true);
   return out.str();
 }
@@ -33,7 +33,7 @@ std::string ply_text(const PartMesh& mesh, const std::string& comment) {
   if (!comment.empty()) out << "comment " << comment << '\n';
   out << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n";
   out << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Vector& v : mesh.vertices) write_vertex(out, v);
+  for (const Vec3& v : mesh.vertices) write_vertex(out, v);
   for (const auto& face : mesh.faces) write_face(out, face, 0, true);
   return out.str();
 }
@@ -60,7 +60,7 @@ std::string obj_text(const std::vector<PartMesh>& parts) {
   std::size_t base = 1;  // OBJ counts vertices from 1 over the whole file
   for (const PartMesh& mesh : parts) {
     out << "o " << mesh.name << '\n';
-    for (const Vector& v : mesh.vertices) {
+    for (const Vec3& v : mesh.vertices) {
       out << "v ";
       write_vertex(out, v);
     }

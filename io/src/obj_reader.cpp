@@ -104,12 +104,12 @@ class ObjParser {
     if (count != 3 && count != 4 && count != 6)
       fail("vertex with " + std::to_string(count) + " number" + (count == 1 ? "" : "s") +
            " (expected x y z, x y z w or x y z r g b)");
-    Vector point;
+    Vec3 point;
     for (std::size_t k = 1; k <= count; ++k) {
       Rational value = number_at_line(words[k], source_, statements_.line());
       if (count == 4 && k == 4 && value != Rational(1))
         fail("homogeneous vertex with w = " + printable(words[k], 40) + ": only w = 1 is supported");
-      if (k <= 3) point.push_back(std::move(value));
+      if (k <= 3) point[k - 1] = std::move(value);
     }
     vertices_.push_back(std::move(point));
   }
@@ -216,7 +216,7 @@ class ObjParser {
   ObjStatements statements_;
   const std::string& source_;
   const std::string& stem_;
-  std::vector<Vector> vertices_;
+  std::vector<Vec3> vertices_;
   std::vector<ObjFace> faces_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, std::size_t> name_ids_;

@@ -103,8 +103,8 @@ class OffParser {
       if (words.size() < 3)
         fail("vertex with " + std::to_string(words.size()) + " coordinate" + (words.size() == 1 ? "" : "s") +
              " (expected x y z)");
-      Vector point;
-      for (std::size_t k = 0; k < 3; ++k) point.push_back(number_at_line(words[k], source_, lines_.line()));
+      Vec3 point;
+      for (std::size_t k = 0; k < 3; ++k) point[k] = number_at_line(words[k], source_, lines_.line());
       vertices_.push_back(std::move(point));
     }
   }
@@ -141,7 +141,7 @@ class OffParser {
   const std::string& stem_;
   std::uint64_t vertex_count_ = 0;
   std::uint64_t face_count_ = 0;
-  std::vector<Vector> vertices_;
+  std::vector<Vec3> vertices_;
   std::vector<std::vector<std::size_t>> faces_;
 };
 

@@ -378,7 +378,7 @@ class BinaryData {
 template <class Data>
 PartMesh read_body(Data& data, const PlyHeader& header, const PlyLayout& layout, const std::string& source,
                    const std::string& stem) {
-  std::vector<Vector> vertices;
+  std::vector<Vec3> vertices;
   std::vector<std::vector<std::size_t>> faces;
   const std::uint64_t vertex_count = layout.vertex->count;
   for (const PlyElement& element : header.elements) {
@@ -390,7 +390,7 @@ PartMesh read_body(Data& data, const PlyHeader& header, const PlyLayout& layout,
     if (is_face) faces.reserve(data.reservable(element));
     for (std::uint64_t number = 0; number < element.count; ++number) {
       data.at({&element, number});
-      Vector point(is_vertex ? 3 : 0);
+      Vec3 point;
       for (std::size_t k = 0; k < element.properties.size(); ++k) {
         const PlyProperty& property = element.properties[k];
         if (is_vertex && (k == layout.coordinate[0] || k == layout.coordinate[1] || k == layout.coordinate[2])) {

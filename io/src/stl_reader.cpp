@@ -27,8 +27,8 @@ std::uint32_t little_endian_u32(const std::string& bytes, std::size_t offset) {
   return value;
 }
 
-struct VectorHash {
-  std::size_t operator()(const Vector& v) const {
+struct Vec3Hash {
+  std::size_t operator()(const Vec3& v) const {
     std::size_t h = 0;
     for (const Rational& x : v) h = h * 1000003u ^ x.hash();
     return h;
@@ -121,11 +121,8 @@ class AsciiStlParser {
     std::vector<std::size_t> face;
     for (int corner = 0; corner < 3; ++corner) {
       expect("vertex");
-      Vector point;
-      for (int k = 0; k < 3; ++k) {
-        const std::string_view word = next_word("a vertex coordinate");
-        point.push_back(number_at_line(word, source_, words_.line()));
-      }
+      Vec3 point;
+      for (Rational& x : point) x = number_at_line(next_word("a vertex coordinate"), source_, words_.line());
       const auto [it, inserted] = index_.try_emplace(point, mesh.vertices.size());
       if (inserted) mesh.vertices.push_back(std::move(point));
       face.push_back(it->second);
@@ -137,7 +134,7 @@ class AsciiStlParser {
 
   TextWords words_;
   const std::string& source_;
-  std::unordered_map<Vector, std::size_t, VectorHash> index_;  // the current solid's vertices
+  std::unordered_map<Vec3, std::size_t, Vec3Hash> index_;  // the current solid's vertices
 };
 
 struct FloatTripleHash {
@@ -173,11 +170,11 @@ PartMesh parse_binary_stl(const std::string& bytes, std::uint32_t count, const s
       }
       const auto [it, inserted] = index.try_emplace(bits, mesh.vertices.size());
       if (inserted) {
-        Vector point;
-        for (const std::uint32_t b : bits) {
+        Vec3 point;
+        for (std::size_t k = 0; k < 3; ++k) {
           float value = 0;
-          std::memcpy(&value, &b, sizeof value);
-          point.push_back(Rational::from_double(value));
+          std::memcpy(&value, &bits[k], sizeof value);
+          point[k] = Rational::from_double(value);
         }
         mesh.vertices.push_back(std::move(point));
       }

@@ -16,7 +16,7 @@ namespace {
 bool looks_like_float_export(const std::vector<PartMesh>& parts) {
   std::size_t vertices = 0, fine = 0;
   for (const PartMesh& part : parts)
-    for (const Vector& v : part.vertices) {
+    for (const Vec3& v : part.vertices) {
       ++vertices;
       if (std::any_of(v.begin(), v.end(), [](const Rational& x) { return x.denominator() > Rational(10000); })) ++fine;
     }

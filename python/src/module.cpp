@@ -113,9 +113,10 @@ Names names_of(const ContactSet& contacts, const Indices& parts) {
 }
 
 // Points, twists, rows: a list of tuples of Fractions.
-py::list fraction_rows(const std::vector<Vector>& rows) {
+template <class Row>
+py::list fraction_rows(const std::vector<Row>& rows) {
   py::list out;
-  for (const Vector& row : rows) out.append(to_fractions(row));
+  for (const Row& row : rows) out.append(to_fractions(std::vector<Rational>(row.begin(), row.end())));
   return out;
 }
 
@@ -237,7 +238,10 @@ Assembly mesh_assembly(std::vector<MeshInput> meshes, std::vector<Names> groups,
   for (auto& mesh : meshes) {
     check_mesh(mesh);
     auto& [name, vertices, faces] = mesh;
-    out.parts.push_back({name, std::move(vertices), std::move(faces), source});
+    std::vector<Vec3> points;
+    points.reserve(vertices.size());
+    for (const Vector& v : vertices) points.push_back({v[0], v[1], v[2]});
+    out.parts.push_back({name, std::move(points), std::move(faces), source});
   }
   return out;
 }

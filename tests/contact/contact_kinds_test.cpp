@@ -136,7 +136,7 @@ TEST(ContactKinds, ApexOnTheRidgeOfAWedgeIsATwoWayUnion) {
 TEST(ContactKinds, CollinearAndRepeatedFaceVerticesChangeNothing) {
   PartMesh top = box_mesh("top", at(1, 1, 0), at(3, 3, 1));
   // The bottom face (z = 0, vertices 0 2 3 1) gets a collinear midpoint and a repeated vertex.
-  top.vertices.push_back(v3(2, 1, 0));
+  top.vertices.push_back(test::point3(2, 1, 0));
   top.faces[0] = {0, 2, 3, 1, 1, 8};
   top.faces[2] = {0, 8, 1, 5, 4};  // the front face shares the midpoint
   const ContactAnalysis c = analyse({top, kTable});

@@ -47,7 +47,7 @@ ExampleCase peg_in_blind_hole() { return {"peg_in_blind_hole", test::peg_in_blin
 ExampleCase proud_dovetail() {
   ExampleCase c = example("dovetail", {"tail", "socket"}, {"socket"});
   c.name = "proud_dovetail";
-  for (Vector& v : c.parts[0].vertices)
+  for (Vec3& v : c.parts[0].vertices)
     if (v[2] == Rational(4)) v[2] = Rational(5);
   return c;
 }
@@ -202,7 +202,7 @@ TEST(FloatExports, ExactExamplesStayAsTheyAre) {
     EXPECT_EQ(report.moved_vertices, 0u) << c.name;
     EXPECT_FALSE(report.rotated_frame) << c.name;
     for (std::size_t p = 0; p < c.parts.size(); ++p)
-      for (const Vector& v : snapped[p].vertices)
+      for (const Vec3& v : snapped[p].vertices)
         EXPECT_NE(std::find(c.parts[p].vertices.begin(), c.parts[p].vertices.end(), v), c.parts[p].vertices.end());
   }
 }
@@ -220,7 +220,7 @@ TEST(FloatExports, GiveOneAnswerFromJustAboveTheNoiseTo1em3) {
 // (normals with 14-digit entries); now the frame is matched from the two
 // largest clusters.
 TEST(FloatExports, ARotatedDesignWithoutRightAnglesKeepsItsFrame) {
-  const auto tetrahedron = [](const std::string& name, const std::array<Vector, 4>& corners) {
+  const auto tetrahedron = [](const std::string& name, const std::array<Vec3, 4>& corners) {
     PartMesh m;
     m.name = name;
     m.source = "test " + name;

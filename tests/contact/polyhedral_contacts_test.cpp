@@ -126,7 +126,7 @@ TEST(PolyhedralContacts, BowtieFaceIsReportedAsIntersectingItself) {
   PartMesh zero_area = box_mesh("a", at(0, 0, 0), at(1, 1, 1));
   zero_area.faces[1] = {4, 7, 5, 6};  // the top face's corners in bowtie order: two opposite triangles
   PartMesh skewed = box_mesh("b", at(0, 0, 0), at(1, 1, 1));
-  skewed.vertices.push_back(v3(3, 2, 1));
+  skewed.vertices.push_back(test::point3(3, 2, 1));
   skewed.faces[1] = {4, 8, 5, 6};  // crossing itself with positive area
   for (const PartMesh& mesh : {zero_area, skewed}) {
     try {
@@ -212,7 +212,7 @@ PartMesh t_junction_block() {
   block.source = "test";
   for (long x : {0L, 1L, 2L})
     for (long y : {0L, 1L})
-      for (long z : {0L, 1L}) block.vertices.push_back(v3(x, y, z));
+      for (long z : {0L, 1L}) block.vertices.push_back(test::point3(x, y, z));
   const auto v = block_vertex;
   block.faces = {
       {v(0, 0, 1), v(1, 0, 1), v(1, 1, 1), v(0, 1, 1)},  // top, left square

@@ -86,8 +86,7 @@ TEST(TolerancePlanes, GapWithinTheToleranceSnapsToOnePlane) {
   EXPECT_EQ(touching, 1u);
   // The common plane is z = 1 exactly: the simplest offset.
   for (const PartMesh& part : snapped)
-    for (const Vector& p : part.vertices)
-      EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
+    for (const Vec3& p : part.vertices) EXPECT_TRUE(p[2] == Rational(0) || p[2] == Rational(1) || p[2] == Rational(2));
 }
 
 TEST(TolerancePlanes, PenetrationWithinTheToleranceSnapsToOnePlane) {
@@ -179,9 +178,10 @@ TEST(TolerancePlanes, RotatedDesignKeepsOneExactlyOrthogonalFrame) {
     for (const std::vector<std::size_t>& face : part.faces) {
       bool on_one = false;
       for (const NormalCluster& cluster : report.normal_clusters) {
-        const Rational offset = dot(cluster.normal, part.vertices[face[0]]);
+        const Vec3 normal{cluster.normal[0], cluster.normal[1], cluster.normal[2]};
+        const Rational offset = dot(normal, part.vertices[face[0]]);
         bool all = true;
-        for (const std::size_t v : face) all = all && dot(cluster.normal, part.vertices[v]) == offset;
+        for (const std::size_t v : face) all = all && dot(normal, part.vertices[v]) == offset;
         on_one = on_one || all;
       }
       EXPECT_TRUE(on_one);
@@ -195,7 +195,7 @@ TEST(TolerancePlanes, OppositeWallsNotQuiteParallelBecomeParallel) {
   const std::vector<PartMesh> parts = {float_mesh("a", corners, kBoxFaces), float_box("b", {1, 0, 0}, {2, 1, 1})};
   ToleranceReport report;
   const std::vector<PartMesh> snapped = snap_to_tolerance(parts, tolerance(1e-6), report);
-  for (const Vector& p : snapped[0].vertices) EXPECT_TRUE(p[0] == Rational(0) || p[0] == Rational(1));
+  for (const Vec3& p : snapped[0].vertices) EXPECT_TRUE(p[0] == Rational(0) || p[0] == Rational(1));
   bool parallel = false;  // face 5 (x = 0) and face 6 (x = 1) of "a"
   for (const ToleranceRelation& r : report.changes)
     if (r.change == ToleranceChange::made_parallel) {

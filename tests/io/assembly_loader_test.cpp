@@ -50,13 +50,8 @@ Vector point(std::initializer_list<Rational> xs) { return Vector(xs); }
 Rational six_volume(const PartMesh& mesh) {
   Rational sum;
   for (const auto& face : mesh.faces) {
-    const Vector& a = mesh.vertices[face[0]];
-    for (std::size_t i = 1; i + 1 < face.size(); ++i) {
-      const Vector& b = mesh.vertices[face[i]];
-      const Vector& c = mesh.vertices[face[i + 1]];
-      sum +=
-          a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-    }
+    for (std::size_t i = 1; i + 1 < face.size(); ++i)
+      sum += dot(mesh.vertices[face[0]], cross(mesh.vertices[face[i]], mesh.vertices[face[i + 1]]));
   }
   return sum;
 }
@@ -76,8 +71,8 @@ TEST(AssemblyLoaderCompas, NewerLayoutInKeyOrderWithSupports) {
 
   const PartMesh& top = a.parts[0];
   ASSERT_EQ(top.vertices.size(), 8u);
-  EXPECT_EQ(top.vertices[6], point({1, 1, Rational(5, 2)}));  // 2.5 read exactly
-  EXPECT_EQ(top.vertices[7], point({0, 1, Rational(5, 2)}));  // vertex key "10" after "6", not after "1"
+  EXPECT_EQ(top.vertices[6], (Vec3{1, 1, Rational(5, 2)}));  // 2.5 read exactly
+  EXPECT_EQ(top.vertices[7], (Vec3{0, 1, Rational(5, 2)}));  // vertex key "10" after "6", not after "1"
   EXPECT_EQ(top.faces[1], (std::vector<std::size_t>{4, 5, 6, 7}));
   EXPECT_EQ(a.parts[1].vertices.size(), 8u);  // its vertex "8" is on no face
   ASSERT_EQ(top.faces.size(), 6u);
@@ -94,8 +89,8 @@ TEST(AssemblyLoaderCompas, OlderLayoutWithDefaultAttributes) {
   // Node 0 has no "is_support": the network default (dna) says true; node 1 says false.
   EXPECT_EQ(a.fixed, std::vector<std::string>{"0"});
   // Vertex 0 has no "z": the mesh default (dva) 0 applies. 0.25 is exactly 1/4.
-  EXPECT_EQ(a.parts[0].vertices[0], point({0, Rational(-1, 4), 0}));
-  EXPECT_EQ(a.parts[1].vertices[4], point({0, Rational(-1, 4), Rational(1, 2)}));
+  EXPECT_EQ(a.parts[0].vertices[0], (Vec3{0, Rational(-1, 4), 0}));
+  EXPECT_EQ(a.parts[1].vertices[4], (Vec3{0, Rational(-1, 4), Rational(1, 2)}));
   // The wall data set's brick, [0, 1] x [-1/4, 1/4] x [0, 1/4]: volume 1/8, faces outward.
   EXPECT_EQ(six_volume(a.parts[0]), Rational(3, 4));
   EXPECT_EQ(six_volume(a.parts[1]), Rational(3, 4));
@@ -224,7 +219,7 @@ std::string cube_part(const std::string& name, const std::string& members = "") 
 }
 const std::string kTwoCubes = "[" + cube_part("a") + ", " + cube_part("b") + "]";
 
-std::vector<Vector> cube_vertices() { return read_mesh_file(data_path("dir_blocks/a.off")).at(0).vertices; }
+std::vector<Vec3> cube_vertices() { return read_mesh_file(data_path("dir_blocks/a.off")).at(0).vertices; }
 
 TEST(AssemblyLoaderManifest, RationalTransformAppliedExactly) {
   const Assembly a = parse_assembly_json(
@@ -232,11 +227,11 @@ TEST(AssemblyLoaderManifest, RationalTransformAppliedExactly) {
       kSource, kData);
   ASSERT_EQ(a.parts.size(), 1u);
   EXPECT_EQ(a.parts[0].name, "box");
-  const std::vector<Vector> original = cube_vertices();
+  const std::vector<Vec3> original = cube_vertices();
   ASSERT_EQ(a.parts[0].vertices.size(), original.size());
   for (std::size_t i = 0; i < original.size(); ++i) {
-    const Vector& x = original[i];
-    EXPECT_EQ(a.parts[0].vertices[i], point({x[0] + Rational(1, 3), 2 * x[1], x[2] - Rational(1, 2)}));
+    const Vec3& x = original[i];
+    EXPECT_EQ(a.parts[0].vertices[i], (Vec3{x[0] + Rational(1, 3), 2 * x[1], x[2] - Rational(1, 2)}));
   }
   EXPECT_EQ(six_volume(a.parts[0]), Rational(12));  // det R = 2
   EXPECT_TRUE(a.notes.empty());
@@ -250,8 +245,8 @@ TEST(AssemblyLoaderManifest, ReflectionReversesFaces) {
   const PartMesh& mirrored = a.parts.at(0);
   ASSERT_EQ(mirrored.vertices.size(), plain.parts[0].vertices.size());
   for (std::size_t i = 0; i < mirrored.vertices.size(); ++i) {
-    const Vector& x = plain.parts[0].vertices[i];
-    EXPECT_EQ(mirrored.vertices[i], point({-x[0], x[1], x[2]}));
+    const Vec3& x = plain.parts[0].vertices[i];
+    EXPECT_EQ(mirrored.vertices[i], (Vec3{-x[0], x[1], x[2]}));
   }
   ASSERT_EQ(mirrored.faces.size(), plain.parts[0].faces.size());
   for (std::size_t f = 0; f < mirrored.faces.size(); ++f)
@@ -271,9 +266,9 @@ TEST(AssemblyLoaderManifest, FourByFourTransformAndObjectSelection) {
   ASSERT_EQ(a.parts.size(), 1u);
   EXPECT_EQ(a.parts[0].name, "p");
   // peg's corners (2, 0, 0) and (2, 0, 1/2) rotated a quarter turn about z and lifted by 5.
-  const std::vector<Vector>& v = a.parts[0].vertices;
-  EXPECT_NE(std::find(v.begin(), v.end(), point({0, 2, 5})), v.end());
-  EXPECT_NE(std::find(v.begin(), v.end(), point({0, 2, Rational(11, 2)})), v.end());
+  const std::vector<Vec3>& v = a.parts[0].vertices;
+  EXPECT_NE(std::find(v.begin(), v.end(), (Vec3{0, 2, 5})), v.end());
+  EXPECT_NE(std::find(v.begin(), v.end(), (Vec3{0, 2, Rational(11, 2)})), v.end());
   EXPECT_EQ(six_volume(a.parts[0]), Rational(1, 2));
 }
 
@@ -384,7 +379,7 @@ TEST(AssemblyLoaderDirectory, MeshFilesInByteOrder) {
   EXPECT_EQ(a.parts[1].name, "a");
   EXPECT_EQ(a.parts[2].name, "lid");
   EXPECT_EQ(a.parts[3].name, "peg");
-  EXPECT_EQ(a.parts[0].vertices[3], point({0, 0, Rational(-1, 2)}));
+  EXPECT_EQ(a.parts[0].vertices[3], (Vec3{0, 0, Rational(-1, 2)}));
   EXPECT_EQ(six_volume(a.parts[0]), Rational(1, 2));
   EXPECT_EQ(a.parts[1].vertices.size(), 8u);
   EXPECT_EQ(a.parts[1].faces.size(), 6u);

@@ -63,10 +63,8 @@ std::string mesh_error(const std::string& bytes, MeshFormat format) {
   return "";
 }
 
-Vector point(const char* x, const char* y, const char* z) {
-  return {parse_number(x), parse_number(y), parse_number(z)};
-}
-Vector point(double x, double y, double z) {
+Vec3 point(const char* x, const char* y, const char* z) { return {parse_number(x), parse_number(y), parse_number(z)}; }
+Vec3 point(double x, double y, double z) {
   return {Rational::from_double(x), Rational::from_double(y), Rational::from_double(z)};
 }
 
@@ -141,7 +139,7 @@ TEST(MeshReaderOff, ExactVerticesFacesInFirstUseOrder) {
   EXPECT_EQ(m.vertices[0], point("1/10", "1", "0"));
   EXPECT_EQ(m.vertices[1], point("1", "0", "0"));
   EXPECT_EQ(m.vertices[2], point("0", "0", "0"));
-  EXPECT_EQ(m.vertices[3], (Vector{Rational(-3, 7), Rational(0), Rational(1, 1000)}));
+  EXPECT_EQ(m.vertices[3], (Vec3{Rational(-3, 7), Rational(0), Rational(1, 1000)}));
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {2, 1, 3, 0}}));
 }
 
@@ -218,9 +216,9 @@ TEST(MeshReaderObj, ExactVerticesAndEverySlashForm) {
   EXPECT_EQ(m.name, "stem");
   EXPECT_EQ(m.source, "in.obj");
   ASSERT_EQ(m.vertices.size(), 4u);
-  EXPECT_EQ(m.vertices[0], (Vector{Rational(1, 10), Rational(0), Rational(0)}));
+  EXPECT_EQ(m.vertices[0], (Vec3{Rational(1, 10), Rational(0), Rational(0)}));
   EXPECT_EQ(m.vertices[1], point("1", "0", "0"));
-  EXPECT_EQ(m.vertices[2], (Vector{Rational(0), Rational(3, 7), Rational(-1, 4)}));
+  EXPECT_EQ(m.vertices[2], (Vec3{Rational(0), Rational(3, 7), Rational(-1, 4)}));
   EXPECT_EQ(m.vertices[3], point("0", "0", "1"));
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}}));
 }
@@ -261,7 +259,7 @@ TEST(MeshReaderObj, ObjectsAreParts) {
   EXPECT_EQ(parts[1].source, "in.obj (object lid)");
   // Each part holds only its vertices, in first-use order: 4 3 2 1.
   EXPECT_EQ(parts[1].faces, (Faces{{0, 1, 2}}));
-  EXPECT_EQ(parts[1].vertices, (std::vector<Vector>{point("0", "0", "1"), point("0", "1", "0"), point("1", "0", "0")}));
+  EXPECT_EQ(parts[1].vertices, (std::vector<Vec3>{point("0", "0", "1"), point("0", "1", "0"), point("1", "0", "0")}));
   EXPECT_EQ(parts[2].name, "base plate");
   EXPECT_EQ(parts[2].source, "in.obj (object base plate)");
   // Each part holds only its vertices, in first-use order: 2 3 4 1.
@@ -316,7 +314,7 @@ TEST(MeshReaderObj, DataSetStyle) {
       "# OBJ file forrMeshat with ext .obj\nvertex count = 3\nface count = 1\n"
       "v -0.300 -0.500 0.500\nv -0.300 -0.300 0.500\nv -0.300 -0.300 0.300\nf 1 2 3\n",
       MeshFormat::obj);
-  EXPECT_EQ(home.vertices[0], (Vector{Rational(-3, 10), Rational(-1, 2), Rational(1, 2)}));
+  EXPECT_EQ(home.vertices[0], (Vec3{Rational(-3, 10), Rational(-1, 2), Rational(1, 2)}));
 }
 
 TEST(MeshReaderObj, Errors) {
@@ -366,8 +364,8 @@ TEST(MeshReaderStl, AsciiMergesEqualVerticesOfASolid) {
   EXPECT_EQ(m.name, "stem");  // a lone solid is named by the file
   EXPECT_EQ(m.source, "in.stl");
   ASSERT_EQ(m.vertices.size(), 4u);
-  EXPECT_EQ(m.vertices[1], (Vector{Rational(1, 10), Rational(1), Rational(0)}));
-  EXPECT_EQ(m.vertices[3], (Vector{Rational(0), Rational(0), Rational(1, 2)}));
+  EXPECT_EQ(m.vertices[1], (Vec3{Rational(1, 10), Rational(1), Rational(0)}));
+  EXPECT_EQ(m.vertices[3], (Vec3{Rational(0), Rational(0), Rational(1, 2)}));
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {0, 2, 3}, {0, 3, 1}}));
 }
 
@@ -470,7 +468,7 @@ TEST(MeshReaderPly, AsciiSkipsOtherPropertiesAndElements) {
   ASSERT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.vertices[0], point("0", "0", "0"));
   EXPECT_EQ(m.vertices[2], point("0", "1", "0"));
-  EXPECT_EQ(m.vertices[3], (Vector{Rational(1, 10), Rational(0), Rational(1, 1000)}));
+  EXPECT_EQ(m.vertices[3], (Vec3{Rational(1, 10), Rational(0), Rational(1, 1000)}));
   EXPECT_EQ(m.faces, (Faces{{0, 1, 2}, {3, 2, 1, 0}}));
 }
 
@@ -514,9 +512,9 @@ TEST(MeshReaderPly, BinaryBothByteOrdersExactFloats) {
     const PartMesh m = parse_one(binary_ply(big_endian), MeshFormat::ply);
     ASSERT_EQ(m.vertices.size(), 4u);
     // First-use order: old vertices 2, 1, 3, 0.
-    EXPECT_EQ(m.vertices[0], (Vector{Rational(0), Rational::from_double(1e-300), Rational(0)}));
-    EXPECT_EQ(m.vertices[1], (Vector{Rational(1), Rational(-5, 2), Rational(32767)}));
-    EXPECT_EQ(m.vertices[2], (Vector{Rational::from_double(3e38f), Rational::from_double(0.3), Rational(-32768)}));
+    EXPECT_EQ(m.vertices[0], (Vec3{Rational(0), Rational::from_double(1e-300), Rational(0)}));
+    EXPECT_EQ(m.vertices[1], (Vec3{Rational(1), Rational(-5, 2), Rational(32767)}));
+    EXPECT_EQ(m.vertices[2], (Vec3{Rational::from_double(3e38f), Rational::from_double(0.3), Rational(-32768)}));
     // x is a float, y a double: two different exact values, neither 1/10.
     EXPECT_EQ(m.vertices[3][0], Rational::from_double(0.1f));
     EXPECT_EQ(m.vertices[3][1], Rational::from_double(0.1));
@@ -656,7 +654,6 @@ void expect_well_formed(const std::vector<PartMesh>& parts, const std::string& w
       }
     }
     ASSERT_EQ(next_new, part.vertices.size()) << what;
-    for (const Vector& v : part.vertices) ASSERT_EQ(v.size(), 3u) << what;
   }
 }
 
@@ -687,7 +684,7 @@ TEST(MeshReaderFiles, TopoLiteCubePiecesAreExact) {
     EXPECT_EQ(parts[0].name, name);
     EXPECT_EQ(parts[0].source, dir + name + ".obj");
     EXPECT_EQ(parts[0].faces.size(), face_counts[k - 1]) << name;
-    for (const Vector& v : parts[0].vertices) {
+    for (const Vec3& v : parts[0].vertices) {
       for (const Rational& c : v) {
         const Rational tenfold = c * Rational(10);
         EXPECT_TRUE(tenfold.is_integer() && !(tenfold / Rational(2)).is_integer() && c.abs() <= Rational(1, 2))
@@ -696,7 +693,7 @@ TEST(MeshReaderFiles, TopoLiteCubePiecesAreExact) {
     }
   }
   const std::vector<PartMesh> first = read_mesh_file(dir + "cube4x4x4_K9_part_1.obj");
-  const Vector first_vertex = {Rational(-3, 10), Rational(-1, 2), Rational(1, 2)};  // "v -0.300 -0.500 0.500"
+  const Vec3 first_vertex = {Rational(-3, 10), Rational(-1, 2), Rational(1, 2)};  // "v -0.300 -0.500 0.500"
   EXPECT_NE(std::find(first[0].vertices.begin(), first[0].vertices.end(), first_vertex), first[0].vertices.end());
 }
 

@@ -12,9 +12,7 @@
 namespace interlock {
 namespace {
 
-Vector point(const char* x, const char* y, const char* z) {
-  return {parse_number(x), parse_number(y), parse_number(z)};
-}
+Vec3 point(const char* x, const char* y, const char* z) { return {parse_number(x), parse_number(y), parse_number(z)}; }
 
 // A tetrahedron with non-integer coordinates, its vertices in the order
 // the faces first use them (as the readers return them).

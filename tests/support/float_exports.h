@@ -77,20 +77,21 @@ inline std::vector<PartMesh> float_export(const std::vector<PartMesh>& parts, co
   std::vector<PartMesh> out;
   for (const PartMesh& part : parts) {
     PartMesh exported = part;
-    std::map<Vector, Vector> written;
-    for (Vector& v : exported.vertices) {
+    std::map<Vec3, Vec3> written;
+    for (Vec3& v : exported.vertices) {
       const auto known = written.find(v);
       if (known != written.end()) {
         v = known->second;
         continue;
       }
       const std::array<double, 3> placed = place(placement, {v[0].to_double(), v[1].to_double(), v[2].to_double()});
-      Vector coordinates;
-      for (const double c : placed) {
+      Vec3 coordinates;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double c = placed[k];
         const double value =
             kind == ExportKind::float32 ? static_cast<double>(static_cast<float>(c)) : c * (1 + 1e-7 * unit(rng));
         noise = std::max(noise, std::abs(value - c));
-        coordinates.push_back(Rational::from_double(value));
+        coordinates[k] = Rational::from_double(value);
       }
       written.emplace(v, coordinates);
       v = coordinates;
@@ -172,8 +173,8 @@ inline PartMesh read_exact_off(const std::string& path, const std::string& name)
   mesh.name = name;
   mesh.source = path;
   for (std::size_t v = 0; v < vertices; ++v) {
-    Vector p;
-    for (int k = 0; k < 3; ++k) p.push_back(off_number(tokens.at(next++)));
+    Vec3 p;
+    for (Rational& x : p) x = off_number(tokens.at(next++));
     mesh.vertices.push_back(p);
   }
   for (std::size_t f = 0; f < faces; ++f) {

@@ -10,7 +10,7 @@
 
 namespace interlock::test {
 
-inline Vector point3(const Rational& x, const Rational& y, const Rational& z) { return {x, y, z}; }
+inline Vec3 point3(const Rational& x, const Rational& y, const Rational& z) { return {x, y, z}; }
 
 // The box [lo, hi] as six outward quads.
 inline PartMesh box_mesh(const std::string& name, const std::array<Rational, 3>& lo,
