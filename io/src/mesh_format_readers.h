@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "interlock/kernel/linear_algebra.h"
 #include "interlock/kernel/rational.h"
+#include "interlock/kernel/vec3.h"
 #include "interlock/model/mesh.h"
 #include "text_words.h"
 
