@@ -135,6 +135,13 @@ class Engine {
 
   void without_progress() { options_.progress = nullptr; }
 
+  // auto's rule for sides alone: under rigid motion in space, mcc's charts
+  // are 5-d, and over this many pair polytopes their covering sets are far
+  // too many for it to decide before sides (docs/method.md §6b).
+  bool clearly_for_sides(std::size_t pairs) const {
+    return space_.dimension() >= 6 && prepared_.stats.pairs >= pairs;
+  }
+
   // The translation decision of the rigid shortcut, made once and kept for
   // later runs (auto calls it before copying the engine).
   void decide_translation() {
@@ -560,11 +567,10 @@ PartitionResult partition(const ContactSet& assembly, const PartitionOptions& op
 
 PartitionResult partition(const ContactSet& assembly, const PartitionSettings& options) {
   Engine engine(assembly, options);
-  if (options.method == PartitionMethod::automatic)
-    return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1),
-                              auto_threads(options.threads))
-        .run();
-  return engine.run(options.method, options.lp_budget);
+  if (options.method != PartitionMethod::automatic) return engine.run(options.method, options.lp_budget);
+  if (engine.clearly_for_sides(options.auto_sides_alone_pairs)) return engine.run(PartitionMethod::sides, std::nullopt);
+  return AutomaticPartition(engine, std::max<std::size_t>(options.first_auto_budget, 1), auto_threads(options.threads))
+      .run();
 }
 
 const char* to_string(PartitionMethod method) {

@@ -16,6 +16,9 @@ struct PartitionTuning {
   // let work(stats) pass this; none: no limit. (auto sets it for its runs.)
   std::optional<std::size_t> lp_budget;
   std::size_t first_auto_budget = 2000;  // auto's first budget per method (then 4x, 16x, ...)
+  // auto runs sides alone under rigid motion in space from this many pairs
+  // (PartitionStats::pairs) on: mcc decided no such case before sides.
+  std::size_t auto_sides_alone_pairs = 256;
   // mcc and sides: another thread sets it to stop the search (which then
   // throws LpBudgetExhausted).
   const std::atomic<bool>* cancelled = nullptr;
