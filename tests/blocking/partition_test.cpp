@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <set>
 
@@ -328,6 +329,41 @@ TEST(Partition, AutoGivesTheSameResultOnOneThreadOrTwo) {
   }
   EXPECT_EQ(deciders.size(), 2u);  // both methods decided some
   EXPECT_GT(abandoned, 0u);
+}
+
+TEST(Partition, AutoRunsSidesAloneFromManyPairsUnderRigidMotion) {
+  // With a tiny first budget mcc decides some of these small assemblies;
+  // from auto_sides_alone_pairs pairs on (here every assembly) sides decides
+  // every rigid one, and translation keeps both.
+  std::mt19937 rng(3119);
+  testing::RandomAssemblyOptions gen;
+  gen.ambient = 3;
+  gen.max_parts = 6;
+  gen.max_contacts_per_pair = 5;
+  std::map<std::pair<MotionKind, std::size_t>, std::set<PartitionMethod>> deciders;  // by motion and threshold
+  for (int i = 0; i < 40; ++i) {
+    const ContactSet a = testing::random_assembly(rng, gen);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    for (MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+      for (std::size_t threshold : {std::size_t{0}, PartitionTuning().auto_sides_alone_pairs}) {
+        PartitionSettings options;
+        options.motion = motion;
+        options.method = PartitionMethod::automatic;
+        options.first_auto_budget = 1;
+        options.threads = 1;
+        options.auto_sides_alone_pairs = threshold;
+        const PartitionResult automatic = partition(a, options);
+        deciders[{motion, threshold}].insert(automatic.method);
+        EXPECT_EQ(automatic.separable, run(a, motion).separable);
+        expect_valid(a, motion, automatic);
+      }
+    }
+  }
+  const auto decided_by = [&](MotionKind motion, std::size_t threshold) { return deciders[{motion, threshold}]; };
+  const std::size_t default_threshold = PartitionTuning().auto_sides_alone_pairs;
+  EXPECT_EQ(decided_by(MotionKind::rigid, 0), std::set<PartitionMethod>{PartitionMethod::sides});
+  EXPECT_EQ(decided_by(MotionKind::rigid, default_threshold).count(PartitionMethod::mcc), 1u);
+  EXPECT_EQ(decided_by(MotionKind::translation, 0).count(PartitionMethod::mcc), 1u);
 }
 
 TEST(Partition, AutoGoesOnWithSidesAsAFreshRunWould) {

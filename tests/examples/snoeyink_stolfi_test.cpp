@@ -129,14 +129,14 @@ TEST(SnoeyinkStolfi, AutoDecidesThirtyPartsWithinTheFirstBudget) {
 // The case the paper could not run: d = 5 over 300 pair polytopes. Their
 // paper shows it cannot be taken apart with two hands by rigid motions; to
 // first order it is interlocked too. Decided by the side search (mcc's
-// candidate sets are far too many here, docs/results.md), which auto reaches
-// after abandoning runs of both over their first budgets. Release only:
-// run-tests leaves it out of the sanitizer pass.
+// candidate sets are far too many here, docs/results.md), which auto runs
+// alone over this many pairs under rigid motion. Release only: run-tests
+// leaves it out of the sanitizer pass.
 TEST(SnoeyinkStolfi, ThirtyPartsRigidIsInterlocked) {
   const SolveResult r = solve_example("thirty_parts", MotionKind::rigid, PartitionMethod::automatic);
   EXPECT_EQ(r.result, Result::interlocked);
   EXPECT_EQ(r.partition.method, PartitionMethod::sides);
-  EXPECT_GE(r.partition.stats.abandoned_attempts, 2u);
+  EXPECT_EQ(r.partition.stats.abandoned_attempts, 0u);
   EXPECT_EQ(r.bound, SolveBound::exact);
   EXPECT_EQ(r.partition.stats.bodies, 30u);
 }
