@@ -138,9 +138,7 @@ class Engine {
   // auto's rule for sides alone: under rigid motion in space, mcc's charts
   // are 5-d, and over this many pair polytopes their covering sets are far
   // too many for it to decide before sides (docs/method.md §6b).
-  bool clearly_for_sides(std::size_t pairs) const {
-    return space_.dimension() >= 6 && prepared_.stats.pairs >= pairs;
-  }
+  bool clearly_for_sides(std::size_t pairs) const { return space_.dimension() >= 6 && prepared_.stats.pairs >= pairs; }
 
   // The translation decision of the rigid shortcut, made once and kept for
   // later runs (auto calls it before copying the engine).
