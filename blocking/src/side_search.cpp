@@ -325,18 +325,48 @@ class SideSearch {
       if (!holds(shared_id_[p])) return false;
       return piece_ids_[p].empty() || std::any_of(piece_ids_[p].begin(), piece_ids_[p].end(), holds);
     };
+    const bool connected = reaches_all_both_ways(allows);
+    if (connected) ++stats_.strongly_connected;
+    stats_.dbg_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (connected) return;
     std::vector<Arc> arcs;
     for (std::size_t p = 0; p < cones_.size(); ++p) {
       if (!allows(p, true)) arcs.emplace_back(cones_[p].first, cones_[p].second);
       if (!allows(p, false)) arcs.emplace_back(cones_[p].second, cones_[p].first);
     }
-    const bool connected = is_strongly_connected(body_count_, arcs);
-    if (connected) ++stats_.strongly_connected;
-    stats_.dbg_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (connected) return;
     const Vector twist = witness(node, h);
     for (const std::vector<std::size_t>& sink : sink_components(body_count_, arcs))
       if (!stopped_ && !on_separation_(sink, twist)) stopped_ = true;
+  }
+
+  // Whether the blocking graph (an arc from a pair's body to the other where
+  // `allows` says that body cannot move alone) is strongly connected: body 0
+  // reaches every body and every body reaches it. An arc is tested only
+  // where it would reach a body not reached yet, since each test costs a
+  // containment test per row of the pair.
+  template <typename Allows>
+  bool reaches_all_both_ways(const Allows& allows) const {
+    for (bool outwards : {true, false}) {
+      std::vector<bool> reached(body_count_, false);
+      std::vector<std::size_t> stack = {0};
+      reached[0] = true;
+      std::size_t count = 1;
+      while (!stack.empty()) {
+        const std::size_t body = stack.back();
+        stack.pop_back();
+        for (std::size_t p : pairs_of_body_[body]) {
+          const bool body_first = cones_[p].first == body;
+          const std::size_t other = body_first ? cones_[p].second : cones_[p].first;
+          // outwards: the arc body -> other; inwards: other -> body.
+          if (reached[other] || allows(p, outwards == body_first)) continue;
+          reached[other] = true;
+          ++count;
+          stack.push_back(other);
+        }
+      }
+      if (count < body_count_) return false;
+    }
+    return true;
   }
 
   void assign(Node& node, std::size_t body, Side side) {
