@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -56,6 +57,7 @@ class SideSearch {
     stats_.charts += dimension_;
     Node node;
     node.side.assign(body_count_, Side::undecided);
+    node.score.assign(body_count_, {0, 0});
     for (std::size_t k = 0; k < dimension_; ++k) {
       const std::size_t d = dimension_ - 1;
       spend_lp();
@@ -84,6 +86,8 @@ class SideSearch {
     ++stats_.lps;
   }
 
+  using BodyScore = std::pair<std::uint32_t, std::uint32_t>;
+
   struct Node {
     std::vector<Side> side;
     std::size_t moving = 0;
@@ -97,6 +101,8 @@ class SideSearch {
     // For an empty half-chart: the constraints (keys) its Farkas certificate uses.
     std::vector<std::vector<std::size_t>> empty_because;
     std::vector<bool> has_key;  // by constraint key
+    // Per body: its pairs with a moving body, with a decided one (next_body).
+    std::vector<BodyScore> score;
   };
 
   // A constraint as a key: constraint rows id, and which of the pair moves.
@@ -374,7 +380,10 @@ class SideSearch {
     if (side == Side::moving) ++node.moving;
     for (std::size_t p : pairs_of_body_[body]) {
       const PairCone& cone = cones_[p];
-      const Side other = node.side[cone.first == body ? cone.second : cone.first];
+      const std::size_t other_body = cone.first == body ? cone.second : cone.first;
+      if (side == Side::moving) ++node.score[other_body].first;
+      ++node.score[other_body].second;
+      const Side other = node.side[other_body];
       if (other == Side::undecided || other == side) continue;
       add_constraint(node, shared_id_[p], node.side[cone.first] == Side::moving);
     }
@@ -390,18 +399,12 @@ class SideSearch {
   // decided ones: its assignment constrains the most.
   std::optional<std::size_t> next_body(const Node& node) const {
     std::optional<std::size_t> best;
-    std::pair<std::size_t, std::size_t> best_score{0, 0};
+    BodyScore best_score{0, 0};
     for (std::size_t b = 0; b < body_count_; ++b) {
       if (node.side[b] != Side::undecided) continue;
-      std::pair<std::size_t, std::size_t> score{0, 0};
-      for (std::size_t p : pairs_of_body_[b]) {
-        const Side other = node.side[cones_[p].first == b ? cones_[p].second : cones_[p].first];
-        if (other == Side::moving) ++score.first;
-        if (other != Side::undecided) ++score.second;
-      }
-      if (!best || score > best_score) {
+      if (!best || node.score[b] > best_score) {
         best = b;
-        best_score = score;
+        best_score = node.score[b];
       }
     }
     return best;
