@@ -262,7 +262,9 @@ TEST(CliMeshes, BinaryFloat32StlExportGivesTheExactAnswer) {
       int entries = 0;  // one axis of the snapped frame, either way
       for (const auto& x : along) entries += x == "1" || x == "-1" ? 1 : x == "0" ? 0 : 10;
       EXPECT_EQ(entries, 1) << r.out;
-      if (!rotated) EXPECT_EQ(along, nlohmann::json::array({"0", "0", "1"})) << r.out;
+      if (!rotated) {
+        EXPECT_EQ(along, nlohmann::json::array({"0", "0", "1"})) << r.out;
+      }
     }
   }
 }
