@@ -66,7 +66,7 @@ std::string print_multi_hand(const MultiHandSolve& run, bool json) {
       out["motion_field"] = nlohmann::json::parse(motion_field_json(c.motion_field, run.contacts));
     }
     out["stats"] = {{"bodies", c.bodies.size()}, {"lps", run.result.lps}, {"seconds", run.seconds}};
-    return out.dump() + "\n";
+    return out.dump(2) + "\n";
   }
   std::string out;
   const std::string motion = motion_words(c.motion);
@@ -132,7 +132,7 @@ int run_check(const CheckArguments& args) {
     nlohmann::json out = {
         {"verdict", verdict.valid ? "valid" : "invalid"}, {"claim", verdict.claim}, {"nodes", verdict.nodes}};
     if (!verdict.valid) out["path"] = verdict.path, out["reason"] = verdict.reason;
-    std::cout << out.dump() << "\n";
+    std::cout << out.dump(2) << "\n";
   } else if (verdict.valid) {
     std::cout << args.file << ": valid certificate: " << verdict.claim << " (" << counted(verdict.nodes, "tree node")
               << ")\n";

@@ -73,7 +73,7 @@ std::string claims_json(const ContactSet& contacts, const ClaimsFile& claims,
                     {"verdict", to_string(verdicts[i].verdict)},
                     {"violated", verdicts[i].violated},
                     {"counterexample", counterexample_json(contacts, verdicts[i])}});
-  return json{{"verdicts", std::move(list)}}.dump() + "\n";
+  return json{{"verdicts", std::move(list)}}.dump(2) + "\n";
 }
 
 std::string violations_text(const ClaimVerdict& v) {
