@@ -267,7 +267,8 @@ py::object voxel_tuple(const Assembly& assembly) {
 // C++ error's parts as attributes.
 void raise_input_error(const InputError& error) {
   static const py::object* type = new py::object(py::module_::import("interlock._errors").attr("InputError"));
-  const py::object instance = (*type)(error.what(), error.file(), error.place(), error.problem());
+  const py::object point = error.point().empty() ? py::object(py::none()) : py::object(to_fractions(error.point()));
+  const py::object instance = (*type)(error.what(), error.file(), error.place(), error.problem(), point);
   PyErr_SetObject(type->ptr(), instance.ptr());
 }
 

@@ -86,3 +86,8 @@ def test_broken_or_overlapping_meshes_are_input_errors():
         with pytest.raises(interlock.InputError) as caught:
             interlock.solve(interlock.Assembly.from_meshes(meshes))
         assert caught.value.file == "<python>" and problem in caught.value.problem
+        if problem == "overlap":  # the overlap's exact point, inside both cubes
+            assert len(caught.value.point) == 3
+            assert all(isinstance(x, Fraction) and 0 <= x <= 1 for x in caught.value.point)
+        else:
+            assert caught.value.point is None

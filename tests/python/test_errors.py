@@ -1,6 +1,7 @@
 """Every class of bad input raises interlock.InputError naming file, place
 and problem; nothing crashes the interpreter."""
 
+from fractions import Fraction
 import pickle
 
 import pytest
@@ -102,6 +103,8 @@ def test_input_errors_pickle():
     error = InputError.at("f.json", "/a/0", "bad")
     again = pickle.loads(pickle.dumps(error))
     assert (str(again), again.file, again.place, again.problem) == ("f.json: /a/0: bad", "f.json", "/a/0", "bad")
+    at_point = pickle.loads(pickle.dumps(InputError("m", "f", "", "overlap", (Fraction(1, 3), Fraction(0)))))
+    assert at_point.point == (Fraction(1, 3), Fraction(0))
 
 
 def test_tolerance_is_refused_where_it_cannot_apply(root):
