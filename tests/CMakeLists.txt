@@ -28,6 +28,8 @@ set(certificate_definitions INTERLOCK_CERTIFICATE_DIR="${CMAKE_CURRENT_BINARY_DI
 foreach(target blocking_tests check_tests)
   target_compile_definitions(${target} PRIVATE ${certificate_definitions})
 endforeach()
+# The certificate tests certify the benchmarks' random families too.
+target_include_directories(blocking_tests PRIVATE ${PROJECT_SOURCE_DIR})
 interlock_module_test(contact interlock::contact interlock::blocking)
 # The float-export tests read the generated examples' exact meshes.
 target_compile_definitions(contact_tests PRIVATE INTERLOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "bench/families.h"
 #include "support/assemblies.h"
 #include "support/certificates.h"
 
@@ -127,6 +128,30 @@ TEST(Certificate, RandomAssembliesAllMethods) {
     expect_sparse_zero_nodes(c.tree);
   }
   EXPECT_GE(interlocked, 5u);
+}
+
+// The interlocked instances of the benchmarks' family (bench/families.h,
+// drawn as bench_mcc_vs_subsets --interlocked draws them, seed 1): each
+// auto answer comes with a certificate both checkers accept.
+TEST(Certificate, TheBenchFamilysInterlockedInstances) {
+  for (const MotionKind motion : {MotionKind::translation, MotionKind::rigid}) {
+    for (const std::size_t parts : {6u, 8u}) {
+      std::mt19937 rng(1);
+      std::size_t certified = 0;
+      for (int draw = 0; draw < 300 && certified < 2; ++draw) {
+        const ContactSet a = testing::random_assembly(rng, bench::dense_family(parts, motion));
+        PartitionOptions options;
+        options.motion = motion;
+        if (partition(a, options).separable) continue;
+        options.certificate = true;
+        const std::string name =
+            std::string("bench_family_") + to_string(motion) + "_" + std::to_string(parts) + "_" + std::to_string(draw);
+        EXPECT_EQ(certify(name, a, options).claim, CertificateClaim::interlocked) << name;
+        ++certified;
+      }
+      EXPECT_EQ(certified, 2u) << to_string(motion) << ", " << parts << " parts";
+    }
+  }
 }
 
 }  // namespace
