@@ -98,10 +98,13 @@ ContactSet with_random_unions(ContactSet a, std::mt19937& rng) {
   a.contacts = kept;
   return a;
 }
+
 // Leaf proofs stay sparse: a basis of the cut rows and the rows of one LP
 // basis, at most 2 D rows however many the sides cut.
 void expect_sparse_zero_nodes(const CertificateNode& node) {
-  if (node.kind == CertificateNode::Kind::zero) EXPECT_LE(node.zero.rows.size(), 2 * node.zero.basis.size());
+  if (node.kind == CertificateNode::Kind::zero) {
+    EXPECT_LE(node.zero.rows.size(), 2 * node.zero.basis.size());
+  }
   for (const CertificateNode& c : node.children) expect_sparse_zero_nodes(c);
 }
 

@@ -98,11 +98,16 @@ ContactSet planar_chain_or_cycle(std::size_t n, bool cycle) {
   return a;
 }
 
-TEST(MultiHand, PartsHeldByThePartsBelowArePeeled) {
-  const ContactSet a = planar_chain_or_cycle(20, false);
+// multi_hand with part 0 fixed.
+MultiHandResult on_ground(const ContactSet& a) {
   PartitionOptions options;
   options.stationary = {0};
-  const MultiHandResult result = multi_hand(a, options);
+  return multi_hand(a, options);
+}
+
+TEST(MultiHand, PartsHeldByThePartsBelowArePeeled) {
+  const ContactSet a = planar_chain_or_cycle(20, false);
+  const MultiHandResult result = on_ground(a);
   ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
   ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
   EXPECT_EQ(result.certificate.tree.zero.basis.size(), 40u);
@@ -113,9 +118,7 @@ TEST(MultiHand, PartsHeldByThePartsBelowArePeeled) {
 // D = 30: the LP in doubles proposes the rows, the exact solve proves them.
 TEST(MultiHand, ALockingCycleIsProvedInOneCombination) {
   const ContactSet a = planar_chain_or_cycle(15, true);
-  PartitionOptions options;
-  options.stationary = {0};
-  const MultiHandResult result = multi_hand(a, options);
+  const MultiHandResult result = on_ground(a);
   ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
   ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
   EXPECT_EQ(result.certificate.tree.zero.basis.size(), 30u);
@@ -132,9 +135,7 @@ TEST(MultiHand, ACycleOnAPeeledChainIsOneCombination) {
   for (std::size_t i = 1; i < cycle.parts.size(); ++i) a.parts.push_back("C" + std::to_string(i));
   const auto part = [](std::size_t i) { return i == 0 ? std::size_t{5} : i + 5; };  // the cycle's ground is P5
   for (const Contact& c : cycle.contacts) add_contact(a, part(c.moving), part(c.fixed), c.point, c.normal);
-  PartitionOptions options;
-  options.stationary = {0};
-  const MultiHandResult result = multi_hand(a, options);
+  const MultiHandResult result = on_ground(a);
   ASSERT_EQ(result.certificate.claim, CertificateClaim::locked);
   ASSERT_EQ(result.certificate.tree.kind, CertificateNode::Kind::zero);
   EXPECT_EQ(result.certificate.tree.zero.basis.size(), 40u);
@@ -144,9 +145,7 @@ TEST(MultiHand, ACycleOnAPeeledChainIsOneCombination) {
 TEST(MultiHand, ACycleWithALinkMissingMoves) {
   ContactSet a = planar_chain_or_cycle(15, true);
   a.contacts.erase(a.contacts.begin() + 10);  // part 6 pushes on part 7 along (0, 1) only
-  PartitionOptions options;
-  options.stationary = {0};
-  const MultiHandResult result = multi_hand(a, options);
+  const MultiHandResult result = on_ground(a);
   ASSERT_EQ(result.certificate.claim, CertificateClaim::mobile);
   EXPECT_TRUE(motion_field_allowed(a, {2, MotionKind::translation}, result.certificate.motion_field));
   testing::expect_valid_certificate("multi_hand_open_cycle", certificate_text(result, a));
